@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.13)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+project(flexmbd VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# The library: one source per class, mirrored by include/flexmbd/<module>/.
+file(GLOB_RECURSE FLEXMBD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM FLEXMBD_SOURCES ${CMAKE_SOURCE_DIR}/source/app/main.cc)
+add_library(flexmbd_lib STATIC ${FLEXMBD_SOURCES})
+target_include_directories(flexmbd_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_compile_definitions(flexmbd_lib PUBLIC
+  FLEXMBD_VERSION="${PROJECT_VERSION}" FLEXMBD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+deal_ii_setup_target(flexmbd_lib)
+
+add_executable(flexmbd ${CMAKE_SOURCE_DIR}/source/app/main.cc)
+target_link_libraries(flexmbd flexmbd_lib)
+deal_ii_setup_target(flexmbd)
+
+enable_testing()
+add_subdirectory(tests)

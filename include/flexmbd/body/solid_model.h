@@ -1,0 +1,218 @@
+#pragma once
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+
+#include <flexmbd/kinematics/kinematics_kernel.h>
+#include <flexmbd/loads/amplitude.h>
+#include <flexmbd/materials/material.h>
+#include <flexmbd/solvers/linear_solver.h>
+#include <flexmbd/time_integration/second_order_system.h>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flexmbd
+{
+  using dealii::types::boundary_id;
+  using dealii::types::material_id;
+
+  /**
+   * The flexible bodies of a model as one 3D continuum: FE_Q(k)^3 on the reference
+   * triangulation (several disconnected bodies, one material id each), a kinematics kernel
+   * (TL, UL or linear), consistent mass, Rayleigh damping, dead loads and prescribed motions
+   * on named faces. Implements the SecondOrderSystem an integrator advances.
+   *
+   * The triangulation is never moved: UL evaluates through an Eulerian mapping of the
+   * current displacement (style.md).
+   */
+  class SolidModel : public SecondOrderSystem
+  {
+  public:
+    struct Body
+    {
+      std::string                     name;
+      material_id                     id;
+      std::shared_ptr<const Material> material;
+    };
+
+    struct Damping
+    {
+      double mass_coefficient      = 0.0; ///< alpha_R (1/s)
+      double stiffness_coefficient = 0.0; ///< beta_R (s)
+    };
+
+    SolidModel(const dealii::Triangulation<3> &triangulation,
+               const std::vector<Body>        &bodies,
+               unsigned int                    degree,
+               Formulation                     formulation,
+               const Damping                  &damping,
+               const LinearSolver::Parameters &linear_solver);
+
+    /**
+     * Prescribe components of u on a face: u_c(X, t) = A(t) g_c(X, t) for every c with
+     * @p components[c]; @p value has 3 components (a FunctionParser of x, y, z, t).
+     */
+    void
+    add_prescribed_motion(boundary_id                          face,
+                          const std::array<bool, 3>           &components,
+                          std::shared_ptr<dealii::Function<3>> value,
+                          std::shared_ptr<const Amplitude>     amplitude);
+
+    /** A dead traction (force per reference area) on a face, scaled by A(t). */
+    void
+    add_traction(boundary_id face, const Tensor<1, 3> &traction,
+                 std::shared_ptr<const Amplitude> amplitude);
+
+    /** A dead body force (force per reference volume) on one body, scaled by A(t). */
+    void
+    add_body_force(material_id body, const Tensor<1, 3> &force_per_volume,
+                   std::shared_ptr<const Amplitude> amplitude);
+
+    /** Distribute DoFs, build the sparsity, mass and load vectors. Call once, after the adds. */
+    void
+    setup();
+
+    /** Interpolate a rigid velocity v_0 + omega x (X - X_0) into @p v. */
+    void
+    interpolate_rigid_velocity(const Tensor<1, 3> &translation,
+                               const Tensor<1, 3> &angular_velocity,
+                               const Tensor<1, 3> &center,
+                               Vector<double>     &v) const;
+
+    /** 1^T M 1 over the x-components of one body: its mass. */
+    double
+    mass_of(material_id body) const;
+
+    // SecondOrderSystem
+    unsigned int
+    n_dofs() const override;
+    void
+    set_prescribed_values(double t, Vector<double> &u) const override;
+    void
+    zero_prescribed_entries(Vector<double> &r) const override;
+    bool
+    is_prescribed(unsigned int i) const override;
+    void
+    mass_vmult(Vector<double> &out, const Vector<double> &in) const override;
+    void
+    evaluate(double                     t,
+             const Vector<double>      &u,
+             const Vector<double>      &v,
+             SystemForces              &forces,
+             const TangentCoefficients *tangent) override;
+    void
+    solve_tangent(Vector<double> &x, const Vector<double> &b) override;
+    bool
+    has_constant_tangent() const override
+    {
+      return formulation == Formulation::geometrically_linear;
+    }
+
+    const dealii::DoFHandler<3> &
+    dof_handler() const
+    {
+      return dofs;
+    }
+    const dealii::Mapping<3> &
+    reference_mapping() const
+    {
+      return mapping;
+    }
+    const KinematicsKernel &
+    kernel() const
+    {
+      return *kinematics;
+    }
+    const Material &
+    material(material_id id) const;
+    const std::vector<Body> &
+    bodies() const
+    {
+      return body_list;
+    }
+    unsigned int
+    degree() const
+    {
+      return fe.degree;
+    }
+    Formulation
+    kinematic_formulation() const
+    {
+      return formulation;
+    }
+    const LinearSolver &
+    linear_solver() const
+    {
+      return solver;
+    }
+    /** Seconds spent assembling and factorizing/solving, since setup. */
+    double assembly_seconds = 0.0;
+    double solver_seconds   = 0.0;
+
+  private:
+    struct PrescribedMotion
+    {
+      std::vector<unsigned int>             dofs;
+      std::vector<unsigned int>             components;
+      std::vector<dealii::Point<3>>         points;
+      std::shared_ptr<dealii::Function<3>>  value;
+      std::shared_ptr<const Amplitude>      amplitude;
+      boundary_id                           face;
+      std::array<bool, 3>                   mask;
+    };
+    struct DeadLoad
+    {
+      Vector<double>                   unit_vector; ///< the load at A = 1
+      std::shared_ptr<const Amplitude> amplitude;
+    };
+    struct PendingLoad
+    {
+      bool                             is_traction;
+      unsigned int                     id;
+      Tensor<1, 3>                     vector;
+      std::shared_ptr<const Amplitude> amplitude;
+    };
+
+    void
+    assemble_mass();
+    void
+    assemble_loads();
+
+    const dealii::Triangulation<3>    &triangulation;
+    std::vector<Body>                  body_list;
+    std::map<material_id, const Material *> materials;
+    Formulation                        formulation;
+    std::unique_ptr<KinematicsKernel>  kinematics;
+    Damping                            damping;
+    dealii::FESystem<3>                fe;
+    dealii::MappingQ1<3>               mapping;
+    dealii::QGauss<3>                  quadrature;
+    dealii::QGauss<2>                  face_quadrature;
+    dealii::DoFHandler<3>              dofs;
+    dealii::AffineConstraints<double>  constraints; ///< prescribed DoFs, homogeneous
+    std::vector<bool>                  prescribed;
+    dealii::SparsityPattern            sparsity;
+    dealii::SparseMatrix<double>       mass_matrix;             ///< full, for M a and energies
+    dealii::SparseMatrix<double>       constrained_mass_matrix; ///< for the tangent
+    dealii::SparseMatrix<double>       tangent_matrix;
+    LinearSolver                       solver;
+    bool                               tangent_assembled  = false;
+    bool                               tangent_factorized = false;
+    TangentCoefficients                factorized_coefficients;
+    std::vector<PrescribedMotion>      motions;
+    std::vector<PendingLoad>           pending_loads;
+    std::vector<DeadLoad>              loads;
+    Vector<double>                     current_displacement; ///< for the Eulerian mapping (UL)
+  };
+} // namespace flexmbd

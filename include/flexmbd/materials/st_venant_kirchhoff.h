@@ -1,0 +1,23 @@
+#pragma once
+
+#include <flexmbd/materials/material.h>
+
+namespace flexmbd
+{
+  /**
+   * St. Venant–Kirchhoff: S = lambda tr(E) I + 2 mu E, W = lambda/2 tr(E)^2 + mu E:E
+   * (doc/theory.md, Eq. 4). Right for large rotations with small strains; softens without
+   * bound in compression, so keep strains small (it is the benchmark's material).
+   */
+  class StVenantKirchhoff : public Material
+  {
+  public:
+    StVenantKirchhoff(double youngs_modulus, double poissons_ratio, double density);
+
+    void
+    evaluate(const Tensor<2, 3>    &F,
+             SymmetricTensor<2, 3> &S,
+             SymmetricTensor<4, 3> *C,
+             double                *W) const override;
+  };
+} // namespace flexmbd

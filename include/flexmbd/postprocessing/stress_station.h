@@ -1,0 +1,42 @@
+#pragma once
+
+#include <flexmbd/postprocessing/field_sampler.h>
+
+#include <string>
+#include <vector>
+
+namespace flexmbd
+{
+  /**
+   * A cross-section of a bar at which the largest von Mises stress is reported: an
+   * n x n grid of sample points over the rectangle centre +- w1 e1 +- w2 e2, where e1 = e_up x
+   * e_axis and e2 = e_up (doc/postprocessing.md). The corners are included, moved inside the
+   * body by a hair so that the point search does not fall off the surface.
+   */
+  class StressStation
+  {
+  public:
+    StressStation(const SolidModel       &model,
+                  const std::string      &name,
+                  const dealii::Point<3> &center,
+                  const Tensor<1, 3>     &axis,
+                  const Tensor<1, 3>     &up,
+                  double                  half_width,
+                  double                  half_height,
+                  unsigned int            samples_per_side);
+
+    /** Largest von Mises stress over the section. */
+    double
+    von_mises(const dealii::Vector<double> &u) const;
+
+    const std::string &
+    name() const
+    {
+      return station_name;
+    }
+
+  private:
+    std::string               station_name;
+    std::vector<FieldSampler> samples;
+  };
+} // namespace flexmbd

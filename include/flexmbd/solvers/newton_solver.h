@@ -1,0 +1,58 @@
+#pragma once
+
+#include <deal.II/lac/vector.h>
+
+#include <functional>
+#include <ostream>
+
+namespace flexmbd
+{
+  /**
+   * Full Newton–Raphson for R(u) = 0 with the tests Abaqus uses: the residual, normalized by a
+   * force scale the caller supplies, and the correction, normalized by the size of the
+   * increment (doc/theory.md, Sec. 4). Both must pass; a residual or a correction at
+   * round-off level alone also counts as converged.
+   */
+  class NewtonSolver
+  {
+  public:
+    struct Parameters
+    {
+      double       residual_tolerance   = 1e-6; ///< |R| / force scale
+      double       correction_tolerance = 1e-6; ///< |du| / |increment|
+      unsigned int max_iterations       = 15;
+      bool         verbose              = false; ///< print the iteration table
+    };
+
+    /** What the caller provides for one solve. */
+    struct Problem
+    {
+      /** Evaluate the residual at the current iterate (and assemble the tangent if asked);
+       *  return the force scale the residual is measured against. */
+      std::function<double(dealii::Vector<double> &residual, bool assemble_tangent)> residual;
+      /** du = -K^-1 R with the tangent assembled by the last residual call. */
+      std::function<void(dealii::Vector<double> &du, const dealii::Vector<double> &residual)>
+        solve;
+      /** u += du and whatever depends on it. */
+      std::function<void(const dealii::Vector<double> &du)> update;
+      /** Size of the current increment, to normalize corrections. */
+      std::function<double()> increment_norm;
+    };
+
+    struct Result
+    {
+      bool         converged  = false;
+      unsigned int iterations = 0;
+      double       residual   = 0.0; ///< last normalized residual
+    };
+
+    NewtonSolver(const Parameters &parameters, std::ostream &out);
+
+    Result
+    solve(const Problem &problem, unsigned int n_dofs) const;
+
+  private:
+    Parameters    parameters;
+    std::ostream &out;
+  };
+} // namespace flexmbd

@@ -1,0 +1,124 @@
+#pragma once
+
+#include <flexmbd/solvers/newton_solver.h>
+#include <flexmbd/time_integration/second_order_system.h>
+
+#include <ostream>
+#include <string>
+
+namespace flexmbd
+{
+  /**
+   * Implicit direct integration of a SecondOrderSystem: HHT-alpha in Abaqus' convention
+   * (alpha in [-1/3, 0], beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha), Newmark with free
+   * (beta, gamma), and static load stepping (doc/theory.md, Sec. 5):
+   *
+   *   M a_{n+1} + (1 + alpha) (f_{n+1} - f_ext,{n+1}) - alpha (f_n - f_ext,n) = 0,
+   *   f = f_int + f_d,
+   *
+   * with Newton on u_{n+1}. Also the local error estimate e = dt^2 |beta - 1/6| |a_{n+1} - a_n|
+   * that automatic incrementation uses, and the energy account (external work and damping
+   * dissipation by the trapezoidal rule over each increment).
+   */
+  class ImplicitIntegrator
+  {
+  public:
+    struct Parameters
+    {
+      std::string scheme          = "HHT"; ///< HHT | Newmark | Static
+      double      alpha           = -0.05; ///< HHT only
+      double      spectral_radius = -1.0;  ///< HHT: if in [0.5, 1], sets alpha = (rho-1)/(rho+1)
+      double      beta            = 0.25;  ///< Newmark only
+      double      gamma           = 0.5;   ///< Newmark only
+    };
+
+    /** The state of the system at one time. */
+    struct State
+    {
+      double         time = 0.0;
+      Vector<double> u, v, a;
+    };
+
+    /** Energy account since t = 0 (model units, mJ in the examples). */
+    struct Energies
+    {
+      double external_work     = 0.0;
+      double kinetic           = 0.0;
+      double internal          = 0.0;
+      double damping_dissipation = 0.0;
+    };
+
+    struct StepResult
+    {
+      bool         converged  = false; ///< Newton converged
+      bool         accepted   = false; ///< converged and within the error tolerance
+      unsigned int iterations = 0;
+      double       error      = 0.0; ///< local displacement error estimate, max norm
+    };
+
+    ImplicitIntegrator(const Parameters               &parameters,
+                       const NewtonSolver::Parameters &newton,
+                       SecondOrderSystem              &system,
+                       std::ostream                   &out);
+
+    /** Consistent initial acceleration a_0 = M^-1 (f_ext - f) and the initial energies. */
+    void
+    initialize(State &state);
+
+    /**
+     * Advance @p state by @p dt. The step is accepted when Newton converges and the local
+     * error estimate is at most @p error_tolerance; otherwise @p state is left as it was.
+     */
+    StepResult
+    step(State &state, double dt, double error_tolerance);
+
+    const Energies &
+    energies() const
+    {
+      return energy;
+    }
+    double
+    alpha() const
+    {
+      return alpha_hht;
+    }
+    double
+    beta() const
+    {
+      return beta_nm;
+    }
+    double
+    gamma() const
+    {
+      return gamma_nm;
+    }
+    bool
+    is_static() const
+    {
+      return static_analysis;
+    }
+    /** One line with the scheme and its derived constants. */
+    std::string
+    describe() const;
+
+  private:
+    double
+    kinetic_energy(const Vector<double> &v) const;
+
+    /** Reaction forces at prescribed DoFs: M a + f - f_ext there, zero elsewhere. */
+    void
+    reactions(const Vector<double> &a, const SystemForces &f, Vector<double> &r) const;
+
+    SecondOrderSystem &system;
+    NewtonSolver       newton;
+    std::ostream      &out;
+    bool               static_analysis;
+    double             alpha_hht = 0.0;
+    double             beta_nm   = 0.25;
+    double             gamma_nm  = 0.5;
+
+    SystemForces   forces_old; ///< forces at the last accepted state
+    Vector<double> reactions_old;
+    Energies       energy;
+  };
+} // namespace flexmbd

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <deal.II/lac/vector.h>
+
+namespace flexmbd
+{
+  using dealii::Vector;
+
+  /** The force vectors of a semi-discrete system M a + f_d(u, v) + f_int(u) = f_ext(t, u). */
+  struct SystemForces
+  {
+    Vector<double> internal; ///< f_int(u), elastic
+    Vector<double> damping;  ///< f_d(u, v), Rayleigh (mass and stiffness parts)
+    Vector<double> external; ///< f_ext(t, u)
+    double         strain_energy = 0.0;
+
+    void
+    reinit(unsigned int n)
+    {
+      internal.reinit(n);
+      damping.reinit(n);
+      external.reinit(n);
+    }
+  };
+
+  /** Coefficients of the tangent c_M M + c_C C + c_K K an integrator asks for. */
+  struct TangentCoefficients
+  {
+    double mass      = 0.0;
+    double damping   = 0.0;
+    double stiffness = 1.0;
+  };
+
+  /**
+   * What a time integrator sees of a model: an abstract second-order system (ExaDG's operator
+   * interface, Chrono's ChIntegrableIIorder). No physics headers behind it.
+   *
+   * Prescribed (Dirichlet) degrees of freedom are part of the state: the system writes their
+   * values into u, and zeroes their rows of residuals so corrections leave them alone.
+   */
+  class SecondOrderSystem
+  {
+  public:
+    virtual ~SecondOrderSystem() = default;
+
+    virtual unsigned int
+    n_dofs() const = 0;
+
+    /** Write the prescribed values at time @p t into @p u (other entries untouched). */
+    virtual void
+    set_prescribed_values(double t, Vector<double> &u) const = 0;
+
+    /** Zero the entries of @p r that belong to prescribed degrees of freedom. */
+    virtual void
+    zero_prescribed_entries(Vector<double> &r) const = 0;
+
+    /** Whether entry @p i is prescribed (for reaction work). */
+    virtual bool
+    is_prescribed(unsigned int i) const = 0;
+
+    /** out = M in (consistent mass). */
+    virtual void
+    mass_vmult(Vector<double> &out, const Vector<double> &in) const = 0;
+
+    /**
+     * Evaluate the forces at (t, u, v); with @p tangent given, also assemble
+     * c_M M + c_C C + c_K K there, ready for solve_tangent().
+     */
+    virtual void
+    evaluate(double                     t,
+             const Vector<double>      &u,
+             const Vector<double>      &v,
+             SystemForces              &forces,
+             const TangentCoefficients *tangent) = 0;
+
+    /** x = A^-1 b with the tangent of the last evaluate() that assembled one. */
+    virtual void
+    solve_tangent(Vector<double> &x, const Vector<double> &b) = 0;
+
+    /** True when the tangent depends on the coefficients only (a linear model). */
+    virtual bool
+    has_constant_tangent() const
+    {
+      return false;
+    }
+  };
+} // namespace flexmbd

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages flexmbd needs (only those missing), then configures and builds
+# a Release tree in build/. Safe to run again: apt is skipped when everything is there, and the
+# build is incremental (ccache keeps object files across fresh clones).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+packages=(libdeal.ii-dev gmsh cmake g++ make ccache python3-matplotlib python3-numpy libopenblas0-pthread)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "flexmbd setup: installing ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+# ccache: hits across clone paths need these (see doc/building.md).
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/flexmbd-ccache}"
+export CCACHE_NOHASHDIR=true
+export CCACHE_BASEDIR="$(dirname "$root")"
+export CCACHE_MAXSIZE=2G
+
+jobs="${FLEXMBD_JOBS:-$(nproc)}"
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
+cmake --build "$root/build" -j "$jobs"

@@ -1,0 +1,83 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+
+#include <flexmbd/app/model_input.h>
+#include <flexmbd/app/simulation.h>
+#include <flexmbd/base/input_error.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  void
+  usage(std::ostream &out)
+  {
+    out << "usage: flexmbd run FILE.prm [--set \"Subsection/Entry=value\"]... [--dry-run]\n"
+           "       flexmbd --print-parameters\n";
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  // Trilinos needs MPI initialized; flexmbd runs serially with one thread per core.
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty())
+    {
+      usage(std::cerr);
+      return 2;
+    }
+  if (args[0] == "--print-parameters")
+    {
+      flexmbd::ModelInput::print_parameters(std::cout);
+      return 0;
+    }
+  if (args[0] != "run" || args.size() < 2)
+    {
+      usage(std::cerr);
+      return 2;
+    }
+  std::string              file;
+  std::vector<std::string> overrides;
+  bool                     dry_run = false;
+  for (std::size_t i = 1; i < args.size(); ++i)
+    if (args[i] == "--set" && i + 1 < args.size())
+      overrides.push_back(args[++i]);
+    else if (args[i] == "--dry-run")
+      dry_run = true;
+    else if (file.empty() && args[i][0] != '-')
+      file = args[i];
+    else
+      {
+        std::cerr << "flexmbd: unknown argument '" << args[i] << "'\n";
+        usage(std::cerr);
+        return 2;
+      }
+  try
+    {
+      const flexmbd::ModelInput input(file, overrides);
+      flexmbd::Simulation       simulation(input, std::cout);
+      simulation.print_summary();
+      if (!dry_run)
+        simulation.run();
+      return 0;
+    }
+  catch (const flexmbd::InputError &e)
+    {
+      std::cerr << "flexmbd: input error: " << e.what() << '\n';
+      return 2;
+    }
+  catch (const flexmbd::SolverError &e)
+    {
+      std::cerr << "flexmbd: solver error: " << e.what() << '\n';
+      return 3;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "flexmbd: error: " << e.what() << '\n';
+      return 4;
+    }
+}

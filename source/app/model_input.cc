@@ -1,0 +1,454 @@
+#include <deal.II/base/exceptions.h>
+
+#include <flexmbd/app/model_input.h>
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace flexmbd
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  namespace
+  {
+    /** deal.II's exception text without the source-location block: the part a user needs. */
+    std::string
+    user_message(const std::exception &e)
+    {
+      std::string       s   = e.what();
+      const std::string key = "Additional information:";
+      const auto        pos = s.find(key);
+      if (pos != std::string::npos)
+        s = s.substr(pos + key.size());
+      const auto stack = s.find("Stacktrace:");
+      if (stack != std::string::npos)
+        s = s.substr(0, stack);
+      std::string out;
+      bool        space = false;
+      for (const char c : s)
+        if (c == '\n' || c == ' ' || c == '\t')
+          space = !out.empty();
+        else
+          {
+            if (space)
+              out += ' ';
+            out += c;
+            space = false;
+          }
+      while (!out.empty() && (out.back() == '-' || out.back() == ' '))
+        out.pop_back();
+      return out;
+    }
+
+    void
+    enter(ParameterHandler &prm, const std::vector<std::string> &sections)
+    {
+      for (const auto &s : sections)
+        prm.enter_subsection(s);
+    }
+    void
+    leave(ParameterHandler &prm, const std::size_t n)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+        prm.leave_subsection();
+    }
+
+    /** Split "A/B/Entry" into ({A, B}, Entry). */
+    std::pair<std::vector<std::string>, std::string>
+    split_path(const std::string &path)
+    {
+      std::vector<std::string> parts;
+      std::stringstream        s(path);
+      std::string              piece;
+      while (std::getline(s, piece, '/'))
+        parts.push_back(text::trim(piece));
+      const std::string entry = parts.back();
+      parts.pop_back();
+      return {parts, entry};
+    }
+
+
+    void
+    declare_body(ParameterHandler &prm)
+    {
+      prm.declare_entry("Physical group", "",
+                        Patterns::Anything(),
+                        "Name of the volume physical group in the mesh that is this body; "
+                        "empty: the body's own name.");
+      prm.declare_entry("Material model", "St. Venant-Kirchhoff",
+                        Patterns::Selection("St. Venant-Kirchhoff|Neo-Hookean"),
+                        "Hyperelastic law (doc/theory.md, Eqs. 4-5).");
+      prm.declare_entry("Young's modulus", "70000", Patterns::Double(),
+                        "E (MPa in the mm-t-s system), > 0.");
+      prm.declare_entry("Poisson's ratio", "0.29", Patterns::Double(), "nu, in (-1, 0.5).");
+      prm.declare_entry("Density", "7.8e-9", Patterns::Double(),
+                        "Mass density (t/mm^3 in the mm-t-s system), > 0.");
+    }
+
+    void
+    declare_amplitude(ParameterHandler &prm)
+    {
+      prm.declare_entry("Type", "Constant",
+                        Patterns::Selection("Constant|Step|Smooth step|Table|Sum"),
+                        "Constant: A = Value. Step: 3x^2 - 2x^3 and Smooth step: "
+                        "10x^3 - 15x^4 + 6x^5, with x = (t - Start time)/(End time - Start "
+                        "time), from Start value to End value. Table: piecewise linear from a "
+                        "CSV file of 'time, value' rows. Sum: a linear combination of other "
+                        "amplitudes (Terms).");
+      prm.declare_entry("Value", "1", Patterns::Double(), "Constant: the value.");
+      prm.declare_entry("Start time", "0", Patterns::Double(), "Step, Smooth step: t0 (s).");
+      prm.declare_entry("End time", "1", Patterns::Double(), "Step, Smooth step: t1 > t0 (s).");
+      prm.declare_entry("Start value", "0", Patterns::Double(), "Step, Smooth step: A(t <= t0).");
+      prm.declare_entry("End value", "1", Patterns::Double(), "Step, Smooth step: A(t >= t1).");
+      prm.declare_entry("Table file", "", Patterns::Anything(),
+                        "Table: CSV file of 'time, value' rows, times increasing; relative to "
+                        "the .prm file. '#' lines and one header row are skipped.");
+      prm.declare_entry("Terms", "", Patterns::Anything(),
+                        "Sum: comma-separated 'coefficient*NAME' terms, e.g. '1*UP, -1*DOWN'.");
+    }
+
+    void
+    declare_boundary_condition(ParameterHandler &prm)
+    {
+      prm.declare_entry("Face", "", Patterns::Anything(),
+                        "Surface physical group where the displacement is prescribed.");
+      prm.declare_entry("Components", "x, y, z", Patterns::Anything(),
+                        "Which displacement components are prescribed (subset of x, y, z).");
+      prm.declare_entry("Values", "0; 0; 0", Patterns::Anything(),
+                        "Three expressions in x, y, z (reference coordinates) and t, separated "
+                        "by ';': the prescribed displacement (length), times the amplitude.");
+      prm.declare_entry("Amplitude", "", Patterns::Anything(),
+                        "Name of an amplitude that scales Values; empty: 1.");
+    }
+
+    void
+    declare_load(ParameterHandler &prm)
+    {
+      prm.declare_entry("Type", "Traction",
+                        Patterns::Selection("Traction|Body force|Gravity"),
+                        "Traction: force per reference area on Face (MPa). Body force: force "
+                        "per reference volume on Body (N/mm^3). Gravity: an acceleration "
+                        "(mm/s^2) times the density, on Body. All dead loads.");
+      prm.declare_entry("Face", "", Patterns::Anything(), "Traction: surface physical group.");
+      prm.declare_entry("Body", "", Patterns::Anything(),
+                        "Body force, Gravity: the body's name; empty: every body.");
+      prm.declare_entry("Vector", "0, 0, 0", Patterns::Anything(), "The load vector, x, y, z.");
+      prm.declare_entry("Amplitude", "", Patterns::Anything(),
+                        "Name of an amplitude that scales the load; empty: 1.");
+    }
+
+    void
+    declare_probe(ParameterHandler &prm)
+    {
+      prm.declare_entry("Point", "0, 0, 0", Patterns::Anything(),
+                        "Reference coordinates of the material point (length). history.csv gets "
+                        "NAME_ux, NAME_uy, NAME_uz, NAME_vx, NAME_vy, NAME_vz.");
+    }
+
+    void
+    declare_station(ParameterHandler &prm)
+    {
+      prm.declare_entry("Point", "0, 0, 0", Patterns::Anything(),
+                        "Centre of the cross-section (reference coordinates).");
+      prm.declare_entry("Axis", "1, 0, 0", Patterns::Anything(),
+                        "Bar axis: the section's normal.");
+      prm.declare_entry("Up", "0, 0, 1", Patterns::Anything(),
+                        "A direction in the section giving its second side (not parallel to "
+                        "Axis).");
+      prm.declare_entry("Half width", "5", Patterns::Double(0),
+                        "Half the section's extent along Up x Axis (length).");
+      prm.declare_entry("Half height", "5", Patterns::Double(0),
+                        "Half the section's extent along Up (length).");
+      prm.declare_entry("Samples per side", "5", Patterns::Integer(1, 50),
+                        "Grid of n x n sample points over the section; history.csv gets NAME_vm, "
+                        "the largest von Mises stress among them.");
+    }
+  } // namespace
+
+  const std::vector<std::pair<std::string, std::string>> &
+  ModelInput::named_sections()
+  {
+    static const std::vector<std::pair<std::string, std::string>> sections = {
+      {"Bodies", "Body"},
+      {"Amplitudes", "Amplitude"},
+      {"Boundary conditions", "Boundary condition"},
+      {"Loads", "Load"},
+      {"Probes", "Probe"},
+      {"Stations", "Station"}};
+    return sections;
+  }
+
+  void
+  ModelInput::declare(ParameterHandler &prm, const std::vector<std::vector<std::string>> &names)
+  {
+    prm.declare_entry("Output directory", "output", Patterns::Anything(),
+                      "Folder for history.csv, run_info.json, solution.pvd and the VTU files, "
+                      "relative to the working directory. Created if missing.");
+    prm.declare_entry("Bodies", "", Patterns::Anything(),
+                      "Names of the flexible bodies; each has a 'subsection Body NAME'. Every "
+                      "volume physical group of the mesh must belong to one body.");
+    prm.declare_entry("Amplitudes", "", Patterns::Anything(),
+                      "Names of amplitude curves; each has a 'subsection Amplitude NAME'.");
+    prm.declare_entry("Boundary conditions", "", Patterns::Anything(),
+                      "Names of prescribed displacements; each has a 'subsection Boundary "
+                      "condition NAME'.");
+    prm.declare_entry("Loads", "", Patterns::Anything(),
+                      "Names of loads; each has a 'subsection Load NAME'.");
+    prm.declare_entry("Probes", "", Patterns::Anything(),
+                      "Names of probe points; each has a 'subsection Probe NAME'.");
+    prm.declare_entry("Stations", "", Patterns::Anything(),
+                      "Names of stress stations; each has a 'subsection Station NAME'.");
+
+    prm.enter_subsection("Mesh");
+    prm.declare_entry("Geometry file", "", Patterns::Anything(),
+                      "gmsh .geo script, relative to the .prm file; meshed with gmsh when its "
+                      ".msh is missing, older than the .geo or made with other parameters.");
+    prm.declare_entry("Mesh file", "", Patterns::Anything(),
+                      "A ready ASCII .msh (4.1 or 2.2) used instead of the Geometry file.");
+    prm.declare_entry("Elements along", "16", Patterns::Integer(1),
+                      "Passed to the .geo as n_along: elements along each bar.");
+    prm.declare_entry("Elements across", "1", Patterns::Integer(1),
+                      "Passed to the .geo as n_across: elements across each bar, both ways.");
+    prm.declare_entry("Geometry parameters", "", Patterns::Anything(),
+                      "Further .geo parameters as 'name=value' pairs, comma-separated "
+                      "(e.g. 'L=400, a=10').");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Discretization");
+    prm.declare_entry("Polynomial degree", "2", Patterns::Integer(1, 2),
+                      "k of FE_Q(k)^3 on the linear hexahedra: 1 or 2.");
+    prm.declare_entry("Formulation", "Total Lagrangian",
+                      Patterns::Selection("Total Lagrangian|Updated Lagrangian|Geometrically linear"),
+                      "Kinematics (doc/theory.md, Sec. 2). Geometrically linear cannot carry "
+                      "large rotations.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Damping");
+    prm.declare_entry("Mass coefficient", "0", Patterns::Double(0),
+                      "Rayleigh alpha_R (1/s): damping force alpha_R M v.");
+    prm.declare_entry("Stiffness coefficient", "0", Patterns::Double(0),
+                      "Rayleigh beta_R (s): viscous stress beta_R C : (objective strain rate).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time integration");
+    prm.declare_entry("Scheme", "HHT", Patterns::Selection("HHT|Newmark|Static"),
+                      "HHT-alpha (Abaqus' convention), Newmark (beta, gamma), or static load "
+                      "stepping over the same time axis.");
+    prm.declare_entry("End time", "1", Patterns::Double(0), "Simulated end time (s), > 0.");
+    prm.declare_entry("Time step size", "1e-3", Patterns::Double(0),
+                      "The (initial) increment (s), > 0.");
+    prm.declare_entry("HHT alpha", "-0.05", Patterns::Double(-1.0 / 3.0 - 1e-12, 0),
+                      "alpha in [-1/3, 0]; beta = (1-alpha)^2/4, gamma = 1/2-alpha.");
+    prm.declare_entry("Spectral radius", "-1", Patterns::Double(),
+                      "If in [0.5, 1]: the high-frequency spectral radius rho_inf, which sets "
+                      "alpha = (rho_inf - 1)/(rho_inf + 1) and overrides HHT alpha.");
+    prm.declare_entry("Newmark beta", "0.25", Patterns::Double(0),
+                      "Newmark only: beta >= (1/2 + gamma)^2/4.");
+    prm.declare_entry("Newmark gamma", "0.5", Patterns::Double(0), "Newmark only: gamma >= 1/2.");
+    prm.declare_entry("Automatic increments", "false", Patterns::Bool(),
+                      "Grow and cut the increment on Newton behaviour and the local error "
+                      "estimate, within the minimum and maximum increments.");
+    prm.declare_entry("Minimum increment", "1e-9", Patterns::Double(0),
+                      "Automatic increments: below this the run stops with an error (s).");
+    prm.declare_entry("Maximum increment", "1e-2", Patterns::Double(0),
+                      "Automatic increments: upper bound (s).");
+    prm.declare_entry("Displacement error tolerance", "1e-3", Patterns::Double(0),
+                      "Automatic increments: bound on the local error estimate "
+                      "dt^2 |beta - 1/6| |a_{n+1} - a_n| (max norm, length).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Newton");
+    prm.declare_entry("Residual tolerance", "1e-6", Patterns::Double(0),
+                      "Bound on |R| / force scale (largest of |M a|, |f_int|, |f_ext|, |f_d|).");
+    prm.declare_entry("Correction tolerance", "1e-6", Patterns::Double(0),
+                      "Bound on |du| / |u_{n+1} - u_n|.");
+    prm.declare_entry("Maximum iterations", "15", Patterns::Integer(1),
+                      "Iterations before the increment is cut back.");
+    prm.declare_entry("Verbose", "false", Patterns::Bool(), "Print the iteration table.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Linear solver");
+    prm.declare_entry("Type", "Direct", Patterns::Selection("Direct|KLU|CG+AMG"),
+                      "Direct: UMFPACK, factors kept while the tangent is constant. KLU: "
+                      "Trilinos Amesos. CG+AMG: conjugate gradients with Trilinos ML.");
+    prm.declare_entry("Relative tolerance", "1e-10", Patterns::Double(0), "CG+AMG only.");
+    prm.declare_entry("Maximum iterations", "5000", Patterns::Integer(1), "CG+AMG only.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Initial conditions");
+    prm.declare_entry("Velocity", "0, 0, 0", Patterns::Anything(),
+                      "Rigid initial velocity: translation v_0 (length/s) ...");
+    prm.declare_entry("Angular velocity", "0, 0, 0", Patterns::Anything(),
+                      "... plus omega x (X - Center), omega in rad/s.");
+    prm.declare_entry("Center", "0, 0, 0", Patterns::Anything(), "Centre of the rigid spin.");
+    prm.declare_entry("Velocity field", "", Patterns::Anything(),
+                      "Optional: three expressions in x, y, z separated by ';', added to the "
+                      "rigid velocity (e.g. a mode shape for a free vibration).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    prm.declare_entry("Output interval", "0", Patterns::Double(0),
+                      "Time between history rows (s); 0: every increment. Increments are cut "
+                      "to land on these times.");
+    prm.declare_entry("VTU interval", "0", Patterns::Double(0),
+                      "Time between VTU frames (s), a multiple of the output interval; 0: no "
+                      "VTU output.");
+    prm.declare_entry("Progress interval", "0", Patterns::Double(0),
+                      "Wall seconds between progress lines; 0: one line per output row.");
+    prm.leave_subsection();
+
+    const std::vector<void (*)(ParameterHandler &)> declarers = {&declare_body,
+                                                                  &declare_amplitude,
+                                                                  &declare_boundary_condition,
+                                                                  &declare_load,
+                                                                  &declare_probe,
+                                                                  &declare_station};
+    for (std::size_t k = 0; k < named_sections().size(); ++k)
+      for (const auto &name : names[k])
+        {
+          prm.enter_subsection(named_sections()[k].second + " " + name);
+          declarers[k](prm);
+          prm.leave_subsection();
+        }
+  }
+
+  void
+  ModelInput::print_parameters(std::ostream &out)
+  {
+    ParameterHandler                      prm;
+    std::vector<std::vector<std::string>> names(named_sections().size(), {"NAME"});
+    declare(prm, names);
+    prm.print_parameters(out, ParameterHandler::Description);
+  }
+
+  ModelInput::ModelInput(const std::string &file, const std::vector<std::string> &overrides)
+    : input_file(file)
+  {
+    check_input(std::filesystem::exists(file), "input file '" + file + "' does not exist");
+    input_dir = std::filesystem::path(file).parent_path().string();
+
+    std::vector<std::pair<std::string, std::string>> sets;
+    for (const auto &o : overrides)
+      {
+        const auto eq = o.find('=');
+        check_input(eq != std::string::npos && eq > 0,
+                    "--set '" + o + "': expected \"Subsection/Entry=value\"");
+        sets.emplace_back(text::trim(o.substr(0, eq)), text::trim(o.substr(eq + 1)));
+      }
+    const auto apply = [&](ParameterHandler &handler, const bool lists_only) {
+      for (const auto &[path, value] : sets)
+        {
+          const auto [sections, entry] = split_path(path);
+          if (lists_only && !sections.empty())
+            continue;
+          try
+            {
+              enter(handler, sections);
+              handler.set(entry, value);
+              leave(handler, sections.size());
+            }
+          catch (const std::exception &e)
+            {
+              if (lists_only)
+                continue;
+              throw InputError(file + ": --set \"" + path + "=" + value +
+                               "\": no such entry, or the value does not fit it (" +
+                               user_message(e) + ")");
+            }
+        }
+    };
+
+    // Pass 1: the name lists only.
+    std::vector<std::vector<std::string>> names(named_sections().size());
+    {
+      ParameterHandler lists;
+      declare(lists, names);
+      try
+        {
+          std::ifstream in(file);
+          lists.parse_input(in, file, "", /*skip_undefined*/ true);
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(file + ": " + user_message(e));
+        }
+      apply(lists, true);
+      for (std::size_t k = 0; k < named_sections().size(); ++k)
+        {
+          names[k] = text::split(lists.get(named_sections()[k].first));
+          std::set<std::string> unique(names[k].begin(), names[k].end());
+          check_input(unique.size() == names[k].size(),
+                      file + ": '" + named_sections()[k].first + "' lists a name twice");
+        }
+    }
+
+    // Pass 2: everything, strictly.
+    declare(prm, names);
+    try
+      {
+        std::ifstream in(file);
+        prm.parse_input(in, file, "", /*skip_undefined*/ false);
+      }
+    catch (const std::exception &e)
+      {
+        throw InputError(file + ": " + user_message(e));
+      }
+    apply(prm, false);
+  }
+
+  std::string
+  ModelInput::get(const std::string &path) const
+  {
+    const auto [sections, entry] = split_path(path);
+    enter(prm, sections);
+    const std::string value = prm.get(entry);
+    leave(prm, sections.size());
+    return value;
+  }
+
+  double
+  ModelInput::get_double(const std::string &path) const
+  {
+    return text::parse_double(get(path), input_file + ": " + path);
+  }
+
+  int
+  ModelInput::get_integer(const std::string &path) const
+  {
+    return static_cast<int>(get_double(path));
+  }
+
+  bool
+  ModelInput::get_bool(const std::string &path) const
+  {
+    const std::string v = get(path);
+    return v == "true" || v == "yes" || v == "1";
+  }
+
+  std::vector<std::string>
+  ModelInput::get_list(const std::string &path) const
+  {
+    return text::split(get(path));
+  }
+
+  std::string
+  ModelInput::get_path(const std::string &path) const
+  {
+    const std::string value = get(path);
+    if (value.empty() || std::filesystem::path(value).is_absolute())
+      return value;
+    return (std::filesystem::path(input_dir) / value).lexically_normal().string();
+  }
+
+  void
+  ModelInput::write_effective(const std::string &file) const
+  {
+    std::ofstream out(file);
+    prm.print_parameters(out, ParameterHandler::PRM);
+  }
+} // namespace flexmbd

@@ -1,0 +1,531 @@
+#include <deal.II/base/function_parser.h>
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <flexmbd/app/simulation.h>
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
+#include <flexmbd/base/time_control.h>
+#include <flexmbd/materials/neo_hooke.h>
+#include <flexmbd/materials/st_venant_kirchhoff.h>
+#include <flexmbd/mesh/gmsh_mesher.h>
+#include <flexmbd/postprocessing/field_sampler.h>
+#include <flexmbd/postprocessing/history_writer.h>
+#include <flexmbd/postprocessing/stress_station.h>
+#include <flexmbd/postprocessing/vtu_writer.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <set>
+
+namespace flexmbd
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** Three ';'-separated expressions; a missing expression list names the entry. */
+    std::shared_ptr<FunctionParser<3>>
+    vector_expression(const std::string &expressions,
+                      const bool         time_dependent,
+                      const std::string &context)
+    {
+      const auto pieces = text::split(expressions, ';');
+      check_input(pieces.size() == 3,
+                  context + ": expected three expressions separated by ';', got '" +
+                    expressions + "'");
+      auto f = std::make_shared<FunctionParser<3>>(3);
+      try
+        {
+          f->initialize(time_dependent ? "x,y,z,t" : "x,y,z",
+                        pieces,
+                        std::map<std::string, double>{{"pi", M_PI}},
+                        time_dependent);
+          // Evaluate once so a bad expression fails here, not in the middle of the run.
+          Vector<double> probe(3);
+          f->vector_value(Point<3>(), probe);
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(context + ": cannot parse '" + expressions + "'");
+        }
+      return f;
+    }
+
+    double
+    seconds(const std::chrono::steady_clock::time_point &start)
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  } // namespace
+
+  Simulation::Simulation(const ModelInput &input, std::ostream &out)
+    : input(input)
+    , out(out)
+  {
+    build_mesh();
+    build_amplitudes();
+    build_model();
+  }
+
+  void
+  Simulation::build_mesh()
+  {
+    const std::string where = input.file() + ": Mesh";
+    mesh_file               = input.get_path("Mesh/Mesh file");
+    if (mesh_file.empty())
+      {
+        const std::string geo = input.get_path("Mesh/Geometry file");
+        check_input(!geo.empty(), where + ": give a Geometry file or a Mesh file");
+        check_input(std::filesystem::exists(geo),
+                    where + "/Geometry file: '" + geo + "' does not exist");
+        std::map<std::string, double> parameters;
+        parameters["n_along"]  = input.get_integer("Mesh/Elements along");
+        parameters["n_across"] = input.get_integer("Mesh/Elements across");
+        for (const auto &pair : input.get_list("Mesh/Geometry parameters"))
+          {
+            const auto eq = pair.find('=');
+            check_input(eq != std::string::npos,
+                        where + "/Geometry parameters: expected name=value, got '" + pair + "'");
+            parameters[text::trim(pair.substr(0, eq))] =
+              text::parse_double(pair.substr(eq + 1), where + "/Geometry parameters");
+          }
+        mesh_file = GmshMesher::mesh(geo, parameters);
+      }
+    check_input(std::filesystem::exists(mesh_file),
+                where + "/Mesh file: '" + mesh_file + "' does not exist");
+    names = std::make_unique<PhysicalNames>(mesh_file);
+    GridIn<3> grid_in;
+    grid_in.attach_triangulation(triangulation);
+    std::ifstream in(mesh_file);
+    try
+      {
+        grid_in.read_msh(in);
+      }
+    catch (const std::exception &e)
+      {
+        throw InputError(where + ": cannot read mesh '" + mesh_file +
+                         "' (an ASCII msh 4.1 or 2.2 of linear hexahedra is needed)");
+      }
+  }
+
+  std::shared_ptr<const Amplitude>
+  Simulation::amplitude(const std::string &name, const std::string &context) const
+  {
+    if (name.empty())
+      return std::make_shared<ConstantAmplitude>(1.0);
+    const auto it = amplitudes.find(name);
+    check_input(it != amplitudes.end(),
+                context + ": unknown amplitude '" + name + "' (not listed in Amplitudes)");
+    return it->second;
+  }
+
+  void
+  Simulation::build_amplitudes()
+  {
+    const auto list = input.get_list("Amplitudes");
+    // Sums refer to other amplitudes: build the plain ones first, then the sums, in order.
+    for (const bool sums : {false, true})
+      for (const auto &name : list)
+        {
+          const std::string s    = "Amplitude " + name + "/";
+          const std::string ctx  = input.file() + ": Amplitude " + name;
+          const std::string type = input.get(s + "Type");
+          if ((type == "Sum") != sums)
+            continue;
+          if (type == "Constant")
+            amplitudes[name] = std::make_shared<ConstantAmplitude>(input.get_double(s + "Value"));
+          else if (type == "Step" || type == "Smooth step")
+            {
+              const double t0 = input.get_double(s + "Start time");
+              const double t1 = input.get_double(s + "End time");
+              check_input(t1 > t0, ctx + ": End time must be greater than Start time");
+              amplitudes[name] = std::make_shared<RampAmplitude>(
+                type == "Step" ? RampAmplitude::Shape::cubic_step :
+                                 RampAmplitude::Shape::smooth_step,
+                t0, t1, input.get_double(s + "Start value"), input.get_double(s + "End value"));
+            }
+          else if (type == "Table")
+            {
+              const std::string table = input.get_path(s + "Table file");
+              check_input(!table.empty(), ctx + "/Table file: empty");
+              amplitudes[name] = TableAmplitude::from_csv(table, ctx + "/Table file");
+            }
+          else
+            {
+              auto sum = std::make_shared<SumAmplitude>();
+              for (const auto &term : input.get_list(s + "Terms"))
+                {
+                  const auto star = term.find('*');
+                  check_input(star != std::string::npos,
+                              ctx + "/Terms: expected 'coefficient*NAME', got '" + term + "'");
+                  const std::string other = text::trim(term.substr(star + 1));
+                  check_input(other != name, ctx + "/Terms: an amplitude cannot contain itself");
+                  sum->add_term(text::parse_double(term.substr(0, star), ctx + "/Terms"),
+                                amplitude(other, ctx + "/Terms"));
+                }
+              amplitudes[name] = sum;
+            }
+        }
+  }
+
+  void
+  Simulation::build_model()
+  {
+    const std::string file = input.file();
+    std::vector<SolidModel::Body> bodies;
+    const auto body_names = input.get_list("Bodies");
+    check_input(!body_names.empty(), file + ": Bodies: list at least one body");
+    std::set<unsigned int> claimed;
+    for (const auto &name : body_names)
+      {
+        const std::string s     = "Body " + name + "/";
+        const std::string ctx   = file + ": Body " + name;
+        std::string       group = input.get(s + "Physical group");
+        if (group.empty())
+          group = name;
+        const unsigned int tag = names->tag(group, 3, ctx + "/Physical group");
+        check_input(claimed.insert(tag).second,
+                    ctx + ": physical group '" + group + "' already belongs to another body");
+        const double E   = input.get_double(s + "Young's modulus");
+        const double nu  = input.get_double(s + "Poisson's ratio");
+        const double rho = input.get_double(s + "Density");
+        std::shared_ptr<const Material> material;
+        try
+          {
+            if (input.get(s + "Material model") == "Neo-Hookean")
+              material = std::make_shared<NeoHooke>(E, nu, rho);
+            else
+              material = std::make_shared<StVenantKirchhoff>(E, nu, rho);
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(ctx + ": " + e.what());
+          }
+        bodies.push_back({name, static_cast<material_id>(tag), material});
+        body_ids[name] = tag;
+      }
+    for (const auto &[group, tag] : names->names(3))
+      check_input(claimed.count(tag) > 0,
+                  file + ": Bodies: the mesh's volume group '" + group +
+                    "' belongs to no body (list it in Bodies)");
+
+    SolidModel::Damping damping;
+    damping.mass_coefficient      = input.get_double("Damping/Mass coefficient");
+    damping.stiffness_coefficient = input.get_double("Damping/Stiffness coefficient");
+    LinearSolver::Parameters linear;
+    linear.type               = input.get("Linear solver/Type");
+    linear.relative_tolerance = input.get_double("Linear solver/Relative tolerance");
+    linear.max_iterations     = input.get_integer("Linear solver/Maximum iterations");
+    solid = std::make_unique<SolidModel>(triangulation,
+                                         bodies,
+                                         input.get_integer("Discretization/Polynomial degree"),
+                                         parse_formulation(input.get("Discretization/Formulation")),
+                                         damping,
+                                         linear);
+
+    for (const auto &name : input.get_list("Boundary conditions"))
+      {
+        const std::string s   = "Boundary condition " + name + "/";
+        const std::string ctx = file + ": Boundary condition " + name;
+        const unsigned int face = names->tag(input.get(s + "Face"), 2, ctx + "/Face");
+        std::array<bool, 3> mask{{false, false, false}};
+        const auto          components = input.get_list(s + "Components");
+        check_input(!components.empty(), ctx + "/Components: give at least one of x, y, z");
+        for (const auto &c : components)
+          {
+            check_input(c == "x" || c == "y" || c == "z",
+                        ctx + "/Components: '" + c + "' is not one of x, y, z");
+            mask[c[0] - 'x'] = true;
+          }
+        solid->add_prescribed_motion(face,
+                                     mask,
+                                     vector_expression(input.get(s + "Values"), true, ctx + "/Values"),
+                                     amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude"));
+      }
+
+    for (const auto &name : input.get_list("Loads"))
+      {
+        const std::string s      = "Load " + name + "/";
+        const std::string ctx    = file + ": Load " + name;
+        const std::string type   = input.get(s + "Type");
+        const Tensor<1, 3> vec   = text::parse_point(input.get(s + "Vector"), ctx + "/Vector");
+        const auto         ampl  = amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude");
+        if (type == "Traction")
+          solid->add_traction(names->tag(input.get(s + "Face"), 2, ctx + "/Face"), vec, ampl);
+        else
+          {
+            const std::string body = input.get(s + "Body");
+            std::vector<SolidModel::Body> targets;
+            for (const auto &b : bodies)
+              if (body.empty() || b.name == body)
+                targets.push_back(b);
+            check_input(!targets.empty(),
+                        ctx + "/Body: unknown body '" + body + "' (not listed in Bodies)");
+            for (const auto &b : targets)
+              solid->add_body_force(b.id,
+                                    type == "Gravity" ? b.material->density() * vec : vec,
+                                    ampl);
+          }
+      }
+    solid->setup();
+  }
+
+  void
+  Simulation::print_summary() const
+  {
+    out << "flexmbd " << FLEXMBD_VERSION << ": " << input.file() << '\n'
+        << "  mesh        " << mesh_file << " (" << triangulation.n_active_cells()
+        << " hexahedra)\n"
+        << "  elements    FE_Q(" << solid->degree() << ")^3, "
+        << to_string(solid->kinematic_formulation()) << '\n'
+        << "  DoFs        " << solid->n_dofs() << '\n';
+    for (const auto &b : solid->bodies())
+      out << "  body " << std::setw(6) << std::left << b.name << std::right << " mass "
+          << std::setprecision(10) << solid->mass_of(b.id) << " (" << b.material->name()
+          << ", E = " << b.material->youngs_modulus() << ")\n";
+  }
+
+  void
+  Simulation::run()
+  {
+    const auto        wall_start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
+    const std::string file       = input.file();
+    const std::string dir        = input.get("Output directory");
+    std::filesystem::create_directories(dir);
+    input.write_effective(dir + "/parameters.prm");
+
+    // Integrator settings.
+    ImplicitIntegrator::Parameters ip;
+    ip.scheme          = input.get("Time integration/Scheme");
+    ip.alpha           = input.get_double("Time integration/HHT alpha");
+    ip.spectral_radius = input.get_double("Time integration/Spectral radius");
+    ip.beta            = input.get_double("Time integration/Newmark beta");
+    ip.gamma           = input.get_double("Time integration/Newmark gamma");
+    NewtonSolver::Parameters np;
+    np.residual_tolerance   = input.get_double("Newton/Residual tolerance");
+    np.correction_tolerance = input.get_double("Newton/Correction tolerance");
+    np.max_iterations       = input.get_integer("Newton/Maximum iterations");
+    np.verbose              = input.get_bool("Newton/Verbose");
+    const double end_time   = input.get_double("Time integration/End time");
+    const double dt0        = input.get_double("Time integration/Time step size");
+    const bool   automatic  = input.get_bool("Time integration/Automatic increments");
+    const double dt_min     = input.get_double("Time integration/Minimum increment");
+    const double dt_max     = input.get_double("Time integration/Maximum increment");
+    const double error_tol  = input.get_double("Time integration/Displacement error tolerance");
+    check_input(end_time > 0.0, file + ": Time integration/End time must be > 0");
+    check_input(dt0 > 0.0, file + ": Time integration/Time step size must be > 0");
+    check_input(!automatic || (dt_min > 0.0 && dt_min <= dt0 && dt0 <= dt_max),
+                file + ": Time integration: automatic increments need 0 < Minimum increment <= "
+                       "Time step size <= Maximum increment");
+    ImplicitIntegrator integrator(ip, np, *solid, out);
+    out << "  integrator  " << integrator.describe() << '\n';
+
+    // Initial state.
+    ImplicitIntegrator::State state;
+    state.u.reinit(solid->n_dofs());
+    solid->interpolate_rigid_velocity(
+      text::parse_point(input.get("Initial conditions/Velocity"), file + ": Initial conditions/Velocity"),
+      text::parse_point(input.get("Initial conditions/Angular velocity"),
+                        file + ": Initial conditions/Angular velocity"),
+      text::parse_point(input.get("Initial conditions/Center"), file + ": Initial conditions/Center"),
+      state.v);
+    const std::string field = input.get("Initial conditions/Velocity field");
+    if (!field.empty())
+      {
+        Vector<double> extra(solid->n_dofs());
+        VectorTools::interpolate(solid->reference_mapping(),
+                                 solid->dof_handler(),
+                                 *vector_expression(field, false,
+                                                    file + ": Initial conditions/Velocity field"),
+                                 extra);
+        state.v += extra;
+      }
+    if (integrator.is_static())
+      state.v = 0.0;
+
+    // Outputs.
+    std::vector<std::pair<std::string, FieldSampler>> probes;
+    for (const auto &name : input.get_list("Probes"))
+      probes.emplace_back(name,
+                          FieldSampler(*solid,
+                                       Point<3>(text::parse_point(input.get("Probe " + name + "/Point"),
+                                                                  file + ": Probe " + name + "/Point")),
+                                       file + ": Probe " + name));
+    std::vector<StressStation> stations;
+    for (const auto &name : input.get_list("Stations"))
+      {
+        const std::string s   = "Station " + name + "/";
+        const std::string ctx = file + ": Station " + name;
+        stations.emplace_back(*solid,
+                              name,
+                              Point<3>(text::parse_point(input.get(s + "Point"), ctx + "/Point")),
+                              text::parse_point(input.get(s + "Axis"), ctx + "/Axis"),
+                              text::parse_point(input.get(s + "Up"), ctx + "/Up"),
+                              input.get_double(s + "Half width"),
+                              input.get_double(s + "Half height"),
+                              input.get_integer(s + "Samples per side"));
+      }
+    std::vector<std::string> columns = {"time", "W_ext", "E_kin", "E_int", "E_joint",
+                                        "E_visc", "E_damp", "E_total"};
+    for (const auto &[name, p] : probes)
+      for (const char *q : {"_ux", "_uy", "_uz", "_vx", "_vy", "_vz"})
+        columns.push_back(name + q);
+    for (const auto &s : stations)
+      columns.push_back(s.name() + "_vm");
+    HistoryWriter history(dir + "/history.csv",
+                          {"flexmbd " + std::string(FLEXMBD_VERSION),
+                           "input: " + file,
+                           "mesh: " + mesh_file,
+                           "units: the model's (mm, t, s -> N, MPa, mJ in the examples)"},
+                          columns);
+    const double vtu_interval = input.get_double("Output/VTU interval");
+    std::unique_ptr<VtuWriter> vtu;
+    if (vtu_interval > 0.0)
+      vtu = std::make_unique<VtuWriter>(*solid, dir);
+
+    integrator.initialize(state);
+    const auto write_outputs = [&]() {
+      const auto &e = integrator.energies();
+      std::vector<double> row = {state.time, e.external_work, e.kinetic, e.internal, 0.0, 0.0,
+                                 e.damping_dissipation,
+                                 e.kinetic + e.internal + e.damping_dissipation - e.external_work};
+      for (const auto &[name, p] : probes)
+        {
+          const Tensor<1, 3> u = p.value(state.u), v = p.value(state.v);
+          row.insert(row.end(), {u[0], u[1], u[2], v[0], v[1], v[2]});
+        }
+      for (const auto &s : stations)
+        row.push_back(s.von_mises(state.u));
+      history.write_row(row);
+    };
+    write_outputs();
+    double output_seconds = 0.0;
+    double next_vtu       = 0.0;
+    const auto write_vtu  = [&]() {
+      if (vtu && state.time >= next_vtu - 1e-9 * vtu_interval)
+        {
+          vtu->write(state.time, state.u, state.v);
+          while (next_vtu <= state.time + 1e-9 * vtu_interval)
+            next_vtu += vtu_interval;
+        }
+    };
+    write_vtu();
+
+    TimeControl  time_control(end_time, dt0, input.get_double("Output/Output interval"));
+    const double progress_interval = input.get_double("Output/Progress interval");
+    unsigned int newton_total = 0, cutbacks = 0, max_iterations = 0;
+    double       last_progress = 0.0;
+    std::string  status        = "completed";
+    try
+      {
+        while (!time_control.is_finished())
+          {
+            const double dt     = time_control.next_increment();
+            const auto   result = integrator.step(state, dt,
+                                                automatic ? error_tol :
+                                                            std::numeric_limits<double>::infinity());
+            if (!result.accepted)
+              {
+                std::ostringstream why;
+                if (!result.converged)
+                  why << "Newton did not converge in " << result.iterations << " iterations";
+                else
+                  why << "local error " << result.error << " > tolerance " << error_tol;
+                if (!automatic)
+                  throw SolverError(file + ": at t = " + std::to_string(state.time) + " s, " +
+                                    why.str() + " with Time step size " + std::to_string(dt) +
+                                    " s; reduce Time integration/Time step size or set "
+                                    "Automatic increments = true");
+                const double factor =
+                  result.converged ? std::max(0.25, 0.8 * std::cbrt(error_tol / result.error)) : 0.25;
+                const double new_dt = dt * factor;
+                ++cutbacks;
+                out << "  cutback at t = " << state.time << " s: " << why.str() << "; dt " << dt
+                    << " -> " << new_dt << " s\n";
+                if (new_dt < dt_min)
+                  throw SolverError(file + ": at t = " + std::to_string(state.time) +
+                                    " s the increment fell below Time integration/Minimum "
+                                    "increment (" + std::to_string(dt_min) + " s): " + why.str());
+                time_control.set_wanted_increment(new_dt);
+                continue;
+              }
+            newton_total += result.iterations;
+            max_iterations     = std::max(max_iterations, result.iterations);
+            const bool due     = time_control.advance(dt);
+            if (automatic && dt >= time_control.wanted() * (1.0 - 1e-9))
+              {
+                double wanted = time_control.wanted();
+                if (result.iterations <= 4 && result.error < 0.5 * error_tol)
+                  wanted = std::min(dt_max, 1.25 * wanted);
+                else if (result.iterations >= 8)
+                  wanted = std::max(dt_min, 0.75 * wanted);
+                time_control.set_wanted_increment(wanted);
+              }
+            if (due)
+              {
+                const auto t_out = std::chrono::steady_clock::now();
+                write_outputs();
+                write_vtu();
+                output_seconds += seconds(t_out);
+                const double wall = seconds(wall_start);
+                if (progress_interval <= 0.0 || wall - last_progress >= progress_interval ||
+                    time_control.is_finished())
+                  {
+                    last_progress    = wall;
+                    const double eta = wall * (end_time - state.time) / std::max(state.time, 1e-300);
+                    out << "  t = " << std::setw(10) << std::setprecision(5) << state.time
+                        << " s  dt = " << std::setw(10) << dt << "  incr " << std::setw(6)
+                        << time_control.n_increments() << "  Newton " << std::setw(2)
+                        << result.iterations << "  ETA " << std::setprecision(3) << eta
+                        << " s\n";
+                  }
+              }
+          }
+      }
+    catch (const SolverError &)
+      {
+        status = "failed";
+        write_outputs();
+        // fall through to run_info, then report
+        std::ofstream info(dir + "/run_info.json");
+        info << "{\n  \"status\": \"failed\",\n  \"time_reached\": " << state.time << "\n}\n";
+        throw;
+      }
+
+    const double wall = seconds(wall_start);
+    const double cpu  = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    std::ofstream info(dir + "/run_info.json");
+    info << std::setprecision(10) << "{\n"
+         << "  \"status\": \"" << status << "\",\n"
+         << "  \"model\": \"" << file << "\",\n"
+         << "  \"mesh\": \"" << mesh_file << "\",\n"
+         << "  \"cells\": " << triangulation.n_active_cells() << ",\n"
+         << "  \"element\": \"FE_Q(" << solid->degree() << ")^3\",\n"
+         << "  \"formulation\": \"" << to_string(solid->kinematic_formulation()) << "\",\n"
+         << "  \"dofs\": " << solid->n_dofs() << ",\n"
+         << "  \"integrator\": \"" << integrator.describe() << "\",\n"
+         << "  \"linear_solver\": \"" << input.get("Linear solver/Type") << "\",\n"
+         << "  \"end_time\": " << state.time << ",\n"
+         << "  \"increments\": " << time_control.n_increments() << ",\n"
+         << "  \"newton_iterations\": " << newton_total << ",\n"
+         << "  \"max_newton_iterations_per_increment\": " << max_iterations << ",\n"
+         << "  \"cutbacks\": " << cutbacks << ",\n"
+         << "  \"factorizations\": " << solid->linear_solver().n_factorizations() << ",\n"
+         << "  \"wall_seconds\": " << wall << ",\n"
+         << "  \"cpu_seconds\": " << cpu << ",\n"
+         << "  \"assembly_seconds\": " << solid->assembly_seconds << ",\n"
+         << "  \"solver_seconds\": " << solid->solver_seconds << ",\n"
+         << "  \"output_seconds\": " << output_seconds << "\n"
+         << "}\n";
+    out << "  done: " << time_control.n_increments() << " increments, " << newton_total
+        << " Newton iterations, " << cutbacks << " cutbacks, " << std::setprecision(4) << wall
+        << " s wall\n";
+  }
+} // namespace flexmbd

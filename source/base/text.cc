@@ -1,0 +1,56 @@
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
+
+#include <cstdlib>
+#include <sstream>
+
+namespace flexmbd::text
+{
+  std::string
+  trim(const std::string &s)
+  {
+    const auto begin = s.find_first_not_of(" \t\r\n");
+    if (begin == std::string::npos)
+      return "";
+    const auto end = s.find_last_not_of(" \t\r\n");
+    return s.substr(begin, end - begin + 1);
+  }
+
+  std::vector<std::string>
+  split(const std::string &s, const char separator)
+  {
+    std::vector<std::string> pieces;
+    std::stringstream        stream(s);
+    std::string              piece;
+    while (std::getline(stream, piece, separator))
+      {
+        piece = trim(piece);
+        if (!piece.empty())
+          pieces.push_back(piece);
+      }
+    return pieces;
+  }
+
+  double
+  parse_double(const std::string &s, const std::string &what)
+  {
+    const std::string t = trim(s);
+    char             *end = nullptr;
+    const double      value = std::strtod(t.c_str(), &end);
+    check_input(!t.empty() && end != nullptr && *end == '\0',
+                what + ": '" + s + "' is not a number");
+    return value;
+  }
+
+  dealii::Tensor<1, 3>
+  parse_point(const std::string &s, const std::string &what)
+  {
+    const auto pieces = split(s, ',');
+    check_input(pieces.size() == 3,
+                what + ": expected three comma-separated numbers, got '" + s + "'");
+    dealii::Tensor<1, 3> p;
+    for (unsigned int d = 0; d < 3; ++d)
+      p[d] = parse_double(pieces[d], what);
+    return p;
+  }
+} // namespace flexmbd::text

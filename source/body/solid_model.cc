@@ -1,0 +1,460 @@
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q_eulerian.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/body/solid_model.h>
+
+#include <chrono>
+
+namespace flexmbd
+{
+  using namespace dealii;
+
+  namespace
+  {
+    double
+    seconds_since(const std::chrono::steady_clock::time_point &start)
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  } // namespace
+
+  SolidModel::SolidModel(const Triangulation<3>         &triangulation,
+                         const std::vector<Body>        &bodies,
+                         const unsigned int              degree,
+                         const Formulation               formulation,
+                         const Damping                  &damping,
+                         const LinearSolver::Parameters &linear_solver)
+    : triangulation(triangulation)
+    , body_list(bodies)
+    , formulation(formulation)
+    , kinematics(KinematicsKernel::create(formulation))
+    , damping(damping)
+    , fe(FE_Q<3>(degree), 3)
+    , quadrature(degree + 1)
+    , face_quadrature(degree + 1)
+    , dofs(triangulation)
+    , solver(linear_solver)
+  {
+    check_input(degree == 1 || degree == 2,
+                "Discretization/Polynomial degree must be 1 or 2 (got " + std::to_string(degree) +
+                  ")");
+    for (const auto &b : body_list)
+      materials[b.id] = b.material.get();
+    for (const auto &cell : triangulation.active_cell_iterators())
+      check_input(materials.count(cell->material_id()) > 0,
+                  "the mesh has cells of volume tag " + std::to_string(cell->material_id()) +
+                    " that no body claims (list every body's physical group in Bodies)");
+  }
+
+  const Material &
+  SolidModel::material(const material_id id) const
+  {
+    return *materials.at(id);
+  }
+
+  void
+  SolidModel::add_prescribed_motion(const boundary_id                    face,
+                                    const std::array<bool, 3>           &components,
+                                    std::shared_ptr<dealii::Function<3>> value,
+                                    std::shared_ptr<const Amplitude>     amplitude)
+  {
+    PrescribedMotion m;
+    m.face      = face;
+    m.mask      = components;
+    m.value     = std::move(value);
+    m.amplitude = std::move(amplitude);
+    motions.push_back(std::move(m));
+  }
+
+  void
+  SolidModel::add_traction(const boundary_id                face,
+                           const Tensor<1, 3>              &traction,
+                           std::shared_ptr<const Amplitude> amplitude)
+  {
+    pending_loads.push_back({true, face, traction, std::move(amplitude)});
+  }
+
+  void
+  SolidModel::add_body_force(const material_id                body,
+                             const Tensor<1, 3>              &force_per_volume,
+                             std::shared_ptr<const Amplitude> amplitude)
+  {
+    pending_loads.push_back({false, body, force_per_volume, std::move(amplitude)});
+  }
+
+  void
+  SolidModel::setup()
+  {
+    dofs.distribute_dofs(fe);
+    const unsigned int n = dofs.n_dofs();
+
+    // Prescribed DoFs: gather them per motion with their support points and components.
+    std::vector<Point<3>> support_points(n);
+    DoFTools::map_dofs_to_support_points(mapping, dofs, support_points);
+    prescribed.assign(n, false);
+    std::vector<types::global_dof_index> local(fe.n_dofs_per_face());
+    for (auto &m : motions)
+      {
+        std::vector<bool> taken(n, false);
+        bool              found_face = false;
+        for (const auto &cell : dofs.active_cell_iterators())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == m.face)
+              {
+                found_face = true;
+                cell->face(f)->get_dof_indices(local);
+                for (unsigned int i = 0; i < local.size(); ++i)
+                  {
+                    const unsigned int c = fe.face_system_to_component_index(i, f).first;
+                    if (m.mask[c] && !taken[local[i]])
+                      {
+                        taken[local[i]] = true;
+                        m.dofs.push_back(local[i]);
+                        m.components.push_back(c);
+                        m.points.push_back(support_points[local[i]]);
+                        prescribed[local[i]] = true;
+                      }
+                  }
+              }
+        check_input(found_face, "a boundary condition names face tag " + std::to_string(m.face) +
+                                  " that has no faces on the mesh boundary");
+      }
+    constraints.clear();
+    for (unsigned int i = 0; i < n; ++i)
+      if (prescribed[i])
+        constraints.add_line(i);
+    constraints.close();
+
+    DynamicSparsityPattern dsp(n, n);
+    DoFTools::make_sparsity_pattern(dofs, dsp, constraints, /*keep constrained*/ true);
+    sparsity.copy_from(dsp);
+    mass_matrix.reinit(sparsity);
+    constrained_mass_matrix.reinit(sparsity);
+    tangent_matrix.reinit(sparsity);
+    assemble_mass();
+    assemble_loads();
+  }
+
+  void
+  SolidModel::assemble_mass()
+  {
+    FEValues<3>        fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
+    const unsigned int n_local = fe.n_dofs_per_cell();
+    FullMatrix<double> cell_mass(n_local, n_local);
+    std::vector<types::global_dof_index> indices(n_local);
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        cell_mass = 0.0;
+        const double rho = material(cell->material_id()).density();
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          for (unsigned int i = 0; i < n_local; ++i)
+            {
+              const unsigned int ci = fe.system_to_component_index(i).first;
+              for (unsigned int j = 0; j < n_local; ++j)
+                if (fe.system_to_component_index(j).first == ci)
+                  cell_mass(i, j) += rho * fe_values.shape_value(i, q) *
+                                     fe_values.shape_value(j, q) * fe_values.JxW(q);
+            }
+        cell->get_dof_indices(indices);
+        mass_matrix.add(indices, cell_mass);
+        constraints.distribute_local_to_global(cell_mass, indices, constrained_mass_matrix);
+      }
+  }
+
+  void
+  SolidModel::assemble_loads()
+  {
+    FEValues<3>     fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
+    FEFaceValues<3> fe_face(mapping, fe, face_quadrature, update_values | update_JxW_values);
+    const unsigned int n_local = fe.n_dofs_per_cell();
+    std::vector<types::global_dof_index> indices(n_local);
+    for (const auto &load : pending_loads)
+      {
+        DeadLoad dead{Vector<double>(dofs.n_dofs()), load.amplitude};
+        bool     found = false;
+        for (const auto &cell : dofs.active_cell_iterators())
+          {
+            cell->get_dof_indices(indices);
+            if (load.is_traction)
+              {
+                for (const unsigned int f : cell->face_indices())
+                  if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == load.id)
+                    {
+                      found = true;
+                      fe_face.reinit(cell, f);
+                      for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                        for (unsigned int i = 0; i < n_local; ++i)
+                          dead.unit_vector[indices[i]] +=
+                            load.vector[fe.system_to_component_index(i).first] *
+                            fe_face.shape_value(i, q) * fe_face.JxW(q);
+                    }
+              }
+            else if (cell->material_id() == load.id)
+              {
+                found = true;
+                fe_values.reinit(cell);
+                for (unsigned int q = 0; q < quadrature.size(); ++q)
+                  for (unsigned int i = 0; i < n_local; ++i)
+                    dead.unit_vector[indices[i]] +=
+                      load.vector[fe.system_to_component_index(i).first] *
+                      fe_values.shape_value(i, q) * fe_values.JxW(q);
+              }
+          }
+        check_input(found, std::string(load.is_traction ? "a traction names face tag " :
+                                                          "a body force names volume tag ") +
+                             std::to_string(load.id) + " that has no " +
+                             (load.is_traction ? "boundary faces" : "cells"));
+        loads.push_back(std::move(dead));
+      }
+  }
+
+  void
+  SolidModel::interpolate_rigid_velocity(const Tensor<1, 3> &translation,
+                                         const Tensor<1, 3> &angular_velocity,
+                                         const Tensor<1, 3> &center,
+                                         Vector<double>     &v) const
+  {
+    std::vector<Point<3>> points(dofs.n_dofs());
+    DoFTools::map_dofs_to_support_points(mapping, dofs, points);
+    v.reinit(dofs.n_dofs());
+    std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        cell->get_dof_indices(indices);
+        for (unsigned int i = 0; i < indices.size(); ++i)
+          {
+            const unsigned int c   = fe.system_to_component_index(i).first;
+            const Tensor<1, 3> vel =
+              translation + cross_product_3d(angular_velocity, points[indices[i]] - center);
+            v[indices[i]] = vel[c];
+          }
+      }
+  }
+
+  double
+  SolidModel::mass_of(const material_id body) const
+  {
+    Vector<double> ones(dofs.n_dofs()), Mones(dofs.n_dofs());
+    std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->material_id() == body)
+        {
+          cell->get_dof_indices(indices);
+          for (unsigned int i = 0; i < indices.size(); ++i)
+            if (fe.system_to_component_index(i).first == 0)
+              ones[indices[i]] = 1.0;
+        }
+    mass_matrix.vmult(Mones, ones);
+    return ones * Mones;
+  }
+
+  unsigned int
+  SolidModel::n_dofs() const
+  {
+    return dofs.n_dofs();
+  }
+
+  void
+  SolidModel::set_prescribed_values(const double t, Vector<double> &u) const
+  {
+    for (const auto &m : motions)
+      {
+        m.value->set_time(t);
+        const double A = m.amplitude->value(t);
+        for (unsigned int k = 0; k < m.dofs.size(); ++k)
+          u[m.dofs[k]] = A * m.value->value(m.points[k], m.components[k]);
+      }
+  }
+
+  void
+  SolidModel::zero_prescribed_entries(Vector<double> &r) const
+  {
+    for (unsigned int i = 0; i < r.size(); ++i)
+      if (prescribed[i])
+        r[i] = 0.0;
+  }
+
+  bool
+  SolidModel::is_prescribed(const unsigned int i) const
+  {
+    return prescribed[i];
+  }
+
+  void
+  SolidModel::mass_vmult(Vector<double> &out, const Vector<double> &in) const
+  {
+    mass_matrix.vmult(out, in);
+  }
+
+  void
+  SolidModel::evaluate(const double               t,
+                       const Vector<double>      &u,
+                       const Vector<double>      &v,
+                       SystemForces              &forces,
+                       const TangentCoefficients *tangent)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const unsigned int n = dofs.n_dofs();
+    forces.reinit(n);
+    forces.strain_energy = 0.0;
+
+    // A linear model's tangent depends on the coefficients only: keep its factorization.
+    const bool reuse = tangent != nullptr && has_constant_tangent() && tangent_assembled &&
+                       tangent->mass == factorized_coefficients.mass &&
+                       tangent->damping == factorized_coefficients.damping &&
+                       tangent->stiffness == factorized_coefficients.stiffness;
+    const bool   assemble_matrix = tangent != nullptr && !reuse;
+    const double c_material =
+      assemble_matrix ? tangent->stiffness + tangent->damping * damping.stiffness_coefficient : 0.0;
+    const double c_geometric  = assemble_matrix ? tangent->stiffness : 0.0;
+    const bool   stiffness_on = c_material != 0.0 || c_geometric != 0.0;
+    if (assemble_matrix)
+      tangent_matrix = 0.0;
+
+    const bool current = kinematics->uses_current_configuration();
+    std::unique_ptr<MappingQEulerian<3>> eulerian;
+    if (current)
+      {
+        current_displacement = u;
+        eulerian = std::make_unique<MappingQEulerian<3>>(fe.degree, dofs, current_displacement);
+      }
+    FEValues<3> fe_values(current ? static_cast<const Mapping<3> &>(*eulerian) : mapping,
+                          fe,
+                          quadrature,
+                          update_gradients | update_JxW_values);
+
+    const unsigned int n_local = fe.n_dofs_per_cell();
+    const unsigned int n_q     = quadrature.size();
+    const double       beta_R  = damping.stiffness_coefficient;
+    std::vector<types::global_dof_index> indices(n_local);
+    Vector<double>        local_u(n_local), local_v(n_local);
+    Vector<double>        cell_internal(n_local), cell_damping(n_local);
+    FullMatrix<double>    cell_matrix(n_local, n_local);
+    std::vector<unsigned int>          component(n_local);
+    for (unsigned int i = 0; i < n_local; ++i)
+      component[i] = fe.system_to_component_index(i).first;
+    std::vector<Tensor<1, 3>>          grad(n_local);
+    std::vector<SymmetricTensor<2, 3>> B(n_local), CB(n_local);
+
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        cell->get_dof_indices(indices);
+        for (unsigned int i = 0; i < n_local; ++i)
+          {
+            local_u[i] = u[indices[i]];
+            local_v[i] = v.size() ? v[indices[i]] : 0.0;
+          }
+        cell_internal = 0.0;
+        cell_damping  = 0.0;
+        if (assemble_matrix)
+          cell_matrix = 0.0;
+        const Material &mat = material(cell->material_id());
+
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            Tensor<2, 3> grad_u, grad_v;
+            for (unsigned int i = 0; i < n_local; ++i)
+              {
+                grad[i] = fe_values.shape_grad(i, q);
+                for (unsigned int d = 0; d < 3; ++d)
+                  {
+                    grad_u[component[i]][d] += local_u[i] * grad[i][d];
+                    grad_v[component[i]][d] += local_v[i] * grad[i][d];
+                  }
+              }
+            const KernelResponse r =
+              kinematics->evaluate(mat, grad_u, grad_v, beta_R, assemble_matrix && stiffness_on);
+            const double JxW = fe_values.JxW(q);
+            forces.strain_energy += r.energy_density * JxW;
+            for (unsigned int i = 0; i < n_local; ++i)
+              {
+                const unsigned int c = component[i];
+                double             f = 0.0, fd = 0.0;
+                for (unsigned int d = 0; d < 3; ++d)
+                  {
+                    f += r.stress[c][d] * grad[i][d];
+                    fd += r.viscous_stress[c][d] * grad[i][d];
+                  }
+                cell_internal[i] += f * JxW;
+                cell_damping[i] += fd * JxW;
+              }
+            if (!(assemble_matrix && stiffness_on))
+              continue;
+            // B_i = sym(strain_map^T (e_c x g_i)) = sym(row_c(strain_map) x g_i) (theory Eq. 11)
+            for (unsigned int i = 0; i < n_local; ++i)
+              {
+                const Tensor<1, 3> row = r.strain_map[component[i]];
+                B[i]  = symmetrize(outer_product(row, grad[i]));
+                CB[i] = r.tangent * B[i];
+              }
+            for (unsigned int i = 0; i < n_local; ++i)
+              {
+                const Tensor<1, 3> sigma_g = r.geometric_stress * grad[i];
+                for (unsigned int j = i; j < n_local; ++j)
+                  {
+                    double k = c_material * (CB[i] * B[j]);
+                    if (component[i] == component[j])
+                      k += c_geometric * (sigma_g * grad[j]);
+                    cell_matrix(i, j) += k * JxW;
+                  }
+              }
+          }
+        for (unsigned int i = 0; i < n_local; ++i)
+          {
+            forces.internal[indices[i]] += cell_internal[i];
+            forces.damping[indices[i]] += cell_damping[i];
+          }
+        if (assemble_matrix && stiffness_on)
+          {
+            for (unsigned int i = 0; i < n_local; ++i)
+              for (unsigned int j = 0; j < i; ++j)
+                cell_matrix(i, j) = cell_matrix(j, i);
+            constraints.distribute_local_to_global(cell_matrix, indices, tangent_matrix);
+          }
+      }
+
+    // Mass-proportional damping alpha_R M v.
+    if (damping.mass_coefficient != 0.0 && v.size() == n)
+      {
+        Vector<double> Mv(n);
+        mass_matrix.vmult(Mv, v);
+        forces.damping.add(damping.mass_coefficient, Mv);
+      }
+    for (const auto &load : loads)
+      forces.external.add(load.amplitude->value(t), load.unit_vector);
+
+    if (assemble_matrix)
+      {
+        const double c_mass = tangent->mass + tangent->damping * damping.mass_coefficient;
+        if (c_mass != 0.0)
+          tangent_matrix.add(c_mass, constrained_mass_matrix);
+        // Factorized on the first solve: the last Newton evaluation of a step needs none.
+        tangent_factorized      = false;
+        tangent_assembled       = true;
+        factorized_coefficients = *tangent;
+      }
+    assembly_seconds += seconds_since(start);
+  }
+
+  void
+  SolidModel::solve_tangent(Vector<double> &x, const Vector<double> &b)
+  {
+    Assert(tangent_assembled, ExcMessage("solve_tangent() before a tangent was assembled"));
+    const auto start = std::chrono::steady_clock::now();
+    if (!tangent_factorized)
+      {
+        solver.factorize(tangent_matrix);
+        tangent_factorized = true;
+      }
+    solver.solve(x, b);
+    constraints.set_zero(x);
+    solver_seconds += seconds_since(start);
+  }
+} // namespace flexmbd

@@ -1,0 +1,77 @@
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_solver.h>
+
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/solvers/linear_solver.h>
+
+namespace flexmbd
+{
+  LinearSolver::LinearSolver(const Parameters &parameters)
+    : parameters(parameters)
+  {
+    check_input(parameters.type == "Direct" || parameters.type == "KLU" ||
+                  parameters.type == "CG+AMG",
+                "Linear solver/Type: unknown '" + parameters.type +
+                  "' (use Direct, KLU or CG+AMG)");
+  }
+
+  void
+  LinearSolver::factorize(const dealii::SparseMatrix<double> &A)
+  {
+    matrix = &A;
+    ++factorization_count;
+    if (parameters.type == "Direct")
+      umfpack.factorize(A);
+    else
+      {
+        trilinos_matrix.reinit(A);
+        if (parameters.type == "CG+AMG")
+          {
+            amg = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
+            dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+            data.elliptic              = true;
+            data.higher_order_elements = true;
+            data.n_cycles              = 1;
+            data.aggregation_threshold = 1e-3;
+            amg->initialize(trilinos_matrix, data);
+          }
+      }
+  }
+
+  void
+  LinearSolver::solve(dealii::Vector<double> &x, const dealii::Vector<double> &b)
+  {
+    iterations = 0;
+    if (parameters.type == "Direct")
+      {
+        x = b;
+        umfpack.solve(x);
+      }
+    else if (parameters.type == "KLU")
+      {
+        dealii::SolverControl                   control(1, 0);
+        dealii::TrilinosWrappers::SolverDirect  direct(control);
+        direct.solve(trilinos_matrix, x, b);
+      }
+    else
+      {
+        dealii::SolverControl control(parameters.max_iterations,
+                                      parameters.relative_tolerance * b.l2_norm());
+        dealii::SolverCG<dealii::Vector<double>> cg(control);
+        x = 0.0;
+        try
+          {
+            cg.solve(*matrix, x, b, *amg);
+          }
+        catch (const dealii::SolverControl::NoConvergence &e)
+          {
+            throw SolverError("Linear solver: CG+AMG did not converge in " +
+                              std::to_string(e.last_step) + " iterations (residual " +
+                              std::to_string(e.last_residual) +
+                              "); raise Linear solver/Maximum iterations or use Direct");
+          }
+        iterations = control.last_step();
+      }
+  }
+} // namespace flexmbd

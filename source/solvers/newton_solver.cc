@@ -1,0 +1,59 @@
+#include <flexmbd/solvers/newton_solver.h>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+
+namespace flexmbd
+{
+  namespace
+  {
+    // A residual this far below the force scale is round-off: a linear step has converged.
+    constexpr double round_off_residual = 1e-13;
+    // A correction this far below the increment moves nothing: the iterate has reached the
+    // round-off floor of |R| (about cond(K) eps for a slender bar), so more iterations are idle.
+    constexpr double round_off_correction = 1e-11;
+  } // namespace
+
+  NewtonSolver::NewtonSolver(const Parameters &parameters, std::ostream &out)
+    : parameters(parameters)
+    , out(out)
+  {}
+
+  NewtonSolver::Result
+  NewtonSolver::solve(const Problem &problem, const unsigned int n_dofs) const
+  {
+    Result                 result;
+    dealii::Vector<double> residual(n_dofs), du(n_dofs);
+    double                 correction = std::numeric_limits<double>::infinity();
+    if (parameters.verbose)
+      out << "      iter   |R|/scale     |du|/|du_inc|\n";
+    for (unsigned int it = 0;; ++it)
+      {
+        const bool   may_iterate = it < parameters.max_iterations;
+        const double scale       = problem.residual(residual, may_iterate);
+        const double r           = residual.l2_norm() / std::max(scale, 1e-300);
+        result.residual          = r;
+        result.iterations        = it;
+        if (parameters.verbose)
+          out << "      " << std::setw(4) << it << "   " << std::scientific
+              << std::setprecision(3) << r << "   " << (it == 0 ? 0.0 : correction) << '\n'
+              << std::defaultfloat;
+        if (!std::isfinite(r))
+          return result;
+        const bool residual_ok   = r <= parameters.residual_tolerance;
+        const bool correction_ok = it > 0 && correction <= parameters.correction_tolerance;
+        if ((residual_ok && (correction_ok || it == 0)) || r <= round_off_residual ||
+            (it > 0 && correction <= round_off_correction))
+          {
+            result.converged = true;
+            return result;
+          }
+        if (!may_iterate)
+          return result;
+        problem.solve(du, residual);
+        problem.update(du);
+        correction = du.l2_norm() / std::max(problem.increment_norm(), 1e-300);
+      }
+  }
+} // namespace flexmbd

@@ -1,0 +1,254 @@
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/time_integration/implicit_integrator.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace flexmbd
+{
+  ImplicitIntegrator::ImplicitIntegrator(const Parameters               &p,
+                                         const NewtonSolver::Parameters &newton_parameters,
+                                         SecondOrderSystem              &system,
+                                         std::ostream                   &out)
+    : system(system)
+    , newton(newton_parameters, out)
+    , out(out)
+    , static_analysis(p.scheme == "Static")
+  {
+    check_input(p.scheme == "HHT" || p.scheme == "Newmark" || p.scheme == "Static",
+                "Time integration/Scheme: unknown '" + p.scheme +
+                  "' (use HHT, Newmark or Static)");
+    if (p.scheme == "HHT")
+      {
+        alpha_hht = p.alpha;
+        if (p.spectral_radius >= 0.0)
+          {
+            check_input(p.spectral_radius >= 0.5 && p.spectral_radius <= 1.0,
+                        "Time integration/Spectral radius must lie in [0.5, 1] (got " +
+                          std::to_string(p.spectral_radius) + ")");
+            alpha_hht = (p.spectral_radius - 1.0) / (p.spectral_radius + 1.0);
+          }
+        check_input(alpha_hht >= -1.0 / 3.0 - 1e-12 && alpha_hht <= 0.0,
+                    "Time integration/HHT alpha must lie in [-1/3, 0] (got " +
+                      std::to_string(alpha_hht) + ")");
+        beta_nm  = 0.25 * (1.0 - alpha_hht) * (1.0 - alpha_hht);
+        gamma_nm = 0.5 - alpha_hht;
+      }
+    else if (p.scheme == "Newmark")
+      {
+        beta_nm  = p.beta;
+        gamma_nm = p.gamma;
+        check_input(gamma_nm >= 0.5 && beta_nm >= 0.25 * (0.5 + gamma_nm) * (0.5 + gamma_nm) - 1e-14,
+                    "Time integration: Newmark needs gamma >= 1/2 and beta >= (1/2 + gamma)^2/4 "
+                    "for unconditional stability (got beta = " + std::to_string(beta_nm) +
+                      ", gamma = " + std::to_string(gamma_nm) + ")");
+      }
+  }
+
+  std::string
+  ImplicitIntegrator::describe() const
+  {
+    std::ostringstream s;
+    if (static_analysis)
+      s << "static load stepping";
+    else
+      s << (alpha_hht != 0.0 ? "HHT" : "Newmark") << ": alpha = " << alpha_hht
+        << ", beta = " << beta_nm << ", gamma = " << gamma_nm;
+    return s.str();
+  }
+
+  double
+  ImplicitIntegrator::kinetic_energy(const Vector<double> &v) const
+  {
+    Vector<double> Mv(v.size());
+    system.mass_vmult(Mv, v);
+    return 0.5 * (v * Mv);
+  }
+
+  void
+  ImplicitIntegrator::reactions(const Vector<double> &a,
+                                const SystemForces   &f,
+                                Vector<double>       &r) const
+  {
+    r.reinit(a.size());
+    if (!static_analysis)
+      system.mass_vmult(r, a);
+    r += f.internal;
+    r += f.damping;
+    r -= f.external;
+    for (unsigned int i = 0; i < r.size(); ++i)
+      if (!system.is_prescribed(i))
+        r[i] = 0.0;
+  }
+
+  void
+  ImplicitIntegrator::initialize(State &state)
+  {
+    const unsigned int n = system.n_dofs();
+    forces_old.reinit(n);
+    system.set_prescribed_values(state.time, state.u);
+    state.a.reinit(n);
+    if (static_analysis)
+      system.evaluate(state.time, state.u, state.v, forces_old, nullptr);
+    else
+      {
+        // M a_0 = f_ext - f_int - f_d at the prescribed initial state.
+        const TangentCoefficients mass_only{1.0, 0.0, 0.0};
+        system.evaluate(state.time, state.u, state.v, forces_old, &mass_only);
+        Vector<double> rhs(forces_old.external);
+        rhs -= forces_old.internal;
+        rhs -= forces_old.damping;
+        system.zero_prescribed_entries(rhs);
+        system.solve_tangent(state.a, rhs);
+      }
+    reactions(state.a, forces_old, reactions_old);
+    energy          = Energies();
+    energy.kinetic  = static_analysis ? 0.0 : kinetic_energy(state.v);
+    energy.internal = forces_old.strain_energy;
+  }
+
+  ImplicitIntegrator::StepResult
+  ImplicitIntegrator::step(State &state, const double dt, const double error_tolerance)
+  {
+    const unsigned int n      = system.n_dofs();
+    const double       t_new  = state.time + dt;
+    const double       beta   = beta_nm;
+    const double       gamma  = gamma_nm;
+    const double       alpha  = alpha_hht;
+
+    // Newmark predictors: the parts of u_{n+1}, v_{n+1} known from step n.
+    Vector<double> u_tilde(state.u), v_tilde(state.v);
+    if (!static_analysis)
+      {
+        u_tilde.add(dt, state.v, dt * dt * (0.5 - beta), state.a);
+        v_tilde.add(dt * (1.0 - gamma), state.a);
+      }
+
+    // Predict a_{n+1} = a_n (u by Taylor's series), then impose the prescribed values at t_{n+1}.
+    Vector<double> u(state.u), v(n), a(n);
+    if (!static_analysis)
+      {
+        u = u_tilde;
+        u.add(beta * dt * dt, state.a);
+      }
+    system.set_prescribed_values(t_new, u);
+    const auto kinematics = [&]() {
+      if (static_analysis)
+        return;
+      a = u;
+      a -= u_tilde;
+      a /= beta * dt * dt;
+      v = v_tilde;
+      v.add(gamma * dt, a);
+    };
+    kinematics();
+
+    TangentCoefficients coefficients;
+    if (static_analysis)
+      coefficients = {0.0, 0.0, 1.0};
+    else
+      coefficients = {1.0 / (beta * dt * dt), (1.0 + alpha) * gamma / (beta * dt), 1.0 + alpha};
+
+    SystemForces   forces;
+    forces.reinit(n);
+    Vector<double> Ma(n);
+    // Old-time part of the HHT residual, -alpha (f_n - f_ext,n), fixed over the step.
+    Vector<double> old_part(n);
+    old_part.add(-alpha, forces_old.internal, -alpha, forces_old.damping);
+    old_part.add(alpha, forces_old.external);
+
+    NewtonSolver::Problem problem;
+    problem.residual = [&](Vector<double> &residual, const bool assemble_tangent) {
+      system.evaluate(t_new, u, v, forces, assemble_tangent ? &coefficients : nullptr);
+      double scale = 0.0;
+      if (static_analysis)
+        {
+          residual = forces.internal;
+          residual -= forces.external;
+        }
+      else
+        {
+          system.mass_vmult(Ma, a);
+          residual = Ma;
+          residual.add(1.0 + alpha, forces.internal, 1.0 + alpha, forces.damping);
+          residual.add(-(1.0 + alpha), forces.external);
+          residual += old_part;
+          scale = Ma.l2_norm();
+        }
+      scale = std::max({scale,
+                        forces.internal.l2_norm(),
+                        forces.external.l2_norm(),
+                        forces.damping.l2_norm()});
+      system.zero_prescribed_entries(residual);
+      return scale;
+    };
+    problem.solve = [&](Vector<double> &du, const Vector<double> &residual) {
+      Vector<double> minus_r(residual);
+      minus_r *= -1.0;
+      system.solve_tangent(du, minus_r);
+    };
+    problem.update = [&](const Vector<double> &du) {
+      u += du;
+      kinematics();
+    };
+    problem.increment_norm = [&]() {
+      Vector<double> du(u);
+      du -= state.u;
+      return du.l2_norm();
+    };
+
+    StepResult result;
+    NewtonSolver::Result newton_result;
+    try
+      {
+        newton_result = newton.solve(problem, n);
+      }
+    catch (const SolverError &e)
+      {
+        // An inverted element in a trial iterate: a cutback, not the end of the run.
+        out << "    Newton: " << e.what() << '\n';
+        return result;
+      }
+    result.converged  = newton_result.converged;
+    result.iterations = newton_result.iterations;
+    if (!result.converged)
+      return result;
+
+    if (!static_analysis)
+      {
+        Vector<double> da(a);
+        da -= state.a;
+        result.error = dt * dt * std::abs(beta - 1.0 / 6.0) * da.linfty_norm();
+        if (result.error > error_tolerance)
+          return result;
+      }
+    result.accepted = true;
+
+    // Energy account over the increment, trapezoidal rule (theory Eq. 20).
+    Vector<double> du(u);
+    du -= state.u;
+    Vector<double> reactions_new;
+    reactions(a, forces, reactions_new);
+    Vector<double> work_force(forces.external);
+    work_force += forces_old.external;
+    work_force += reactions_new;
+    work_force += reactions_old;
+    energy.external_work += 0.5 * (work_force * du);
+    Vector<double> damping_force(forces.damping);
+    damping_force += forces_old.damping;
+    energy.damping_dissipation += 0.5 * (damping_force * du);
+    energy.internal = forces.strain_energy;
+    energy.kinetic  = static_analysis ? 0.0 : kinetic_energy(v);
+
+    state.time = t_new;
+    state.u    = u;
+    if (!static_analysis)
+      {
+        state.v = v;
+        state.a = a;
+      }
+    forces_old    = forces;
+    reactions_old = reactions_new;
+    return result;
+  }
+} // namespace flexmbd
