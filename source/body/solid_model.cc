@@ -124,18 +124,12 @@ namespace flexmbd
         check_input(found_face, "a boundary condition names face tag " + std::to_string(m.face) +
                                   " that has no faces on the mesh boundary");
       }
-    constraints.clear();
-    for (unsigned int i = 0; i < n; ++i)
-      if (prescribed[i])
-        constraints.add_line(i);
-    constraints.close();
-
     DynamicSparsityPattern dsp(n, n);
-    DoFTools::make_sparsity_pattern(dofs, dsp, constraints, /*keep constrained*/ true);
+    DoFTools::make_sparsity_pattern(dofs, dsp);
     sparsity.copy_from(dsp);
     mass_matrix.reinit(sparsity);
-    constrained_mass_matrix.reinit(sparsity);
     tangent_matrix.reinit(sparsity);
+    constrained_matrix.reinit(sparsity);
     assemble_mass();
     assemble_loads();
   }
@@ -163,7 +157,6 @@ namespace flexmbd
             }
         cell->get_dof_indices(indices);
         mass_matrix.add(indices, cell_mass);
-        constraints.distribute_local_to_global(cell_mass, indices, constrained_mass_matrix);
       }
   }
 
@@ -416,7 +409,7 @@ namespace flexmbd
             for (unsigned int i = 0; i < n_local; ++i)
               for (unsigned int j = 0; j < i; ++j)
                 cell_matrix(i, j) = cell_matrix(j, i);
-            constraints.distribute_local_to_global(cell_matrix, indices, tangent_matrix);
+            tangent_matrix.add(indices, cell_matrix);
           }
       }
 
@@ -434,7 +427,17 @@ namespace flexmbd
       {
         const double c_mass = tangent->mass + tangent->damping * damping.mass_coefficient;
         if (c_mass != 0.0)
-          tangent_matrix.add(c_mass, constrained_mass_matrix);
+          tangent_matrix.add(c_mass, mass_matrix);
+        // The matrix that is factorized: prescribed rows and columns replaced by the identity
+        // (scaled like the diagonal), so the free DoFs see a symmetric system.
+        constrained_matrix.copy_from(tangent_matrix);
+        double diagonal_scale = 0.0;
+        for (unsigned int i = 0; i < n; ++i)
+          diagonal_scale = std::max(diagonal_scale, std::abs(tangent_matrix.diag_element(i)));
+        for (unsigned int i = 0; i < n; ++i)
+          for (auto entry = constrained_matrix.begin(i); entry != constrained_matrix.end(i); ++entry)
+            if (prescribed[i] || prescribed[entry->column()])
+              entry->value() = (entry->column() == i) ? diagonal_scale : 0.0;
         // Factorized on the first solve: the last Newton evaluation of a step needs none.
         tangent_factorized      = false;
         tangent_assembled       = true;
@@ -450,11 +453,25 @@ namespace flexmbd
     const auto start = std::chrono::steady_clock::now();
     if (!tangent_factorized)
       {
-        solver.factorize(tangent_matrix);
+        solver.factorize(constrained_matrix);
         tangent_factorized = true;
       }
-    solver.solve(x, b);
-    constraints.set_zero(x);
+    // Lift the prescribed correction: b_free - A_free,prescribed x_prescribed.
+    Vector<double> lifted(b), x_prescribed(x.size());
+    for (unsigned int i = 0; i < x.size(); ++i)
+      if (prescribed[i])
+        x_prescribed[i] = x[i];
+    if (x_prescribed.linfty_norm() > 0.0)
+      {
+        Vector<double> coupling(x.size());
+        tangent_matrix.vmult(coupling, x_prescribed);
+        lifted -= coupling;
+      }
+    zero_prescribed_entries(lifted);
+    solver.solve(x, lifted);
+    for (unsigned int i = 0; i < x.size(); ++i)
+      if (prescribed[i])
+        x[i] = x_prescribed[i];
     solver_seconds += seconds_since(start);
   }
 } // namespace flexmbd

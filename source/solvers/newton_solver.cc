@@ -43,8 +43,9 @@ namespace flexmbd
           return result;
         const bool residual_ok   = r <= parameters.residual_tolerance;
         const bool correction_ok = it > 0 && correction <= parameters.correction_tolerance;
-        if ((residual_ok && (correction_ok || it == 0)) || r <= round_off_residual ||
-            (it > 0 && correction <= round_off_correction))
+        if (it >= problem.min_iterations &&
+            ((residual_ok && (correction_ok || it == 0)) || r <= round_off_residual ||
+             (it > 0 && correction <= round_off_correction)))
           {
             result.converged = true;
             return result;

@@ -99,6 +99,7 @@ namespace flexmbd
         rhs -= forces_old.internal;
         rhs -= forces_old.damping;
         system.zero_prescribed_entries(rhs);
+        state.a = 0.0; // prescribed DoFs start without acceleration
         system.solve_tangent(state.a, rhs);
       }
     reactions(state.a, forces_old, reactions_old);
@@ -124,14 +125,19 @@ namespace flexmbd
         v_tilde.add(dt * (1.0 - gamma), state.a);
       }
 
-    // Predict a_{n+1} = a_n (u by Taylor's series), then impose the prescribed values at t_{n+1}.
+    // Predict a_{n+1} = a_n (u by Taylor's series). The prescribed values at t_{n+1} enter
+    // through the first Newton correction, so a large prescribed jump does not invert the
+    // elements next to the boundary (it is spread over the body by the tangent).
     Vector<double> u(state.u), v(n), a(n);
     if (!static_analysis)
       {
         u = u_tilde;
         u.add(beta * dt * dt, state.a);
       }
-    system.set_prescribed_values(t_new, u);
+    Vector<double> prescribed_jump(u);
+    system.set_prescribed_values(t_new, prescribed_jump);
+    prescribed_jump -= u; // nonzero at prescribed DoFs only
+    bool first_correction = true;
     const auto kinematics = [&]() {
       if (static_analysis)
         return;
@@ -185,8 +191,14 @@ namespace flexmbd
     problem.solve = [&](Vector<double> &du, const Vector<double> &residual) {
       Vector<double> minus_r(residual);
       minus_r *= -1.0;
+      if (first_correction)
+        du = prescribed_jump;
+      else
+        du = 0.0;
+      first_correction = false;
       system.solve_tangent(du, minus_r);
     };
+    problem.min_iterations = prescribed_jump.linfty_norm() > 0.0 ? 1 : 0;
     problem.update = [&](const Vector<double> &du) {
       u += du;
       kinematics();

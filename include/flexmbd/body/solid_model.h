@@ -6,7 +6,6 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/tria.h>
-#include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 
@@ -200,12 +199,12 @@ namespace flexmbd
     dealii::QGauss<3>                  quadrature;
     dealii::QGauss<2>                  face_quadrature;
     dealii::DoFHandler<3>              dofs;
-    dealii::AffineConstraints<double>  constraints; ///< prescribed DoFs, homogeneous
     std::vector<bool>                  prescribed;
     dealii::SparsityPattern            sparsity;
-    dealii::SparseMatrix<double>       mass_matrix;             ///< full, for M a and energies
-    dealii::SparseMatrix<double>       constrained_mass_matrix; ///< for the tangent
-    dealii::SparseMatrix<double>       tangent_matrix;
+    dealii::SparseMatrix<double>       mass_matrix;        ///< consistent mass
+    dealii::SparseMatrix<double>       tangent_matrix;     ///< c_M M + c_C C + c_K K, all DoFs
+    dealii::SparseMatrix<double>       constrained_matrix; ///< the same, prescribed rows/columns
+                                                           ///< replaced by the identity
     LinearSolver                       solver;
     bool                               tangent_assembled  = false;
     bool                               tangent_factorized = false;

@@ -37,6 +37,8 @@ namespace flexmbd
       std::function<void(const dealii::Vector<double> &du)> update;
       /** Size of the current increment, to normalize corrections. */
       std::function<double()> increment_norm;
+      /** Corrections to make before convergence may be declared (1: a prescribed jump). */
+      unsigned int min_iterations = 0;
     };
 
     struct Result

@@ -73,7 +73,12 @@ namespace flexmbd
              SystemForces              &forces,
              const TangentCoefficients *tangent) = 0;
 
-    /** x = A^-1 b with the tangent of the last evaluate() that assembled one. */
+    /**
+     * Solve A x = b at the free DoFs with the tangent A of the last evaluate() that assembled
+     * one. On entry the prescribed entries of @p x hold the prescribed correction (the jump of
+     * a prescribed motion over the first iteration of an increment, otherwise zero); they are
+     * kept, and their coupling to the free DoFs is moved to the right-hand side.
+     */
     virtual void
     solve_tangent(Vector<double> &x, const Vector<double> &b) = 0;
 

@@ -1,0 +1,50 @@
+"""Shared helpers for regression tests: run flexmbd on an input with overrides, read its
+history, and check numbers, printing every compared quantity."""
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'scripts'))
+from history import read_history  # noqa: E402
+
+FLEXMBD = sys.argv[1]
+SOURCE = sys.argv[2]
+failures = []
+
+
+def prm(name):
+    return os.path.join(SOURCE, 'prm', name)
+
+
+def run(input_file, output_dir, sets=(), expect_ok=True):
+    """Run a model; return its history columns."""
+    cmd = [FLEXMBD, 'run', input_file, '--set', 'Output directory=' + output_dir]
+    for s in sets:
+        cmd += ['--set', s]
+    env = dict(os.environ, OPENBLAS_NUM_THREADS='1')
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if p.returncode != 0:
+        print(p.stdout[-3000:], p.stderr[-3000:])
+        raise SystemExit('flexmbd failed: ' + ' '.join(cmd))
+    return read_history(os.path.join(output_dir, 'history.csv'))
+
+
+def check_below(what, value, bound):
+    ok = value <= bound
+    print(('  ok    ' if ok else '  FAIL  ') + f'{what}: {value:.6g} (bound {bound:.3g})')
+    if not ok:
+        failures.append(what)
+
+
+def check_close(what, value, expected, rel):
+    err = abs(value - expected) / abs(expected)
+    ok = err <= rel
+    print(('  ok    ' if ok else '  FAIL  ') +
+          f'{what}: {value:.8g} (expected {expected:.8g}, rel. error {err:.3g}, tolerance {rel:.3g})')
+    if not ok:
+        failures.append(what)
+
+
+def finish():
+    print('all checks passed' if not failures else 'FAILED: ' + ', '.join(failures))
+    sys.exit(1 if failures else 0)
