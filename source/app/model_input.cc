@@ -4,6 +4,7 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -377,7 +378,8 @@ namespace flexmbd
         {
           throw InputError(file + ": " + user_message(e));
         }
-      apply(lists, true);
+      // Sections of the file's own lists stay declared when --set shortens a list, so the
+      // file still parses; only the names listed after the overrides are used.
       for (std::size_t k = 0; k < named_sections().size(); ++k)
         {
           names[k] = text::split(lists.get(named_sections()[k].first));
@@ -385,6 +387,11 @@ namespace flexmbd
           check_input(unique.size() == names[k].size(),
                       file + ": '" + named_sections()[k].first + "' lists a name twice");
         }
+      apply(lists, true);
+      for (std::size_t k = 0; k < named_sections().size(); ++k)
+        for (const auto &name : text::split(lists.get(named_sections()[k].first)))
+          if (std::find(names[k].begin(), names[k].end(), name) == names[k].end())
+            names[k].push_back(name);
     }
 
     // Pass 2: everything, strictly.

@@ -440,7 +440,7 @@ namespace flexmbd
                   why << "local error " << result.error << " > tolerance " << error_tol;
                 if (!automatic)
                   throw SolverError(file + ": at t = " + std::to_string(state.time) + " s, " +
-                                    why.str() + " with Time step size " + std::to_string(dt) +
+                                    why.str() + " with an increment of " + std::to_string(dt) +
                                     " s; reduce Time integration/Time step size or set "
                                     "Automatic increments = true");
                 const double factor =

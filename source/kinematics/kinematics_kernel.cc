@@ -114,7 +114,7 @@ namespace flexmbd
   {
     const Tensor<2, 3>    F = identity + grad_X_u;
     SymmetricTensor<2, 3> S;
-    material.evaluate(F, S, nullptr, nullptr);
+    material.evaluate(grad_X_u, S, nullptr, nullptr);
     // sigma = F S F^T / J (theory Eq. 7)
     return dealii::symmetrize(F * Tensor<2, 3>(S) * dealii::transpose(F)) /
            dealii::determinant(F);
@@ -132,7 +132,7 @@ namespace flexmbd
     SymmetricTensor<2, 3> S;
     // The tangent is needed for the viscous stress too.
     const bool want_C = need_tangent || beta_R != 0.0;
-    material.evaluate(F, S, want_C ? &r.tangent : nullptr, &r.energy_density);
+    material.evaluate(grad_u, S, want_C ? &r.tangent : nullptr, &r.energy_density);
     r.stress     = F * Tensor<2, 3>(S);
     r.strain_map = F;
     r.geometric_stress = S;
@@ -165,7 +165,8 @@ namespace flexmbd
     SymmetricTensor<2, 3> S;
     SymmetricTensor<4, 3> C;
     const bool            want_C = need_tangent || beta_R != 0.0;
-    material.evaluate(F, S, want_C ? &C : nullptr, &r.energy_density);
+    // F - I = F (I - F^-1) = F grad_x u, free of cancellation for small displacements.
+    material.evaluate(F * grad_x_u, S, want_C ? &C : nullptr, &r.energy_density);
     r.energy_density /= J; // per unit current volume, so that W/J dv = W dV
     const SymmetricTensor<2, 3> sigma =
       dealii::symmetrize(F * Tensor<2, 3>(S) * dealii::transpose(F)) / J;

@@ -9,14 +9,15 @@ namespace flexmbd
   {}
 
   void
-  StVenantKirchhoff::evaluate(const Tensor<2, 3>    &F,
+  StVenantKirchhoff::evaluate(const Tensor<2, 3>    &H,
                               SymmetricTensor<2, 3> &S,
                               SymmetricTensor<4, 3> *C,
                               double                *W) const
   {
     const SymmetricTensor<2, 3> I = dealii::unit_symmetric_tensor<3>();
-    // Green-Lagrange strain E = (F^T F - I) / 2 (theory Eq. 2).
-    const SymmetricTensor<2, 3> E_gl = 0.5 * (dealii::symmetrize(dealii::transpose(F) * F) - I);
+    // Green-Lagrange strain E = (H + H^T + H^T H) / 2 (theory Eq. 2).
+    const SymmetricTensor<2, 3> E_gl =
+      dealii::symmetrize(H) + 0.5 * dealii::symmetrize(dealii::transpose(H) * H);
     const double                tr   = dealii::trace(E_gl);
     S = lame_lambda * tr * I + 2.0 * lame_mu * E_gl;
     if (C != nullptr)

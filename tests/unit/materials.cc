@@ -13,6 +13,8 @@ using namespace flexmbd;
 
 namespace
 {
+  const Tensor<2, 3> I3 = unit_symmetric_tensor<3>();
+
   // A deformation with stretch, shear and a large rotation: all tensor slots are exercised.
   Tensor<2, 3>
   sample_F()
@@ -50,7 +52,7 @@ namespace
     SymmetricTensor<2, 3> S;
     SymmetricTensor<4, 3> C;
     double                W;
-    m.evaluate(F, S, &C, &W);
+    m.evaluate(F - I3, S, &C, &W);
     const double h = 1e-6;
 
     double max_tangent_error = 0, max_stress_error = 0, scale_C = C.norm(), scale_S = S.norm();
@@ -62,8 +64,8 @@ namespace
           dE[k][l] = (k == l) ? h : 0.5 * h;
           SymmetricTensor<2, 3> Sp, Sm;
           double                Wp, Wm;
-          m.evaluate(perturbed_F(F, dE), Sp, nullptr, &Wp);
-          m.evaluate(perturbed_F(F, -dE), Sm, nullptr, &Wm);
+          m.evaluate(perturbed_F(F, dE) - I3, Sp, nullptr, &Wp);
+          m.evaluate(perturbed_F(F, -dE) - I3, Sm, nullptr, &Wm);
           const SymmetricTensor<2, 3> dS_fd = (Sp - Sm) / (2.0 * h);
           SymmetricTensor<2, 3>       unit;
           unit[k][l] = (k == l) ? 1.0 : 0.5;
@@ -82,13 +84,13 @@ namespace
       Tensor<1, 3>({1.0, 2.0, -2.0}) / 3.0, 2.3);
     SymmetricTensor<2, 3> SQ;
     double                WQ;
-    m.evaluate(Q * F, SQ, nullptr, &WQ);
+    m.evaluate(Q * F - I3, SQ, nullptr, &WQ);
     test::check_below("objectivity: |S(QF) - S(F)| / |S|", (SQ - S).norm() / scale_S, 1e-13);
     test::check_close("objectivity: W(QF)", WQ, W, 1e-13);
 
     // At F = I the tangent is the small-strain elasticity tensor.
     SymmetricTensor<4, 3> C0;
-    m.evaluate(unit_symmetric_tensor<3>(), S, &C0, &W);
+    m.evaluate(Tensor<2, 3>(), S, &C0, &W);
     test::check_below("tangent at F = I equals lambda I x I + 2 mu II",
                       (C0 - m.linear_elasticity_tensor()).norm() / C0.norm(), 1e-14);
     test::check_below("stress free at F = I", S.norm(), 1e-10);

@@ -124,7 +124,7 @@ namespace
 
     // Uniform stress equal to the material's sigma(F) at an interior point of a distorted cell.
     SymmetricTensor<2, 3> S;
-    material->evaluate(F, S, nullptr, nullptr);
+    material->evaluate(H, S, nullptr, nullptr);
     const SymmetricTensor<2, 3> sigma_exact =
       symmetrize(F * Tensor<2, 3>(S) * transpose(F)) / determinant(F);
     double stress_error = 0;

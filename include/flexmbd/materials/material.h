@@ -24,12 +24,14 @@ namespace flexmbd
     virtual ~Material() = default;
 
     /**
-     * Evaluate at the deformation gradient @p F: the stress @p S, and when requested the
-     * tangent @p C and the strain energy density @p W. Throws SolverError when det F <= 0
-     * and the model is undefined there (a Newton step too large), so the caller can cut back.
+     * Evaluate at the displacement gradient @p H = F - I (given instead of F so that small
+     * strains E = (H + H^T + H^T H)/2 are computed without cancellation against I): the
+     * stress @p S, and when requested the tangent @p C and the strain energy density @p W.
+     * Throws SolverError when det F <= 0 and the model is undefined there (a Newton step too
+     * large), so the caller can cut back.
      */
     virtual void
-    evaluate(const Tensor<2, 3>     &F,
+    evaluate(const Tensor<2, 3>     &H,
              SymmetricTensor<2, 3>  &S,
              SymmetricTensor<4, 3>  *C,
              double                 *W) const = 0;

@@ -16,7 +16,7 @@ namespace flexmbd
     NeoHooke(double youngs_modulus, double poissons_ratio, double density);
 
     void
-    evaluate(const Tensor<2, 3>    &F,
+    evaluate(const Tensor<2, 3>    &H,
              SymmetricTensor<2, 3> &S,
              SymmetricTensor<4, 3> *C,
              double                *W) const override;

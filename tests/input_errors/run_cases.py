@@ -1,0 +1,90 @@
+"""Bad input: each case must end with a non-zero exit, a message that names the file and the
+entry at fault, and no crash (no abort, no stack trace). Inputs are the example cantilever with
+one mistake, made by --set or by editing a copy."""
+import os
+import shutil
+import subprocess
+import sys
+
+FLEXMBD, SOURCE = sys.argv[1], sys.argv[2]
+work = os.path.abspath('input_errors_work')
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+base = os.path.join(SOURCE, 'prm', 'cantilever_dynamic.prm')
+text = open(base).read().replace('../meshes/bar.geo', os.path.join(SOURCE, 'meshes', 'bar.geo'))
+
+
+def variant(name, old, new):
+    path = os.path.join(work, name + '.prm')
+    assert old in text, old
+    open(path, 'w').write(text.replace(old, new))
+    return path
+
+
+bad_table = os.path.join(work, 'bad_table.csv')
+open(bad_table, 'w').write('time, value\n0, 0\n0.01, abc\n')
+decreasing_table = os.path.join(work, 'decreasing.csv')
+open(decreasing_table, 'w').write('0, 0\n0.02, 1\n0.01, 2\n')
+
+cases = [
+    # (name, input file, extra arguments, expected exit code, substrings of the message)
+    ('unknown entry', variant('unknown_entry', "set Young's modulus = 70000", 'set Youngs modulus = 70000'),
+     [], 2, ['unknown_entry.prm', 'Youngs modulus']),
+    ('misspelled subsection', variant('bad_subsection', 'subsection Discretization', 'subsection Discretisation'),
+     [], 2, ['bad_subsection.prm', 'Discretisation']),
+    ('negative density', base, ['--set', 'Body BAR/Density=-7.8e-9'], 2,
+     ['cantilever_dynamic.prm', 'Body BAR', 'Density must be > 0', '-7.8e-09']),
+    ('negative modulus', base, ['--set', "Body BAR/Young's modulus=-70000"], 2,
+     ['Body BAR', "Young's modulus must be > 0"]),
+    ('missing mesh file', base, ['--set', 'Mesh/Mesh file=no_such_mesh.msh'], 2,
+     ['Mesh/Mesh file', 'no_such_mesh.msh', 'does not exist']),
+    ('missing geometry file', base, ['--set', 'Mesh/Geometry file=nothing.geo'], 2,
+     ['Mesh/Geometry file', 'nothing.geo', 'does not exist']),
+    ('unknown body', variant('unknown_body', 'set Loads            = TIP', 'set Loads = TIP, G\nsubsection Load G\n  set Type = Gravity\n  set Body = BRA\nend'),
+     [], 2, ['Load G/Body', "unknown body 'BRA'"]),
+    ('unknown physical group', base, ['--set', 'Boundary condition CLAMP/Face=BAR_TOP'], 2,
+     ['Boundary condition CLAMP/Face', "'BAR_TOP'", 'BAR_LEFT']),
+    ('body of an unknown volume group', base, ['--set', 'Body BAR/Physical group=BEAM'], 2,
+     ['Body BAR/Physical group', "'BEAM'"]),
+    ('malformed amplitude table', variant('bad_table', 'set Type       = Smooth step\n  set Start time = 0\n  set End time   = 0.01',
+                                          'set Type = Table\n  set Table file = ' + bad_table), [], 2,
+     ['Amplitude UP/Table file', 'bad_table.csv', 'line 3', 'abc']),
+    ('table times not increasing', variant('decreasing_table', 'set Type       = Smooth step\n  set Start time = 0\n  set End time   = 0.01',
+                                           'set Type = Table\n  set Table file = ' + decreasing_table), [], 2,
+     ['decreasing.csv', 'line 3', 'times must increase']),
+    ('unknown amplitude', base, ['--set', 'Load TIP/Amplitude=RAMP'], 2,
+     ['Load TIP/Amplitude', "unknown amplitude 'RAMP'"]),
+    ('bad expression', base, ['--set', 'Boundary condition CLAMP/Values=0; 0'], 2,
+     ['Boundary condition CLAMP/Values', 'three expressions']),
+    ('probe outside the body', base, ['--set', 'Probe TIP/Point=500, 0, 0'], 2,
+     ['Probe TIP', 'not inside any body']),
+    ('unknown --set entry', base, ['--set', 'Time integration/End tme=1'], 2,
+     ['--set', 'End tme']),
+    ('missing input file', os.path.join(work, 'none.prm'), [], 2, ['none.prm', 'does not exist']),
+    ('bad selection value', base, ['--set', 'Time integration/Scheme=Euler'], 2, ['Scheme', 'Euler']),
+    ('diverging Newton', base, ['--set', 'Load TIP/Vector=0, -300, 0', '--set', 'Time integration/Time step size=0.02',
+                                '--set', 'Newton/Maximum iterations=4'], 3,
+     ['Newton did not converge', 'Time integration/Time step size']),
+]
+
+failures = 0
+for name, prm, extra, code, needles in cases:
+    out_dir = os.path.join(work, 'out_' + name.replace(' ', '_'))
+    cmd = [FLEXMBD, 'run', prm, '--set', 'Output directory=' + out_dir] + extra
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=work)
+    message = p.stderr.strip()
+    ok = p.returncode == code and all(n in message for n in needles) and \
+        'Stacktrace' not in message and 'Abort' not in message
+    print(('  ok    ' if ok else '  FAIL  ') + f'{name}: exit {p.returncode} (expected {code}): {message}')
+    if not ok:
+        failures += 1
+        print('        expected to contain:', needles)
+
+# A run that fails in the middle keeps what it wrote: history rows up to the failure.
+hist = os.path.join(work, 'out_diverging_Newton', 'history.csv')
+rows = [l for l in open(hist) if not l.startswith('#')] if os.path.exists(hist) else []
+ok = len(rows) >= 2 and rows[0].startswith('time,')
+print(('  ok    ' if ok else '  FAIL  ') + f'failed run kept history.csv with {len(rows) - 1} rows')
+failures += 0 if ok else 1
+print('all checks passed' if failures == 0 else f'{failures} checks FAILED')
+sys.exit(1 if failures else 0)
