@@ -14,6 +14,7 @@ set(FLEXMBD $<TARGET_FILE:flexmbd>)
 
 # Regression tests: short real runs checked by a Python script that asserts the physics.
 file(GLOB REGRESSION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.py)
+list(FILTER REGRESSION_TESTS EXCLUDE REGEX "/_[^/]*$")  # helpers
 foreach(script ${REGRESSION_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME regression/${name}

@@ -5,7 +5,7 @@ large deflection), the error of the tip displacement at the output times against
 and asserted >= 1.8."""
 import math
 import numpy as np
-from harness import run, prm, check_below, finish
+from _harness import run, prm, check_below, finish
 
 common = ['Loads=TIP', 'Amplitudes=UP', 'Load TIP/Amplitude=UP', 'Load TIP/Vector=0, -4, 0',
           'Amplitude UP/End time=0.01', 'Time integration/End time=0.02',

@@ -4,7 +4,7 @@ reference is computed here by shooting on EI theta'' = -P cos(theta) (theta(0) =
 theta'(L) = 0) with RK4, and printed beside Mattiasson's (1981) tabulated values."""
 import math
 import numpy as np
-from harness import run, prm, check_close, finish
+from _harness import run, prm, check_close, finish
 
 E, a, L = 70000.0, 10.0, 1000.0
 EI = E * a**4 / 12

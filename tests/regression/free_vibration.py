@@ -7,7 +7,7 @@ mode-like velocity field with Newmark's average acceleration:
 - total energy conserved to 1e-6 of its value (no load, no damping)."""
 import math
 import numpy as np
-from harness import run, prm, check_close, check_below, finish
+from _harness import run, prm, check_close, check_below, finish
 
 E, nu, rho, a, L = 70000.0, 0.29, 7.8e-9, 10.0, 400.0
 I, A = a**4 / 12, a * a

@@ -6,7 +6,7 @@ material points fly off along straight tangents and the bar 'grows' without stre
 1.86 R from the centre after a quarter period, with E_int = 0)."""
 import math
 import numpy as np
-from harness import run, prm, check_close, check_below, finish
+from _harness import run, prm, check_close, check_below, finish
 
 omega, R = 10 * math.pi, 200.0
 for form in ['Total Lagrangian', 'Updated Lagrangian']:

@@ -2,7 +2,7 @@
 dynamic cantilever (tip deflection about a quarter of the length) the probe histories agree
 to 1e-8 of the motion, and so do the energies."""
 import numpy as np
-from harness import run, prm, check_below, finish
+from _harness import run, prm, check_below, finish
 
 common = ['Loads=TIP', 'Load TIP/Vector=0, -8, 0', 'Time integration/End time=0.03',
           'Time integration/Time step size=1e-3', 'Output/Output interval=1e-3',
