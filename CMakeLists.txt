@@ -14,8 +14,8 @@ file(GLOB_RECURSE FLEXMBD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*
 list(REMOVE_ITEM FLEXMBD_SOURCES ${CMAKE_SOURCE_DIR}/source/app/main.cc)
 add_library(flexmbd_lib STATIC ${FLEXMBD_SOURCES})
 target_include_directories(flexmbd_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_compile_definitions(flexmbd_lib PUBLIC
-  FLEXMBD_VERSION="${PROJECT_VERSION}" FLEXMBD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# No absolute paths in the library's flags: ccache then hits across clone folders.
+target_compile_definitions(flexmbd_lib PUBLIC FLEXMBD_VERSION="${PROJECT_VERSION}")
 deal_ii_setup_target(flexmbd_lib)
 
 add_executable(flexmbd ${CMAKE_SOURCE_DIR}/source/app/main.cc)
