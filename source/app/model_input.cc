@@ -131,10 +131,12 @@ namespace flexmbd
     declare_load(ParameterHandler &prm)
     {
       prm.declare_entry("Type", "Traction",
-                        Patterns::Selection("Traction|Body force|Gravity"),
-                        "Traction: force per reference area on Face (MPa). Body force: force "
-                        "per reference volume on Body (N/mm^3). Gravity: an acceleration "
-                        "(mm/s^2) times the density, on Body. All dead loads.");
+                        Patterns::Selection("Traction|Body force|Gravity|Moment"),
+                        "Traction: force per reference area on Face (MPa), dead. Body force: "
+                        "force per reference volume on Body (N/mm^3), dead. Gravity: an "
+                        "acceleration (mm/s^2) times the density, on Body. Moment: a moment "
+                        "about the direction of Vector, of magnitude |Vector| (N mm), on Face, "
+                        "working through the face's rotation angle (it turns with the face).");
       prm.declare_entry("Face", "", Patterns::Anything(), "Traction: surface physical group.");
       prm.declare_entry("Body", "", Patterns::Anything(),
                         "Body force, Gravity: the body's name; empty: every body.");
@@ -149,6 +151,33 @@ namespace flexmbd
       prm.declare_entry("Point", "0, 0, 0", Patterns::Anything(),
                         "Reference coordinates of the material point (length). history.csv gets "
                         "NAME_ux, NAME_uy, NAME_uz, NAME_vx, NAME_vy, NAME_vz.");
+      prm.declare_entry("Face", "", Patterns::Anything(),
+                        "Instead of a point: a surface physical group whose mean translation "
+                        "and velocity are reported (e.g. a bar's end face at a joint).");
+      prm.declare_entry("Chord", "", Patterns::Anything(),
+                        "Two other probe names: adds NAME_defl, the signed distance of this "
+                        "probe's current position from the line through theirs, in the plane "
+                        "normal to z (positive to the left of the chord's direction).");
+    }
+
+    void
+    declare_joint(ParameterHandler &prm)
+    {
+      prm.declare_entry("Type", "Revolute", Patterns::Selection("Revolute|Fixed"),
+                        "Revolute: the two faces share their mean translation and axis "
+                        "director, rotation about the axis free. Fixed: all six relative "
+                        "motions.");
+      prm.declare_entry("Face", "", Patterns::Anything(), "Surface physical group of body a.");
+      prm.declare_entry("Other face", "", Patterns::Anything(),
+                        "Surface physical group of body b; empty: the ground.");
+      prm.declare_entry("Axis", "0, 0, 1", Patterns::Anything(), "Hinge axis direction.");
+      prm.declare_entry("Enforcement", "Penalty", Patterns::Selection("Penalty"),
+                        "How the constraint is enforced: Penalty (kappa = gamma E |face| / h).");
+      prm.declare_entry("Penalty factor", "100", Patterns::Double(),
+                        "gamma > 0, dimensionless; E is the larger Young's modulus of the two "
+                        "bodies, |face| the face area, h the cell height at the face. history.csv "
+                        "gets NAME_angle (relative rotation, rad), NAME_gap (length) and "
+                        "NAME_tilt (rad).");
     }
 
     void
@@ -180,7 +209,8 @@ namespace flexmbd
       {"Boundary conditions", "Boundary condition"},
       {"Loads", "Load"},
       {"Probes", "Probe"},
-      {"Stations", "Station"}};
+      {"Stations", "Station"},
+      {"Joints", "Joint"}};
     return sections;
   }
 
@@ -204,6 +234,8 @@ namespace flexmbd
                       "Names of probe points; each has a 'subsection Probe NAME'.");
     prm.declare_entry("Stations", "", Patterns::Anything(),
                       "Names of stress stations; each has a 'subsection Station NAME'.");
+    prm.declare_entry("Joints", "", Patterns::Anything(),
+                      "Names of joints; each has a 'subsection Joint NAME'.");
 
     prm.enter_subsection("Mesh");
     prm.declare_entry("Geometry file", "", Patterns::Anything(),
@@ -308,7 +340,8 @@ namespace flexmbd
                                                                   &declare_boundary_condition,
                                                                   &declare_load,
                                                                   &declare_probe,
-                                                                  &declare_station};
+                                                                  &declare_station,
+                                                                  &declare_joint};
     for (std::size_t k = 0; k < named_sections().size(); ++k)
       for (const auto &name : names[k])
         {

@@ -6,6 +6,7 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
 #include <flexmbd/base/time_control.h>
+#include <flexmbd/joints/attachment.h>
 #include <flexmbd/materials/neo_hooke.h>
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 #include <flexmbd/mesh/gmsh_mesher.h>
@@ -14,6 +15,7 @@
 #include <flexmbd/postprocessing/stress_station.h>
 #include <flexmbd/postprocessing/vtu_writer.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -256,6 +258,8 @@ namespace flexmbd
         const std::string type   = input.get(s + "Type");
         const Tensor<1, 3> vec   = text::parse_point(input.get(s + "Vector"), ctx + "/Vector");
         const auto         ampl  = amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude");
+        if (type == "Moment")
+          continue; // attached to a face after setup(), with the joints
         if (type == "Traction")
           solid->add_traction(names->tag(input.get(s + "Face"), 2, ctx + "/Face"), vec, ampl);
         else
@@ -274,6 +278,93 @@ namespace flexmbd
           }
       }
     solid->setup();
+    build_joints_and_face_loads();
+  }
+
+  void
+  Simulation::build_joints_and_face_loads()
+  {
+    const std::string file = input.file();
+    // A face may serve several joints only if they agree on the axis.
+    std::map<unsigned int, std::pair<std::string, Tensor<1, 3>>> claims;
+    for (const auto &name : input.get_list("Joints"))
+      {
+        const std::string s   = "Joint " + name + "/";
+        const std::string ctx = file + ": Joint " + name;
+        const Tensor<1, 3> axis = text::parse_point(input.get(s + "Axis"), ctx + "/Axis");
+        check_input(axis.norm() > 0.0, ctx + "/Axis: the axis has zero length");
+        const double gamma = input.get_double(s + "Penalty factor");
+        check_input(gamma > 0.0, ctx + "/Penalty factor must be > 0 (got " +
+                                   input.get(s + "Penalty factor") + ")");
+        const std::string face_a = input.get(s + "Face");
+        const std::string face_b = input.get(s + "Other face");
+        check_input(!face_a.empty(), ctx + "/Face: name the face of body a");
+        check_input(face_a != face_b, ctx + ": Face and Other face are the same face");
+        for (const auto &face : {face_a, face_b})
+          if (!face.empty())
+            {
+              const unsigned int tag = names->tag(face, 2, ctx + (face == face_a ? "/Face" : "/Other face"));
+              const auto it = claims.find(tag);
+              check_input(it == claims.end() ||
+                            std::abs(std::abs(it->second.second * axis) / axis.norm() /
+                                       it->second.second.norm() - 1.0) < 1e-12,
+                          ctx + ": face " + face + " is also used by Joint " +
+                            (it == claims.end() ? std::string() : it->second.first) +
+                            " with another axis");
+              claims[tag] = {name, axis};
+            }
+        std::shared_ptr<Attachment> a, b;
+        try
+          {
+            a = solid->make_attachment(face_a, names->tag(face_a, 2, ctx + "/Face"), axis);
+            if (!face_b.empty())
+              b = solid->make_attachment(face_b, names->tag(face_b, 2, ctx + "/Other face"), axis,
+                                         a->inplane_axis());
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(ctx + ": " + e.what());
+          }
+        double E = solid->material(a->body()).youngs_modulus();
+        if (b)
+          E = std::max(E, solid->material(b->body()).youngs_modulus());
+        const double kappa = gamma * E * a->area() / a->element_size();
+        const auto   type  = input.get(s + "Type") == "Fixed" ? RevoluteJoint::Type::fixed :
+                                                                RevoluteJoint::Type::revolute;
+        try
+          {
+            auto joint = std::make_shared<RevoluteJoint>(name, type, a, b, kappa);
+            solid->add_joint(joint);
+            joints.push_back(joint);
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(file + ": " + e.what());
+          }
+      }
+
+    for (const auto &name : input.get_list("Loads"))
+      {
+        const std::string s   = "Load " + name + "/";
+        const std::string ctx = file + ": Load " + name;
+        if (input.get(s + "Type") != "Moment")
+          continue;
+        const Tensor<1, 3> vec = text::parse_point(input.get(s + "Vector"), ctx + "/Vector");
+        check_input(vec.norm() > 0.0, ctx + "/Vector: a moment needs a nonzero vector (its "
+                                            "direction is the axis)");
+        const std::string face = input.get(s + "Face");
+        std::shared_ptr<Attachment> attachment;
+        try
+          {
+            attachment = solid->make_attachment(face, names->tag(face, 2, ctx + "/Face"), vec);
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(ctx + ": " + e.what());
+          }
+        solid->add_face_moment(std::make_shared<FaceMoment>(
+          attachment, vec.norm(), amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude")));
+      }
   }
 
   void
@@ -350,19 +441,58 @@ namespace flexmbd
     if (integrator.is_static())
       state.v = 0.0;
 
-    // Outputs.
-    std::vector<std::pair<std::string, FieldSampler>> probes;
-    for (const auto &name : input.get_list("Probes"))
-      probes.emplace_back(name,
-                          FieldSampler(*solid,
-                                       Point<3>(text::parse_point(input.get("Probe " + name + "/Point"),
-                                                                  file + ": Probe " + name + "/Point")),
-                                       file + ": Probe " + name));
+    // Outputs: probes are material points or face means; a chord adds the deflection.
+    struct Probe
+    {
+      std::string                   name;
+      std::unique_ptr<FieldSampler> point;
+      std::shared_ptr<Attachment>   face;
+      Tensor<1, 3>                  X;
+      std::vector<unsigned int>     chord;
+      Tensor<1, 3>
+      value(const Vector<double> &field) const
+      {
+        return point ? point->value(field) : face->translation(field);
+      }
+    };
+    std::vector<Probe> probes;
+    const auto         probe_names = input.get_list("Probes");
+    for (const auto &name : probe_names)
+      {
+        const std::string s   = "Probe " + name + "/";
+        const std::string ctx = file + ": Probe " + name;
+        Probe             p;
+        p.name                 = name;
+        const std::string face = input.get(s + "Face");
+        if (face.empty())
+          {
+            p.X     = text::parse_point(input.get(s + "Point"), ctx + "/Point");
+            p.point = std::make_unique<FieldSampler>(*solid, Point<3>(p.X), ctx);
+          }
+        else
+          {
+            p.face = solid->make_attachment(face, names->tag(face, 2, ctx + "/Face"),
+                                            Tensor<1, 3>({0, 0, 1}));
+            p.X    = p.face->reference_point();
+          }
+        for (const auto &other : input.get_list(s + "Chord"))
+          {
+            const auto it = std::find(probe_names.begin(), probe_names.end(), other);
+            check_input(it != probe_names.end() && other != name,
+                        ctx + "/Chord: '" + other + "' is not another probe");
+            p.chord.push_back(it - probe_names.begin());
+          }
+        check_input(p.chord.empty() || p.chord.size() == 2,
+                    ctx + "/Chord: name exactly two other probes");
+        probes.push_back(std::move(p));
+      }
     std::vector<StressStation> stations;
     for (const auto &name : input.get_list("Stations"))
       {
         const std::string s   = "Station " + name + "/";
         const std::string ctx = file + ": Station " + name;
+        try
+          {
         stations.emplace_back(*solid,
                               name,
                               Point<3>(text::parse_point(input.get(s + "Point"), ctx + "/Point")),
@@ -371,14 +501,26 @@ namespace flexmbd
                               input.get_double(s + "Half width"),
                               input.get_double(s + "Half height"),
                               input.get_integer(s + "Samples per side"));
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(file + ": " + e.what());
+          }
       }
     std::vector<std::string> columns = {"time", "W_ext", "E_kin", "E_int", "E_joint",
                                         "E_visc", "E_damp", "E_total"};
-    for (const auto &[name, p] : probes)
+    for (const auto &p : probes)
       for (const char *q : {"_ux", "_uy", "_uz", "_vx", "_vy", "_vz"})
-        columns.push_back(name + q);
+        columns.push_back(p.name + q);
+    for (const auto &p : probes)
+      if (!p.chord.empty())
+        columns.push_back(p.name + "_defl");
     for (const auto &s : stations)
       columns.push_back(s.name() + "_vm");
+    for (const auto &j : joints)
+      for (const char *q : {"_angle", "_gap", "_tilt"})
+        columns.push_back(j->name() + q);
+    std::vector<double> joint_angles(joints.size(), 0.0);
     HistoryWriter history(dir + "/history.csv",
                           {"flexmbd " + std::string(FLEXMBD_VERSION),
                            "input: " + file,
@@ -393,16 +535,38 @@ namespace flexmbd
     integrator.initialize(state);
     const auto write_outputs = [&]() {
       const auto &e = integrator.energies();
-      std::vector<double> row = {state.time, e.external_work, e.kinetic, e.internal, 0.0, 0.0,
+      std::vector<double> row = {state.time, e.external_work, e.kinetic, e.internal, e.joint, 0.0,
                                  e.damping_dissipation,
-                                 e.kinetic + e.internal + e.damping_dissipation - e.external_work};
-      for (const auto &[name, p] : probes)
+                                 e.kinetic + e.internal + e.joint + e.damping_dissipation -
+                                   e.external_work};
+      for (const auto &p : probes)
         {
           const Tensor<1, 3> u = p.value(state.u), v = p.value(state.v);
           row.insert(row.end(), {u[0], u[1], u[2], v[0], v[1], v[2]});
         }
+      for (const auto &p : probes)
+        if (!p.chord.empty())
+          {
+            const auto position = [&](const Probe &q) { return q.X + q.value(state.u); };
+            const Tensor<1, 3> x  = position(p);
+            const Tensor<1, 3> x1 = position(probes[p.chord[0]]);
+            const Tensor<1, 3> x2 = position(probes[p.chord[1]]);
+            Tensor<1, 3>       c  = x2 - x1;
+            c[2]                  = 0.0;
+            Tensor<1, 3> r        = x - x1;
+            r[2]                  = 0.0;
+            row.push_back((c[0] * r[1] - c[1] * r[0]) / c.norm());
+          }
       for (const auto &s : stations)
         row.push_back(s.von_mises(state.u));
+      for (unsigned int k = 0; k < joints.size(); ++k)
+        {
+          // Unwrap: the joint turns by less than pi between two output rows.
+          const double raw = joints[k]->relative_angle(state.u);
+          joint_angles[k] += std::remainder(raw - std::remainder(joint_angles[k], 2 * M_PI), 2 * M_PI);
+          row.insert(row.end(),
+                     {joint_angles[k], joints[k]->gap(state.u), joints[k]->tilt(state.u)});
+        }
       history.write_row(row);
     };
     write_outputs();

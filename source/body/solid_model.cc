@@ -124,14 +124,52 @@ namespace flexmbd
         check_input(found_face, "a boundary condition names face tag " + std::to_string(m.face) +
                                   " that has no faces on the mesh boundary");
       }
+    build_sparsity();
+    assemble_loads();
+  }
+
+  void
+  SolidModel::build_sparsity()
+  {
+    const unsigned int     n = dofs.n_dofs();
     DynamicSparsityPattern dsp(n, n);
     DoFTools::make_sparsity_pattern(dofs, dsp);
+    for (const auto &block : coupled_dofs)
+      for (const unsigned int i : block)
+        for (const unsigned int j : block)
+          dsp.add(i, j);
     sparsity.copy_from(dsp);
     mass_matrix.reinit(sparsity);
     tangent_matrix.reinit(sparsity);
     constrained_matrix.reinit(sparsity);
+    tangent_assembled  = false;
+    tangent_factorized = false;
     assemble_mass();
-    assemble_loads();
+  }
+
+  std::shared_ptr<Attachment>
+  SolidModel::make_attachment(const std::string  &name,
+                              const boundary_id   face,
+                              const Tensor<1, 3> &axis,
+                              const Tensor<1, 3> &inplane_direction) const
+  {
+    return std::make_shared<Attachment>(name, dofs, mapping, face, axis, inplane_direction);
+  }
+
+  void
+  SolidModel::add_joint(std::shared_ptr<const RevoluteJoint> joint)
+  {
+    coupled_dofs.push_back(joint->dofs());
+    joints.push_back(std::move(joint));
+    build_sparsity();
+  }
+
+  void
+  SolidModel::add_face_moment(std::shared_ptr<const FaceMoment> moment)
+  {
+    coupled_dofs.push_back(moment->dofs());
+    face_moments.push_back(std::move(moment));
+    build_sparsity();
   }
 
   void
@@ -298,7 +336,8 @@ namespace flexmbd
     forces.strain_energy = 0.0;
 
     // A linear model's tangent depends on the coefficients only: keep its factorization.
-    const bool reuse = tangent != nullptr && has_constant_tangent() && tangent_assembled &&
+    const bool reuse = tangent != nullptr && has_constant_tangent() && face_moments.empty() &&
+                       tangent_assembled &&
                        tangent->mass == factorized_coefficients.mass &&
                        tangent->damping == factorized_coefficients.damping &&
                        tangent->stiffness == factorized_coefficients.stiffness;
@@ -422,6 +461,20 @@ namespace flexmbd
       }
     for (const auto &load : loads)
       forces.external.add(load.amplitude->value(t), load.unit_vector);
+    forces.joint_energy = 0.0;
+    for (const auto &joint : joints)
+      {
+        joint->add_force(u, forces.internal);
+        forces.joint_energy += joint->energy(u);
+        if (assemble_matrix && c_geometric != 0.0)
+          joint->add_tangent(c_geometric, tangent_matrix);
+      }
+    for (const auto &moment : face_moments)
+      {
+        moment->add_force(t, u, forces.external);
+        if (assemble_matrix && c_geometric != 0.0)
+          moment->add_tangent(t, u, c_geometric, tangent_matrix);
+      }
 
     if (assemble_matrix)
       {

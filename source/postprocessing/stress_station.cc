@@ -27,7 +27,7 @@ namespace flexmbd
     check_input(e2.norm() > 1e-12 * up.norm(), what + ": Up must not be parallel to Axis");
     e2 /= e2.norm();
     const Tensor<1, 3> e1    = cross_product_3d(e2, e_axis);
-    const double       inset = 1.0 - 1e-9;
+    const double       inset = 1.0 - 1e-6; // a surface point may miss its cell by round-off
     for (unsigned int i = 0; i < samples_per_side; ++i)
       for (unsigned int j = 0; j < samples_per_side; ++j)
         {

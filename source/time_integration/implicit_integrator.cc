@@ -106,6 +106,7 @@ namespace flexmbd
     energy          = Energies();
     energy.kinetic  = static_analysis ? 0.0 : kinetic_energy(state.v);
     energy.internal = forces_old.strain_energy;
+    energy.joint    = forces_old.joint_energy;
   }
 
   ImplicitIntegrator::StepResult
@@ -250,6 +251,7 @@ namespace flexmbd
     damping_force += forces_old.damping;
     energy.damping_dissipation += 0.5 * (damping_force * du);
     energy.internal = forces.strain_energy;
+    energy.joint    = forces.joint_energy;
     energy.kinetic  = static_analysis ? 0.0 : kinetic_energy(v);
 
     state.time = t_new;

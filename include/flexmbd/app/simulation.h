@@ -47,6 +47,8 @@ namespace flexmbd
     build_amplitudes();
     void
     build_model();
+    void
+    build_joints_and_face_loads();
     std::shared_ptr<const Amplitude>
     amplitude(const std::string &name, const std::string &context) const;
 
@@ -58,5 +60,6 @@ namespace flexmbd
     std::map<std::string, std::shared_ptr<const Amplitude>>  amplitudes;
     std::map<std::string, material_id>                        body_ids;
     std::unique_ptr<SolidModel>                               solid;
+    std::vector<std::shared_ptr<const RevoluteJoint>>         joints;
   };
 } // namespace flexmbd

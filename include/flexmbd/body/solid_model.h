@@ -9,7 +9,9 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 
+#include <flexmbd/joints/revolute_joint.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
+#include <flexmbd/loads/face_moment.h>
 #include <flexmbd/loads/amplitude.h>
 #include <flexmbd/materials/material.h>
 #include <flexmbd/solvers/linear_solver.h>
@@ -78,9 +80,21 @@ namespace flexmbd
     add_body_force(material_id body, const Tensor<1, 3> &force_per_volume,
                    std::shared_ptr<const Amplitude> amplitude);
 
-    /** Distribute DoFs, build the sparsity, mass and load vectors. Call once, after the adds. */
+    /** Distribute DoFs, build the sparsity, mass and load vectors. Call once, after the adds
+     *  above and before those below (joints and face loads need the DoFs). */
     void
     setup();
+
+    /** An attachment on @p face with axis @p axis (after setup()). */
+    std::shared_ptr<Attachment>
+    make_attachment(const std::string &name, boundary_id face, const Tensor<1, 3> &axis,
+                    const Tensor<1, 3> &inplane_direction = Tensor<1, 3>()) const;
+
+    /** A joint or a face moment (after setup(); the sparsity grows to hold their couplings). */
+    void
+    add_joint(std::shared_ptr<const RevoluteJoint> joint);
+    void
+    add_face_moment(std::shared_ptr<const FaceMoment> moment);
 
     /** Interpolate a rigid velocity v_0 + omega x (X - X_0) into @p v. */
     void
@@ -212,6 +226,11 @@ namespace flexmbd
     std::vector<PrescribedMotion>      motions;
     std::vector<PendingLoad>           pending_loads;
     std::vector<DeadLoad>              loads;
+    std::vector<std::shared_ptr<const RevoluteJoint>> joints;
+    std::vector<std::shared_ptr<const FaceMoment>>    face_moments;
+    std::vector<std::vector<unsigned int>>            coupled_dofs; ///< extra sparsity blocks
+    void
+    build_sparsity();
     Vector<double>                     current_displacement; ///< for the Eulerian mapping (UL)
   };
 } // namespace flexmbd

@@ -45,6 +45,7 @@ namespace flexmbd
       double external_work     = 0.0;
       double kinetic           = 0.0;
       double internal          = 0.0;
+      double joint             = 0.0;
       double damping_dissipation = 0.0;
     };
 

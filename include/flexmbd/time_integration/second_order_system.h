@@ -12,7 +12,8 @@ namespace flexmbd
     Vector<double> internal; ///< f_int(u), elastic
     Vector<double> damping;  ///< f_d(u, v), Rayleigh (mass and stiffness parts)
     Vector<double> external; ///< f_ext(t, u)
-    double         strain_energy = 0.0;
+    double         strain_energy = 0.0; ///< E_int
+    double         joint_energy  = 0.0; ///< E_joint, stored in joint penalties
 
     void
     reinit(unsigned int n)

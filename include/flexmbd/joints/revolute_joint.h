@@ -1,0 +1,88 @@
+#pragma once
+
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <flexmbd/joints/attachment.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace flexmbd
+{
+  /**
+   * A hinge between two attachments (or one attachment and the ground) enforced by a penalty
+   * on the face functionals (design.md Sec. 4, doc/theory.md Sec. 6):
+   *
+   *   g_t = t_a - t_b,  g_d = d_a - d_b   (ground: g_t = t_a, g_d = d_a - e)
+   *   Pi  = kappa/2 |g_t|^2 + kappa I_zeta/2 |g_d|^2,   kappa = gamma E |G| / h
+   *
+   * Revolute leaves the rotation about e free; Fixed also ties the in-plane directors. All
+   * functionals are linear, so Pi is quadratic: a constant symmetric Hessian over the DoFs
+   * of both faces, exact under any large rotation.
+   */
+  class RevoluteJoint
+  {
+  public:
+    enum class Type
+    {
+      revolute,
+      fixed
+    };
+
+    /**
+     * @param b        the second face; null: the ground
+     * @param kappa    translational penalty stiffness (force/length)
+     */
+    RevoluteJoint(const std::string                  &name,
+                  Type                                type,
+                  std::shared_ptr<const Attachment>   a,
+                  std::shared_ptr<const Attachment>   b,
+                  double                              kappa);
+
+    /** Stored energy Pi(u). */
+    double
+    energy(const dealii::Vector<double> &u) const;
+    /** f += dPi/du. */
+    void
+    add_force(const dealii::Vector<double> &u, dealii::Vector<double> &f) const;
+    /** A += c d2Pi/du2 (entries must be in A's sparsity: see dofs()). */
+    void
+    add_tangent(double c, dealii::SparseMatrix<double> &A) const;
+    /** The DoFs the joint couples (for the sparsity pattern). */
+    std::vector<unsigned int>
+    dofs() const;
+
+    /** |g_t|: the translational violation (length). */
+    double
+    gap(const dealii::Vector<double> &u) const;
+    /** |g_d|: the axis misalignment (rad, for small values). */
+    double
+    tilt(const dealii::Vector<double> &u) const;
+    /** Relative rotation angle about the axis, theta_a - theta_b, in (-pi, pi]. */
+    double
+    relative_angle(const dealii::Vector<double> &u) const;
+
+    const std::string &
+    name() const
+    {
+      return joint_name;
+    }
+
+  private:
+    /** One linear constraint functional g_k(u) = sum coef_i u_i + offset, weighted by kappa_k. */
+    struct Row
+    {
+      std::vector<std::pair<unsigned int, double>> entries;
+      double                                       kappa;
+    };
+    double
+    value(const Row &row, const dealii::Vector<double> &u) const;
+
+    std::string                        joint_name;
+    std::shared_ptr<const Attachment>  a, b;
+    std::vector<Row>                   rows; ///< 3 translation, 3 director (+3 in-plane: fixed)
+  };
+} // namespace flexmbd

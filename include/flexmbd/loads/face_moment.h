@@ -1,0 +1,43 @@
+#pragma once
+
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <flexmbd/joints/attachment.h>
+#include <flexmbd/loads/amplitude.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flexmbd
+{
+  /**
+   * A moment M A(t) about an attachment's axis, working through the face's rotation angle
+   * theta(u) (design.md Sec. 4): virtual work M delta theta, so f_ext = M dtheta/du and the
+   * load stiffness is -M d2theta/du2 (doc/theory.md, Sec. 6). It follows the face as it
+   * turns; its work W = int M dtheta is part of W_ext.
+   */
+  class FaceMoment
+  {
+  public:
+    FaceMoment(std::shared_ptr<const Attachment> face,
+               double                            moment,
+               std::shared_ptr<const Amplitude>  amplitude);
+
+    /** f += M A(t) dtheta/du. */
+    void
+    add_force(double t, const dealii::Vector<double> &u, dealii::Vector<double> &f) const;
+    /** A += c d(-f)/du = -c M A(t) d2theta/du2. */
+    void
+    add_tangent(double t, const dealii::Vector<double> &u, double c,
+                dealii::SparseMatrix<double> &A) const;
+    std::vector<unsigned int>
+    dofs() const;
+
+  private:
+    std::shared_ptr<const Attachment> face;
+    double                            moment;
+    std::shared_ptr<const Amplitude>  amplitude;
+  };
+} // namespace flexmbd

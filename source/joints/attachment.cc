@@ -1,0 +1,161 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/joints/attachment.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace flexmbd
+{
+  using namespace dealii;
+
+  Attachment::Attachment(const std::string      &name,
+                         const DoFHandler<3>    &dofs,
+                         const Mapping<3>       &mapping,
+                         const types::boundary_id face,
+                         const Tensor<1, 3>     &axis,
+                         const Tensor<1, 3>     &inplane_direction)
+    : attachment_name(name)
+  {
+    check_input(axis.norm() > 0.0, "Attachment " + name + ": the axis has zero length");
+    e = axis / axis.norm();
+    const auto        &fe = dofs.get_fe();
+    const QGauss<2>    quadrature(fe.degree + 1);
+    FEFaceValues<3>    fe_face(mapping, fe, quadrature,
+                            update_values | update_quadrature_points | update_JxW_values |
+                              update_normal_vectors);
+    std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+
+    // Pass 1: area, centroid, mean normal, cell height, the body.
+    Tensor<1, 3> first_moment, normal_sum;
+    double       cell_volume = 0;
+    std::set<types::material_id> bodies;
+    for (const auto &cell : dofs.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
+          {
+            fe_face.reinit(cell, f);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                face_area += fe_face.JxW(q);
+                first_moment += fe_face.JxW(q) * fe_face.quadrature_point(q);
+                normal_sum += fe_face.JxW(q) * fe_face.normal_vector(q);
+              }
+            cell_volume += cell->measure();
+            bodies.insert(cell->material_id());
+          }
+    check_input(face_area > 0.0, "Attachment " + name + ": face tag " + std::to_string(face) +
+                                   " has no faces on the mesh boundary");
+    check_input(bodies.size() == 1,
+                "Attachment " + name + ": the face belongs to more than one body");
+    body_id  = *bodies.begin();
+    centroid = Point<3>(first_moment / face_area);
+    h        = cell_volume / face_area;
+    const Tensor<1, 3> n = normal_sum / normal_sum.norm();
+    if (inplane_direction.norm() > 0.0)
+      e_h = inplane_direction - (inplane_direction * e) * e;
+    else
+      e_h = cross_product_3d(e, n);
+    if (e_h.norm() < 1e-8)
+      {
+        // Axis along the normal: any direction normal to e lies in the face.
+        const Tensor<1, 3> trial = std::abs(e[0]) < 0.9 ? Tensor<1, 3>({1, 0, 0}) :
+                                                          Tensor<1, 3>({0, 1, 0});
+        e_h = trial - (trial * e) * e;
+      }
+    e_h /= e_h.norm();
+
+    // Pass 2: second moments and the DoF weights.
+    const double                                            w = 1.0 / face_area;
+    std::map<unsigned int, Weight>                          by_dof;
+    for (const auto &cell : dofs.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
+          {
+            fe_face.reinit(cell, f);
+            cell->get_dof_indices(indices);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                const Tensor<1, 3> r    = fe_face.quadrature_point(q) - centroid;
+                const double       zeta = r * e, eta = r * e_h, wJxW = w * fe_face.JxW(q);
+                I_zeta += wJxW * zeta * zeta;
+                I_eta += wJxW * eta * eta;
+                for (unsigned int i = 0; i < indices.size(); ++i)
+                  {
+                    const double N = fe_face.shape_value(i, q);
+                    if (N == 0.0)
+                      continue;
+                    Weight &wt   = by_dof[indices[i]];
+                    wt.dof       = indices[i];
+                    wt.component = fe.system_to_component_index(i).first;
+                    wt.translation += wJxW * N;
+                    wt.axial += wJxW * zeta * N;
+                    wt.inplane += wJxW * eta * N;
+                  }
+              }
+          }
+    check_input(I_zeta > 1e-12 * face_area,
+                "Attachment " + name +
+                  ": the face has no extent along the axis, so the axis director is undefined "
+                  "(a revolute joint needs a face that contains its axis direction)");
+    for (auto &[dof, wt] : by_dof)
+      {
+        wt.axial /= I_zeta;
+        wt.inplane /= I_eta;
+        dof_weights.push_back(wt);
+      }
+  }
+
+  Tensor<1, 3>
+  Attachment::translation(const Vector<double> &u) const
+  {
+    Tensor<1, 3> t;
+    for (const auto &w : dof_weights)
+      t[w.component] += w.translation * u[w.dof];
+    return t;
+  }
+
+  Tensor<1, 3>
+  Attachment::axis_director(const Vector<double> &u) const
+  {
+    Tensor<1, 3> d = e;
+    for (const auto &w : dof_weights)
+      d[w.component] += w.axial * u[w.dof];
+    return d;
+  }
+
+  Tensor<1, 3>
+  Attachment::inplane_director(const Vector<double> &u) const
+  {
+    Tensor<1, 3> d = e_h;
+    for (const auto &w : dof_weights)
+      d[w.component] += w.inplane * u[w.dof];
+    return d;
+  }
+
+  double
+  Attachment::angle(const Vector<double> &u) const
+  {
+    const Tensor<1, 3> d = inplane_director(u);
+    return std::atan2(d * cross_product_3d(e, e_h), d * e_h);
+  }
+
+  Tensor<1, 3>
+  Attachment::angle_gradient(const Vector<double> &u, Tensor<2, 3> *hessian) const
+  {
+    // theta = atan2(y, x), x = d.e_h, y = d.e_perp: grad = (x e_perp - y e_h) / r^2.
+    const Tensor<1, 3> d      = inplane_director(u);
+    const Tensor<1, 3> e_perp = cross_product_3d(e, e_h);
+    const double       x = d * e_h, y = d * e_perp, r2 = x * x + y * y;
+    if (hessian != nullptr)
+      {
+        const double r4 = r2 * r2;
+        *hessian        = (2.0 * x * y / r4) * (outer_product(e_h, e_h) - outer_product(e_perp, e_perp)) +
+                   ((y * y - x * x) / r4) * (outer_product(e_h, e_perp) + outer_product(e_perp, e_h));
+      }
+    return (x * e_perp - y * e_h) / r2;
+  }
+} // namespace flexmbd

@@ -1,0 +1,134 @@
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/joints/revolute_joint.h>
+
+#include <cmath>
+#include <map>
+
+namespace flexmbd
+{
+  using namespace dealii;
+
+  RevoluteJoint::RevoluteJoint(const std::string                &name,
+                               const Type                        type,
+                               std::shared_ptr<const Attachment> a_,
+                               std::shared_ptr<const Attachment> b_,
+                               const double                      kappa)
+    : joint_name(name)
+    , a(std::move(a_))
+    , b(std::move(b_))
+  {
+    check_input(kappa > 0.0, "Joint " + name + ": the penalty stiffness must be > 0");
+    if (b)
+      {
+        const double size = std::sqrt(a->area());
+        check_input(a->reference_point().distance(b->reference_point()) <= 1e-6 * size,
+                    "Joint " + name + ": faces " + a->name() + " and " + b->name() +
+                      " do not meet at one point (centroids " +
+                      std::to_string(a->reference_point().distance(b->reference_point())) +
+                      " apart)");
+        check_input(std::abs(std::abs(a->axis() * b->axis()) - 1.0) < 1e-12,
+                    "Joint " + name + ": the two faces were given different axes");
+      }
+    // The director rows carry I_zeta so that both terms are energies of the same kind.
+    const double I_zeta = b ? 0.5 * (a->axial_inertia() + b->axial_inertia()) : a->axial_inertia();
+    const auto   add_rows = [&](auto weight_of, const double k) {
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          std::map<unsigned int, double> entries;
+          for (const auto &w : a->weights())
+            if (w.component == c)
+              entries[w.dof] += weight_of(w);
+          if (b)
+            for (const auto &w : b->weights())
+              if (w.component == c)
+                entries[w.dof] -= weight_of(w);
+          rows.push_back({{entries.begin(), entries.end()}, k});
+        }
+    };
+    add_rows([](const Attachment::Weight &w) { return w.translation; }, kappa);
+    add_rows([](const Attachment::Weight &w) { return w.axial; }, kappa * I_zeta);
+    if (type == Type::fixed)
+      {
+        const double I_eta_weight = kappa * I_zeta;
+        add_rows([](const Attachment::Weight &w) { return w.inplane; }, I_eta_weight);
+      }
+  }
+
+  double
+  RevoluteJoint::value(const Row &row, const Vector<double> &u) const
+  {
+    double g = 0;
+    for (const auto &[dof, c] : row.entries)
+      g += c * u[dof];
+    return g;
+  }
+
+  double
+  RevoluteJoint::energy(const Vector<double> &u) const
+  {
+    double pi = 0;
+    for (const auto &row : rows)
+      {
+        const double g = value(row, u);
+        pi += 0.5 * row.kappa * g * g;
+      }
+    return pi;
+  }
+
+  void
+  RevoluteJoint::add_force(const Vector<double> &u, Vector<double> &f) const
+  {
+    for (const auto &row : rows)
+      {
+        const double kg = row.kappa * value(row, u);
+        for (const auto &[dof, c] : row.entries)
+          f[dof] += kg * c;
+      }
+  }
+
+  void
+  RevoluteJoint::add_tangent(const double c, SparseMatrix<double> &A) const
+  {
+    for (const auto &row : rows)
+      for (const auto &[i, ci] : row.entries)
+        for (const auto &[j, cj] : row.entries)
+          A.add(i, j, c * row.kappa * ci * cj);
+  }
+
+  std::vector<unsigned int>
+  RevoluteJoint::dofs() const
+  {
+    std::vector<unsigned int> result;
+    for (const auto &w : a->weights())
+      result.push_back(w.dof);
+    if (b)
+      for (const auto &w : b->weights())
+        result.push_back(w.dof);
+    return result;
+  }
+
+  double
+  RevoluteJoint::gap(const Vector<double> &u) const
+  {
+    double g2 = 0;
+    for (unsigned int k = 0; k < 3; ++k)
+      g2 += std::pow(value(rows[k], u), 2);
+    return std::sqrt(g2);
+  }
+
+  double
+  RevoluteJoint::tilt(const Vector<double> &u) const
+  {
+    double g2 = 0;
+    for (unsigned int k = 3; k < 6; ++k)
+      g2 += std::pow(value(rows[k], u), 2);
+    return std::sqrt(g2);
+  }
+
+  double
+  RevoluteJoint::relative_angle(const Vector<double> &u) const
+  {
+    const double theta = a->angle(u) - (b ? b->angle(u) : 0.0);
+    return std::remainder(theta, 2.0 * M_PI);
+  }
+} // namespace flexmbd

@@ -1,0 +1,49 @@
+#include <flexmbd/loads/face_moment.h>
+
+namespace flexmbd
+{
+  FaceMoment::FaceMoment(std::shared_ptr<const Attachment> face,
+                         const double                      moment,
+                         std::shared_ptr<const Amplitude>  amplitude)
+    : face(std::move(face))
+    , moment(moment)
+    , amplitude(std::move(amplitude))
+  {}
+
+  void
+  FaceMoment::add_force(const double                  t,
+                        const dealii::Vector<double> &u,
+                        dealii::Vector<double>       &f) const
+  {
+    const double       M    = moment * amplitude->value(t);
+    const Tensor<1, 3> grad = face->angle_gradient(u);
+    // d theta / d u_i = grad . d(d_h)/du_i = grad[c_i] * inplane weight of i.
+    for (const auto &w : face->weights())
+      f[w.dof] += M * grad[w.component] * w.inplane;
+  }
+
+  void
+  FaceMoment::add_tangent(const double                  t,
+                          const dealii::Vector<double> &u,
+                          const double                  c,
+                          dealii::SparseMatrix<double> &A) const
+  {
+    const double M = moment * amplitude->value(t);
+    if (M == 0.0)
+      return;
+    Tensor<2, 3> hessian;
+    face->angle_gradient(u, &hessian);
+    for (const auto &wi : face->weights())
+      for (const auto &wj : face->weights())
+        A.add(wi.dof, wj.dof, -c * M * hessian[wi.component][wj.component] * wi.inplane * wj.inplane);
+  }
+
+  std::vector<unsigned int>
+  FaceMoment::dofs() const
+  {
+    std::vector<unsigned int> result;
+    for (const auto &w : face->weights())
+      result.push_back(w.dof);
+    return result;
+  }
+} // namespace flexmbd
