@@ -16,8 +16,8 @@ def prm(name):
     return os.path.join(SOURCE, 'prm', name)
 
 
-def run(input_file, output_dir, sets=(), expect_ok=True):
-    """Run a model; return its history columns."""
+def run(input_file, output_dir, sets=(), with_output=False):
+    """Run a model; return its history columns (and its screen output if asked)."""
     cmd = [FLEXMBD, 'run', input_file, '--set', 'Output directory=' + output_dir]
     for s in sets:
         cmd += ['--set', s]
@@ -26,7 +26,8 @@ def run(input_file, output_dir, sets=(), expect_ok=True):
     if p.returncode != 0:
         print(p.stdout[-3000:], p.stderr[-3000:])
         raise SystemExit('flexmbd failed: ' + ' '.join(cmd))
-    return read_history(os.path.join(output_dir, 'history.csv'))
+    history = read_history(os.path.join(output_dir, 'history.csv'))
+    return (history, p.stdout) if with_output else history
 
 
 def check_below(what, value, bound):

@@ -1,0 +1,62 @@
+"""A single bar hinged to the ground and driven by a smoothly rising moment, with a stiff
+material (E x 1000): its rotation follows the closed-form rigid pendulum
+theta(t) = (M0 / I_A) int_0^t int_0^s S(r / tau) dr ds, I_A = m (L^2/3 + a^2/12), to 0.1 %
+through a rotation of about 70 degrees; the hinge stays closed; W_ext = E_kin + E_int."""
+import math
+import numpy as np
+from _harness import run, prm, check_close, check_below, finish
+
+rho, a, L, M0, tau = 7.8e-9, 10.0, 400.0, 2e4, 0.01
+m = rho * a * a * L
+I_A = m * (L**2 / 3 + a**2 / 12)
+
+
+def theta_exact(t):
+    x = min(t / tau, 1.0)
+    th = tau**2 * (0.5 * x**5 - 0.5 * x**6 + x**7 / 7)  # double integral of the smooth step
+    if t > tau:
+        th = tau**2 / 7 + 0.5 * tau * (t - tau) + 0.5 * (t - tau)**2
+    return M0 / I_A * th
+
+
+h = run(prm('pendulum.prm'), 'pendulum', ["Body BAR/Young's modulus=7e7"])
+t = h['time']
+theta = np.unwrap(np.arctan2(h['TIP_uy'], L + h['TIP_ux']))
+for tt in [0.02, 0.035, 0.05]:
+    i = int(np.argmin(abs(t - tt)))
+    check_close(f'rotation at t = {t[i]:.3f} s (rad)', theta[i], theta_exact(t[i]), 1e-3)
+check_close('joint angle output HINGE_angle at the end (rad)', h['HINGE_angle'][-1], theta[-1], 1e-3)
+check_below('hinge gap / L', h['HINGE_gap'].max() / L, 1e-6)
+check_below('|E_total| / W_ext at the end', abs(h['E_total'][-1]) / h['W_ext'][-1], 2e-3)
+check_close('W_ext vs the rigid kinetic energy I_A omega^2 / 2',
+            h['W_ext'][-1], 0.5 * I_A * (M0 / I_A * (0.5 * tau + (t[-1] - tau)))**2, 2e-3)
+
+# Newton with the joint and the follower moment stays quadratic: on the flexible bar with
+# large increments (0.1 rad per increment), the order estimated from three successive
+# corrections, log(c_(k+1)/c_k) / log(c_k/c_(k-1)), is about 2 in the terminal phase.
+h, screen = run(prm('pendulum.prm'), 'pendulum_newton',
+                ['Time integration/Time step size=2e-3', 'Time integration/End time=0.03',
+                 'Output/Output interval=0', 'Newton/Verbose=true',
+                 'Newton/Residual tolerance=1e-10', 'Newton/Correction tolerance=1e-10'],
+                with_output=True)
+tables, current = [], []
+for line in screen.splitlines():
+    parts = line.split()
+    if len(parts) == 3 and parts[0].isdigit():
+        if parts[0] == '0' and current:
+            tables.append(current)
+            current = []
+        current.append(float(parts[2]))
+tables.append(current)
+counts = [len(t) - 1 for t in tables]
+print(f'  Newton iterations per increment: {counts}')
+orders = []
+for c in tables:
+    c = c[1:]  # corrections after iteration 1, 2, ...
+    for k in range(1, len(c) - 1):
+        if c[k - 1] < 1e-3 and c[k + 1] > 1e-12:  # terminal phase, above round-off
+            orders.append(np.log(c[k + 1] / c[k]) / np.log(c[k] / c[k - 1]))
+print(f'  observed orders: {", ".join(f"{q:.2f}" for q in orders)}')
+check_below('-(smallest observed Newton order)', -min(orders), -1.8)
+check_below('most iterations in one increment', max(counts), 8)
+finish()
