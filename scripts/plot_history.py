@@ -1,5 +1,8 @@
 """Plot a flexmbd history.csv: energies, probe displacements and station von Mises stresses,
-as PNG files next to it (energies.png, displacements.png, von_mises.png)."""
+as PNG files next to it (energies.png, displacements.png, von_mises.png).
+
+usage: plot_history.py history.csv [--probes B,C] [--stations P1,Q1,L1]
+(default: every probe and station in the file)"""
 import os
 import sys
 
@@ -11,6 +14,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from history import read_history  # noqa: E402
 
 path = sys.argv[1]
+chosen = {'--probes': None, '--stations': None}
+for flag in chosen:
+    if flag in sys.argv:
+        chosen[flag] = sys.argv[sys.argv.index(flag) + 1].split(',')
 out = os.path.dirname(os.path.abspath(path))
 h = read_history(path)
 t = h['time']
@@ -26,7 +33,7 @@ ax.grid(alpha=0.3)
 fig.tight_layout()
 fig.savefig(os.path.join(out, 'energies.png'), dpi=120)
 
-probes = sorted({c[:-3] for c in h if c.endswith('_ux')})
+probes = chosen['--probes'] or sorted({c[:-3] for c in h if c.endswith('_ux')})
 if probes:
     fig, ax = plt.subplots(figsize=(7, 4))
     for p in probes:
@@ -39,7 +46,8 @@ if probes:
     fig.tight_layout()
     fig.savefig(os.path.join(out, 'displacements.png'), dpi=120)
 
-stations = [c for c in h if c.endswith('_vm')]
+stations = [s + '_vm' for s in chosen['--stations']] if chosen['--stations'] else \
+    [c for c in h if c.endswith('_vm')]
 if stations:
     fig, ax = plt.subplots(figsize=(7, 4))
     for s in stations:

@@ -5,6 +5,6 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
 export OPENBLAS_NUM_THREADS=1
 cd "$root"
-main_job=prm/cantilever_dynamic.prm
-./build/flexmbd run "$main_job"
-/usr/bin/python3 scripts/plot_history.py output/cantilever_dynamic/history.csv
+# The three-bar mechanism of shared/benchmark/three_bar.md, full 0.25 s, default mesh.
+./build/flexmbd run prm/three_bar.prm
+/usr/bin/python3 scripts/plot_history.py output/three_bar/history.csv --probes B,C --stations P1,Q1,L1

@@ -303,6 +303,15 @@ namespace flexmbd
     prm.declare_entry("Maximum iterations", "15", Patterns::Integer(1),
                       "Iterations before the increment is cut back.");
     prm.declare_entry("Verbose", "false", Patterns::Bool(), "Print the iteration table.");
+    prm.declare_entry("Tangent update", "Every iteration",
+                      Patterns::Selection("Every iteration|Adaptive"),
+                      "Every iteration: full Newton-Raphson (quadratic). Adaptive: keep the "
+                      "factorized tangent, also over increments of equal size, while each "
+                      "iteration reduces the residual by at least the contraction factor; renew "
+                      "it when not (modified Newton: same tolerances, fewer factorizations).");
+    prm.declare_entry("Contraction factor", "0.25", Patterns::Double(0, 1),
+                      "Adaptive: the residual reduction per iteration below which the kept "
+                      "tangent is renewed.");
     prm.leave_subsection();
 
     prm.enter_subsection("Linear solver");

@@ -404,6 +404,8 @@ namespace flexmbd
     np.correction_tolerance = input.get_double("Newton/Correction tolerance");
     np.max_iterations       = input.get_integer("Newton/Maximum iterations");
     np.verbose              = input.get_bool("Newton/Verbose");
+    np.full_newton          = input.get("Newton/Tangent update") == "Every iteration";
+    np.contraction_for_reuse = input.get_double("Newton/Contraction factor");
     const double end_time   = input.get_double("Time integration/End time");
     const double dt0        = input.get_double("Time integration/Time step size");
     const bool   automatic  = input.get_bool("Time integration/Automatic increments");

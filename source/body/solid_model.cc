@@ -1,4 +1,5 @@
 #include <deal.II/base/timer.h>
+#include <deal.II/base/work_stream.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -9,6 +10,7 @@
 #include <flexmbd/body/solid_model.h>
 
 #include <chrono>
+#include <mutex>
 
 namespace flexmbd
 {
@@ -356,101 +358,143 @@ namespace flexmbd
         current_displacement = u;
         eulerian = std::make_unique<MappingQEulerian<3>>(fe.degree, dofs, current_displacement);
       }
-    FEValues<3> fe_values(current ? static_cast<const Mapping<3> &>(*eulerian) : mapping,
-                          fe,
-                          quadrature,
-                          update_gradients | update_JxW_values);
-
+    const Mapping<3> &cell_mapping = current ? static_cast<const Mapping<3> &>(*eulerian) : mapping;
     const unsigned int n_local = fe.n_dofs_per_cell();
     const unsigned int n_q     = quadrature.size();
     const double       beta_R  = damping.stiffness_coefficient;
-    std::vector<types::global_dof_index> indices(n_local);
-    Vector<double>        local_u(n_local), local_v(n_local);
-    Vector<double>        cell_internal(n_local), cell_damping(n_local);
-    FullMatrix<double>    cell_matrix(n_local, n_local);
-    std::vector<unsigned int>          component(n_local);
+    const bool         with_matrix = assemble_matrix && stiffness_on;
+    std::vector<unsigned int> component(n_local);
     for (unsigned int i = 0; i < n_local; ++i)
       component[i] = fe.system_to_component_index(i).first;
-    std::vector<Tensor<1, 3>>          grad(n_local);
-    std::vector<SymmetricTensor<2, 3>> B(n_local), CB(n_local);
 
-    for (const auto &cell : dofs.active_cell_iterators())
-      {
-        fe_values.reinit(cell);
-        cell->get_dof_indices(indices);
-        for (unsigned int i = 0; i < n_local; ++i)
-          {
-            local_u[i] = u[indices[i]];
-            local_v[i] = v.size() ? v[indices[i]] : 0.0;
-          }
-        cell_internal = 0.0;
-        cell_damping  = 0.0;
-        if (assemble_matrix)
-          cell_matrix = 0.0;
-        const Material &mat = material(cell->material_id());
+    // Cells are processed in parallel (WorkStream); each thread has its own scratch, and the
+    // copier adds the cell contributions to the global objects one cell at a time.
+    struct Scratch
+    {
+      Scratch(const Mapping<3> &m, const FiniteElement<3> &fe, const Quadrature<3> &q)
+        : fe_values(m, fe, q, update_gradients | update_JxW_values)
+        , local_u(fe.n_dofs_per_cell())
+        , local_v(fe.n_dofs_per_cell())
+        , grad(fe.n_dofs_per_cell())
+        , B(fe.n_dofs_per_cell())
+        , CB(fe.n_dofs_per_cell())
+      {}
+      Scratch(const Scratch &other)
+        : Scratch(other.fe_values.get_mapping(), other.fe_values.get_fe(),
+                  other.fe_values.get_quadrature())
+      {}
+      FEValues<3>                        fe_values;
+      Vector<double>                     local_u, local_v;
+      std::vector<Tensor<1, 3>>          grad;
+      std::vector<SymmetricTensor<2, 3>> B, CB;
+    };
+    struct Copy
+    {
+      std::vector<types::global_dof_index> indices;
+      Vector<double>                       internal, damping;
+      FullMatrix<double>                   matrix;
+      double                               energy = 0.0;
+    };
+    std::mutex  failure_mutex;
+    std::string failure;
 
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            Tensor<2, 3> grad_u, grad_v;
-            for (unsigned int i = 0; i < n_local; ++i)
-              {
-                grad[i] = fe_values.shape_grad(i, q);
-                for (unsigned int d = 0; d < 3; ++d)
-                  {
-                    grad_u[component[i]][d] += local_u[i] * grad[i][d];
-                    grad_v[component[i]][d] += local_v[i] * grad[i][d];
-                  }
-              }
-            const KernelResponse r =
-              kinematics->evaluate(mat, grad_u, grad_v, beta_R, assemble_matrix && stiffness_on);
-            const double JxW = fe_values.JxW(q);
-            forces.strain_energy += r.energy_density * JxW;
-            for (unsigned int i = 0; i < n_local; ++i)
-              {
-                const unsigned int c = component[i];
-                double             f = 0.0, fd = 0.0;
-                for (unsigned int d = 0; d < 3; ++d)
-                  {
-                    f += r.stress[c][d] * grad[i][d];
-                    fd += r.viscous_stress[c][d] * grad[i][d];
-                  }
-                cell_internal[i] += f * JxW;
-                cell_damping[i] += fd * JxW;
-              }
-            if (!(assemble_matrix && stiffness_on))
-              continue;
-            // B_i = sym(strain_map^T (e_c x g_i)) = sym(row_c(strain_map) x g_i) (theory Eq. 11)
-            for (unsigned int i = 0; i < n_local; ++i)
-              {
-                const Tensor<1, 3> row = r.strain_map[component[i]];
-                B[i]  = symmetrize(outer_product(row, grad[i]));
-                CB[i] = r.tangent * B[i];
-              }
-            for (unsigned int i = 0; i < n_local; ++i)
-              {
-                const Tensor<1, 3> sigma_g = r.geometric_stress * grad[i];
-                for (unsigned int j = i; j < n_local; ++j)
-                  {
-                    double k = c_material * (CB[i] * B[j]);
-                    if (component[i] == component[j])
-                      k += c_geometric * (sigma_g * grad[j]);
-                    cell_matrix(i, j) += k * JxW;
-                  }
-              }
-          }
-        for (unsigned int i = 0; i < n_local; ++i)
-          {
-            forces.internal[indices[i]] += cell_internal[i];
-            forces.damping[indices[i]] += cell_damping[i];
-          }
-        if (assemble_matrix && stiffness_on)
-          {
+    const auto worker = [&](const typename DoFHandler<3>::active_cell_iterator &cell,
+                            Scratch &scratch, Copy &copy) {
+      copy.indices.resize(n_local);
+      copy.internal.reinit(n_local);
+      copy.damping.reinit(n_local);
+      if (with_matrix)
+        copy.matrix.reinit(n_local, n_local);
+      copy.energy = 0.0;
+      try
+        {
+          auto &fe_values = scratch.fe_values;
+          auto &grad      = scratch.grad;
+          fe_values.reinit(cell);
+          cell->get_dof_indices(copy.indices);
+          for (unsigned int i = 0; i < n_local; ++i)
+            {
+              scratch.local_u[i] = u[copy.indices[i]];
+              scratch.local_v[i] = v.size() ? v[copy.indices[i]] : 0.0;
+            }
+          const Material &mat = material(cell->material_id());
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              Tensor<2, 3> grad_u, grad_v;
+              for (unsigned int i = 0; i < n_local; ++i)
+                {
+                  grad[i] = fe_values.shape_grad(i, q);
+                  for (unsigned int d = 0; d < 3; ++d)
+                    {
+                      grad_u[component[i]][d] += scratch.local_u[i] * grad[i][d];
+                      grad_v[component[i]][d] += scratch.local_v[i] * grad[i][d];
+                    }
+                }
+              const KernelResponse r = kinematics->evaluate(mat, grad_u, grad_v, beta_R, with_matrix);
+              const double JxW = fe_values.JxW(q);
+              copy.energy += r.energy_density * JxW;
+              for (unsigned int i = 0; i < n_local; ++i)
+                {
+                  const unsigned int c = component[i];
+                  double             f = 0.0, fd = 0.0;
+                  for (unsigned int d = 0; d < 3; ++d)
+                    {
+                      f += r.stress[c][d] * grad[i][d];
+                      fd += r.viscous_stress[c][d] * grad[i][d];
+                    }
+                  copy.internal[i] += f * JxW;
+                  copy.damping[i] += fd * JxW;
+                }
+              if (!with_matrix)
+                continue;
+              // B_i = sym(strain_map^T (e_c x g_i)) = sym(row_c(strain_map) x g_i) (theory Eq. 11)
+              for (unsigned int i = 0; i < n_local; ++i)
+                {
+                  const Tensor<1, 3> row = r.strain_map[component[i]];
+                  scratch.B[i]  = symmetrize(outer_product(row, grad[i]));
+                  scratch.CB[i] = r.tangent * scratch.B[i];
+                }
+              for (unsigned int i = 0; i < n_local; ++i)
+                {
+                  const Tensor<1, 3> sigma_g = r.geometric_stress * grad[i];
+                  for (unsigned int j = i; j < n_local; ++j)
+                    {
+                      double k = c_material * (scratch.CB[i] * scratch.B[j]);
+                      if (component[i] == component[j])
+                        k += c_geometric * (sigma_g * grad[j]);
+                      copy.matrix(i, j) += k * JxW;
+                    }
+                }
+            }
+          if (with_matrix)
             for (unsigned int i = 0; i < n_local; ++i)
               for (unsigned int j = 0; j < i; ++j)
-                cell_matrix(i, j) = cell_matrix(j, i);
-            tangent_matrix.add(indices, cell_matrix);
-          }
-      }
+                copy.matrix(i, j) = copy.matrix(j, i);
+        }
+      catch (const SolverError &e)
+        {
+          // Reported after the loop: exceptions must not cross the thread pool.
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          failure = e.what();
+          copy.indices.clear();
+        }
+    };
+    const auto copier = [&](const Copy &copy) {
+      if (copy.indices.empty())
+        return;
+      forces.strain_energy += copy.energy;
+      for (unsigned int i = 0; i < n_local; ++i)
+        {
+          forces.internal[copy.indices[i]] += copy.internal[i];
+          forces.damping[copy.indices[i]] += copy.damping[i];
+        }
+      if (with_matrix)
+        tangent_matrix.add(copy.indices, copy.matrix);
+    };
+    WorkStream::run(dofs.begin_active(), dofs.end(), worker, copier,
+                    Scratch(cell_mapping, fe, quadrature), Copy());
+    if (!failure.empty())
+      throw SolverError(failure);
 
     // Mass-proportional damping alpha_R M v.
     if (damping.mass_coefficient != 0.0 && v.size() == n)

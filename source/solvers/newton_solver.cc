@@ -21,23 +21,27 @@ namespace flexmbd
   {}
 
   NewtonSolver::Result
-  NewtonSolver::solve(const Problem &problem, const unsigned int n_dofs) const
+  NewtonSolver::solve(const Problem &problem, const unsigned int n_dofs, const bool have_tangent) const
   {
     Result                 result;
     dealii::Vector<double> residual(n_dofs), du(n_dofs);
     double                 correction = std::numeric_limits<double>::infinity();
+    double                 previous   = std::numeric_limits<double>::infinity();
+    bool                   refresh    = parameters.full_newton || !have_tangent;
     if (parameters.verbose)
       out << "      iter   |R|/scale     |du|/|du_inc|\n";
     for (unsigned int it = 0;; ++it)
       {
-        const bool   may_iterate = it < parameters.max_iterations;
-        const double scale       = problem.residual(residual, may_iterate);
-        const double r           = residual.l2_norm() / std::max(scale, 1e-300);
-        result.residual          = r;
-        result.iterations        = it;
+        const bool may_iterate = it < parameters.max_iterations;
+        double     scale       = problem.residual(residual, refresh && may_iterate);
+        result.tangents += (refresh && may_iterate) ? 1 : 0;
+        double r = residual.l2_norm() / std::max(scale, 1e-300);
+        result.residual   = r;
+        result.iterations = it;
         if (parameters.verbose)
           out << "      " << std::setw(4) << it << "   " << std::scientific
-              << std::setprecision(3) << r << "   " << (it == 0 ? 0.0 : correction) << '\n'
+              << std::setprecision(3) << r << "   " << (it == 0 ? 0.0 : correction)
+              << (refresh ? "" : "   (kept tangent)") << '\n'
               << std::defaultfloat;
         if (!std::isfinite(r))
           return result;
@@ -52,9 +56,18 @@ namespace flexmbd
           }
         if (!may_iterate)
           return result;
+        // Modified Newton: a kept tangent that no longer contracts the residual is renewed
+        // here, at the current iterate.
+        if (!refresh && it > 0 && r > parameters.contraction_for_reuse * previous)
+          {
+            scale = problem.residual(residual, true);
+            ++result.tangents;
+          }
+        previous = r;
         problem.solve(du, residual);
         problem.update(du);
         correction = du.l2_norm() / std::max(problem.increment_norm(), 1e-300);
+        refresh    = parameters.full_newton;
       }
   }
 } // namespace flexmbd

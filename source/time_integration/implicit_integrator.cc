@@ -95,6 +95,7 @@ namespace flexmbd
         // M a_0 = f_ext - f_int - f_d at the prescribed initial state.
         const TangentCoefficients mass_only{1.0, 0.0, 0.0};
         system.evaluate(state.time, state.u, state.v, forces_old, &mass_only);
+        last_coefficients = mass_only;
         Vector<double> rhs(forces_old.external);
         rhs -= forces_old.internal;
         rhs -= forces_old.damping;
@@ -214,7 +215,11 @@ namespace flexmbd
     NewtonSolver::Result newton_result;
     try
       {
-        newton_result = newton.solve(problem, n);
+        const bool same = coefficients.mass == last_coefficients.mass &&
+                          coefficients.damping == last_coefficients.damping &&
+                          coefficients.stiffness == last_coefficients.stiffness;
+        last_coefficients = coefficients; // any assembly in this step uses them
+        newton_result     = newton.solve(problem, n, same);
       }
     catch (const SolverError &e)
       {

@@ -67,6 +67,29 @@ cases = [
      ['Newton did not converge', 'Time integration/Time step size']),
 ]
 
+# Joint inputs: the three-bar model with one mistake each.
+three_bar = os.path.join(SOURCE, 'prm', 'three_bar.prm')
+coarse = ['--set', 'Mesh/Elements along=4']
+cases += [
+    ('joint naming a missing face', three_bar, coarse + ['--set', 'Joint B/Other face=Q_X'], 2,
+     ['Joint B/Other face', "'Q_X'", 'Q_B']),
+    ('joint on a face of an unknown body', three_bar, coarse + ['--set', 'Joint A/Face=R_A'], 2,
+     ['Joint A/Face', "'R_A'"]),
+    ('non-positive penalty factor', three_bar, coarse + ['--set', 'Joint C/Penalty factor=0'], 2,
+     ['Joint C/Penalty factor must be > 0']),
+    ('zero-length axis', three_bar, coarse + ['--set', 'Joint D/Axis=0, 0, 0'], 2,
+     ['Joint D/Axis', 'zero length']),
+    ('faces claimed by two joints with different axes', three_bar,
+     coarse + ['--set', 'Joint D/Face=P_A', '--set', 'Joint D/Axis=0, 1, 0'], 2,
+     ['Joint D', 'P_A', 'also used by Joint A']),
+    ('joint faces that do not meet', three_bar, coarse + ['--set', 'Joint B/Other face=Q_C'], 2,
+     ['Joint B', 'do not meet at one point']),
+    ('moment without a direction', three_bar, coarse + ['--set', 'Load DRIVE/Vector=0, 0, 0'], 2,
+     ['Load DRIVE/Vector', 'nonzero']),
+    ('chord naming an unknown probe', three_bar, coarse + ['--set', 'Probe P1/Chord=A, X'], 2,
+     ['Probe P1/Chord', "'X'"]),
+]
+
 failures = 0
 for name, prm, extra, code, needles in cases:
     out_dir = os.path.join(work, 'out_' + name.replace(' ', '_'))

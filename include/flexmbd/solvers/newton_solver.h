@@ -22,6 +22,11 @@ namespace flexmbd
       double       correction_tolerance = 1e-6; ///< |du| / |increment|
       unsigned int max_iterations       = 15;
       bool         verbose              = false; ///< print the iteration table
+      /** true: a new tangent every iteration (full Newton). false: keep the factorized tangent,
+       *  also across increments, while the residual contracts by at least
+       *  contraction_for_reuse per iteration; refresh it when it does not (modified Newton). */
+      bool   full_newton           = true;
+      double contraction_for_reuse = 0.25;
     };
 
     /** What the caller provides for one solve. */
@@ -45,13 +50,18 @@ namespace flexmbd
     {
       bool         converged  = false;
       unsigned int iterations = 0;
+      unsigned int tangents   = 0; ///< tangents assembled
       double       residual   = 0.0; ///< last normalized residual
     };
 
     NewtonSolver(const Parameters &parameters, std::ostream &out);
 
+    /**
+     * @param have_tangent whether a factorized tangent valid for this problem's coefficients
+     *                     already exists (modified Newton may start from it)
+     */
     Result
-    solve(const Problem &problem, unsigned int n_dofs) const;
+    solve(const Problem &problem, unsigned int n_dofs, bool have_tangent = false) const;
 
   private:
     Parameters    parameters;

@@ -118,7 +118,8 @@ namespace flexmbd
     double             beta_nm   = 0.25;
     double             gamma_nm  = 0.5;
 
-    SystemForces   forces_old; ///< forces at the last accepted state
+    SystemForces        forces_old; ///< forces at the last accepted state
+    TangentCoefficients last_coefficients{-1.0, -1.0, -1.0}; ///< of the system's factorization
     Vector<double> reactions_old;
     Energies       energy;
   };
