@@ -520,7 +520,7 @@ namespace flexmbd
     for (const auto &s : stations)
       columns.push_back(s.name() + "_vm");
     for (const auto &j : joints)
-      for (const char *q : {"_angle", "_gap", "_tilt"})
+      for (const char *q : {"_angle", "_gap", "_tilt", "_Fx", "_Fy", "_Fz", "_Mtilt"})
         columns.push_back(j->name() + q);
     std::vector<double> joint_angles(joints.size(), 0.0);
     HistoryWriter history(dir + "/history.csv",
@@ -566,8 +566,10 @@ namespace flexmbd
           // Unwrap: the joint turns by less than pi between two output rows.
           const double raw = joints[k]->relative_angle(state.u);
           joint_angles[k] += std::remainder(raw - std::remainder(joint_angles[k], 2 * M_PI), 2 * M_PI);
+          const Tensor<1, 3> F = joints[k]->reaction_force(state.u);
           row.insert(row.end(),
-                     {joint_angles[k], joints[k]->gap(state.u), joints[k]->tilt(state.u)});
+                     {joint_angles[k], joints[k]->gap(state.u), joints[k]->tilt(state.u), F[0],
+                      F[1], F[2], joints[k]->reaction_moment(state.u)});
         }
       history.write_row(row);
     };

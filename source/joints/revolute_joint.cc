@@ -125,6 +125,24 @@ namespace flexmbd
     return std::sqrt(g2);
   }
 
+  Tensor<1, 3>
+  RevoluteJoint::reaction_force(const Vector<double> &u) const
+  {
+    Tensor<1, 3> f;
+    for (unsigned int k = 0; k < 3; ++k)
+      f[k] = -rows[k].kappa * value(rows[k], u);
+    return f;
+  }
+
+  double
+  RevoluteJoint::reaction_moment(const Vector<double> &u) const
+  {
+    double m2 = 0;
+    for (unsigned int k = 3; k < 6; ++k)
+      m2 += std::pow(rows[k].kappa * value(rows[k], u), 2);
+    return std::sqrt(m2);
+  }
+
   double
   RevoluteJoint::relative_angle(const Vector<double> &u) const
   {

@@ -57,8 +57,11 @@ namespace flexmbd
         if (!may_iterate)
           return result;
         // Modified Newton: a kept tangent that no longer contracts the residual is renewed
-        // here, at the current iterate.
-        if (!refresh && it > 0 && r > parameters.contraction_for_reuse * previous)
+        // here, at the current iterate. The first correction of an increment is allowed to
+        // contract poorly (the predictor's error in rotating stiff bars is removed by the
+        // second one); it must only not make things worse.
+        const double allowed = it == 1 ? 1.0 : parameters.contraction_for_reuse;
+        if (!refresh && it > 0 && r > allowed * previous)
           {
             scale = problem.residual(residual, true);
             ++result.tangents;

@@ -61,6 +61,12 @@ namespace flexmbd
     /** |g_d|: the axis misalignment (rad, for small values). */
     double
     tilt(const dealii::Vector<double> &u) const;
+    /** Force the joint applies to body a: -kappa g_t (force); body b gets the opposite. */
+    Tensor<1, 3>
+    reaction_force(const dealii::Vector<double> &u) const;
+    /** Magnitude of the moment that holds the axes together, kappa I_zeta |g_d| (force length). */
+    double
+    reaction_moment(const dealii::Vector<double> &u) const;
     /** Relative rotation angle about the axis, theta_a - theta_b, in (-pi, pi]. */
     double
     relative_angle(const dealii::Vector<double> &u) const;
