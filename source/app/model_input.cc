@@ -173,6 +173,13 @@ namespace flexmbd
       prm.declare_entry("Axis", "0, 0, 1", Patterns::Anything(), "Hinge axis direction.");
       prm.declare_entry("Enforcement", "Penalty", Patterns::Selection("Penalty"),
                         "How the constraint is enforced: Penalty (kappa = gamma E |face| / h).");
+      prm.declare_entry("Driven rotation", "0", Patterns::Double(),
+                        "Revolute only: a motion driver. The relative rotation about the axis "
+                        "follows Driven rotation x A(t) (rad) with A the Driver amplitude, held "
+                        "by a rotational penalty kappa I_zeta; history.csv gets NAME_drive_moment "
+                        "(the driving moment on the first body, force length).");
+      prm.declare_entry("Driver amplitude", "", Patterns::Anything(),
+                        "Amplitude of the driven rotation; empty: no driver.");
       prm.declare_entry("Penalty factor", "100", Patterns::Double(),
                         "gamma > 0, dimensionless; E is the larger Young's modulus of the two "
                         "bodies, |face| the face area, h the cell height at the face. history.csv "

@@ -336,6 +336,19 @@ namespace flexmbd
             auto joint = std::make_shared<RevoluteJoint>(name, type, a, b, kappa);
             solid->add_joint(joint);
             joints.push_back(joint);
+            const std::string driver_amplitude = input.get(s + "Driver amplitude");
+            if (!driver_amplitude.empty())
+              {
+                check_input(type == RevoluteJoint::Type::revolute,
+                            ctx + ": only a Revolute joint can be driven");
+                // The rotational penalty matches the director term of the joint (Eq. 22).
+                auto driver = std::make_shared<RotationDriver>(
+                  name, a, b, input.get_double(s + "Driven rotation"),
+                  amplitude(driver_amplitude, ctx + "/Driver amplitude"),
+                  kappa * a->axial_inertia());
+                solid->add_rotation_driver(driver);
+                drivers.push_back(driver);
+              }
           }
         catch (const InputError &e)
           {
@@ -522,6 +535,8 @@ namespace flexmbd
     for (const auto &j : joints)
       for (const char *q : {"_angle", "_gap", "_tilt", "_Fx", "_Fy", "_Fz", "_Mtilt"})
         columns.push_back(j->name() + q);
+    for (const auto &d : drivers)
+      columns.push_back(d->name() + "_drive_moment");
     std::vector<double> joint_angles(joints.size(), 0.0);
     HistoryWriter history(dir + "/history.csv",
                           {"flexmbd " + std::string(FLEXMBD_VERSION),
@@ -571,6 +586,8 @@ namespace flexmbd
                      {joint_angles[k], joints[k]->gap(state.u), joints[k]->tilt(state.u), F[0],
                       F[1], F[2], joints[k]->reaction_moment(state.u)});
         }
+      for (const auto &d : drivers)
+        row.push_back(d->moment(state.time, state.u));
       history.write_row(row);
     };
     write_outputs();

@@ -167,6 +167,14 @@ namespace flexmbd
   }
 
   void
+  SolidModel::add_rotation_driver(std::shared_ptr<const RotationDriver> driver)
+  {
+    coupled_dofs.push_back(driver->dofs());
+    drivers.push_back(std::move(driver));
+    build_sparsity();
+  }
+
+  void
   SolidModel::add_face_moment(std::shared_ptr<const FaceMoment> moment)
   {
     coupled_dofs.push_back(moment->dofs());
@@ -339,6 +347,7 @@ namespace flexmbd
 
     // A linear model's tangent depends on the coefficients only: keep its factorization.
     const bool reuse = tangent != nullptr && has_constant_tangent() && face_moments.empty() &&
+                       drivers.empty() &&
                        tangent_assembled &&
                        tangent->mass == factorized_coefficients.mass &&
                        tangent->damping == factorized_coefficients.damping &&
@@ -518,6 +527,12 @@ namespace flexmbd
         moment->add_force(t, u, forces.external);
         if (assemble_matrix && c_geometric != 0.0)
           moment->add_tangent(t, u, c_geometric, tangent_matrix);
+      }
+    for (const auto &driver : drivers)
+      {
+        driver->add_force(t, u, forces.external);
+        if (assemble_matrix && c_geometric != 0.0)
+          driver->add_tangent(t, u, c_geometric, tangent_matrix);
       }
 
     if (assemble_matrix)

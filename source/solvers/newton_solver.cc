@@ -11,8 +11,10 @@ namespace flexmbd
     // A residual this far below the force scale is round-off: a linear step has converged.
     constexpr double round_off_residual = 1e-13;
     // A correction this far below the increment moves nothing: the iterate has reached the
-    // round-off floor of |R| (about cond(K) eps for a slender bar), so more iterations are idle.
-    constexpr double round_off_correction = 1e-11;
+    // round-off floor of |R| (about cond(K) eps for a slender or very stiff body), so more
+    // iterations are idle. Accepted while |R| is within this factor of its tolerance.
+    constexpr double round_off_correction = 1e-9;
+    constexpr double round_off_residual_factor = 1e3;
   } // namespace
 
   NewtonSolver::NewtonSolver(const Parameters &parameters, std::ostream &out)
@@ -49,7 +51,8 @@ namespace flexmbd
         const bool correction_ok = it > 0 && correction <= parameters.correction_tolerance;
         if (it >= problem.min_iterations &&
             ((residual_ok && (correction_ok || it == 0)) || r <= round_off_residual ||
-             (it > 0 && correction <= round_off_correction)))
+             (it > 0 && correction <= round_off_correction &&
+              r <= round_off_residual_factor * parameters.residual_tolerance)))
           {
             result.converged = true;
             return result;

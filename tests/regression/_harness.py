@@ -17,7 +17,9 @@ def prm(name):
 
 
 def run(input_file, output_dir, sets=(), with_output=False):
-    """Run a model; return its history columns (and its screen output if asked)."""
+    """Run a model into regression_output/OUTPUT_DIR (under the working directory, build/tests
+    under ctest); return its history columns (and its screen output if asked)."""
+    output_dir = os.path.join(os.getcwd(), 'regression_output', output_dir)
     cmd = [FLEXMBD, 'run', input_file, '--set', 'Output directory=' + output_dir]
     for s in sets:
         cmd += ['--set', s]

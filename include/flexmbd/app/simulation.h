@@ -61,5 +61,6 @@ namespace flexmbd
     std::map<std::string, material_id>                        body_ids;
     std::unique_ptr<SolidModel>                               solid;
     std::vector<std::shared_ptr<const RevoluteJoint>>         joints;
+    std::vector<std::shared_ptr<const RotationDriver>>        drivers;
   };
 } // namespace flexmbd

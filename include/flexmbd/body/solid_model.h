@@ -12,6 +12,7 @@
 #include <flexmbd/joints/revolute_joint.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
 #include <flexmbd/loads/face_moment.h>
+#include <flexmbd/loads/rotation_driver.h>
 #include <flexmbd/loads/amplitude.h>
 #include <flexmbd/materials/material.h>
 #include <flexmbd/solvers/linear_solver.h>
@@ -95,6 +96,8 @@ namespace flexmbd
     add_joint(std::shared_ptr<const RevoluteJoint> joint);
     void
     add_face_moment(std::shared_ptr<const FaceMoment> moment);
+    void
+    add_rotation_driver(std::shared_ptr<const RotationDriver> driver);
 
     /** Interpolate a rigid velocity v_0 + omega x (X - X_0) into @p v. */
     void
@@ -228,6 +231,7 @@ namespace flexmbd
     std::vector<DeadLoad>              loads;
     std::vector<std::shared_ptr<const RevoluteJoint>> joints;
     std::vector<std::shared_ptr<const FaceMoment>>    face_moments;
+    std::vector<std::shared_ptr<const RotationDriver>> drivers;
     std::vector<std::vector<unsigned int>>            coupled_dofs; ///< extra sparsity blocks
     void
     build_sparsity();
