@@ -171,8 +171,10 @@ namespace flexmbd
       prm.declare_entry("Other face", "", Patterns::Anything(),
                         "Surface physical group of body b; empty: the ground.");
       prm.declare_entry("Axis", "0, 0, 1", Patterns::Anything(), "Hinge axis direction.");
-      prm.declare_entry("Enforcement", "Penalty", Patterns::Selection("Penalty"),
-                        "How the constraint is enforced: Penalty (kappa = gamma E |face| / h).");
+      prm.declare_entry("Enforcement", "Penalty", Patterns::Selection("Penalty|Nitsche"),
+                        "Penalty: Pi = kappa/2 |g|^2 with kappa = gamma E |face| / h. Nitsche: "
+                        "adds -lambda(u).g with lambda the faces' stress resultants, so the "
+                        "constraint holds without kappa -> infinity (doc/theory.md, Sec. 6).");
       prm.declare_entry("Driven rotation", "0", Patterns::Double(),
                         "Revolute only: a motion driver. The relative rotation about the axis "
                         "follows Driven rotation x A(t) (rad) with A the Driver amplitude, held "

@@ -333,7 +333,26 @@ namespace flexmbd
                                                                 RevoluteJoint::Type::revolute;
         try
           {
-            auto joint = std::make_shared<RevoluteJoint>(name, type, a, b, kappa);
+            std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
+            if (input.get(s + "Enforcement") == "Nitsche")
+              {
+                const auto material_of = [this](const material_id id) -> const Material & {
+                  return solid->material(id);
+                };
+                const bool linear =
+                  solid->kinematic_formulation() == Formulation::geometrically_linear;
+                resultant_a = std::make_shared<FaceStressResultant>(
+                  solid->dof_handler(), solid->reference_mapping(),
+                  names->tag(face_a, 2, ctx + "/Face"), a->reference_point(), axis, material_of,
+                  linear);
+                if (b)
+                  resultant_b = std::make_shared<FaceStressResultant>(
+                    solid->dof_handler(), solid->reference_mapping(),
+                    names->tag(face_b, 2, ctx + "/Other face"), b->reference_point(), axis,
+                    material_of, linear);
+              }
+            auto joint =
+              std::make_shared<RevoluteJoint>(name, type, a, b, kappa, resultant_a, resultant_b);
             solid->add_joint(joint);
             joints.push_back(joint);
             const std::string driver_amplitude = input.get(s + "Driver amplitude");

@@ -520,7 +520,7 @@ namespace flexmbd
         joint->add_force(u, forces.internal);
         forces.joint_energy += joint->energy(u);
         if (assemble_matrix && c_geometric != 0.0)
-          joint->add_tangent(c_geometric, tangent_matrix);
+          joint->add_tangent(u, c_geometric, tangent_matrix);
       }
     for (const auto &moment : face_moments)
       {

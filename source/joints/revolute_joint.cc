@@ -1,6 +1,7 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/joints/revolute_joint.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -8,14 +9,18 @@ namespace flexmbd
 {
   using namespace dealii;
 
-  RevoluteJoint::RevoluteJoint(const std::string                &name,
-                               const Type                        type,
-                               std::shared_ptr<const Attachment> a_,
-                               std::shared_ptr<const Attachment> b_,
-                               const double                      kappa)
+  RevoluteJoint::RevoluteJoint(const std::string                         &name,
+                               const Type                                 type,
+                               std::shared_ptr<const Attachment>          a_,
+                               std::shared_ptr<const Attachment>          b_,
+                               const double                               kappa,
+                               std::shared_ptr<const FaceStressResultant> resultant_a_,
+                               std::shared_ptr<const FaceStressResultant> resultant_b_)
     : joint_name(name)
     , a(std::move(a_))
     , b(std::move(b_))
+    , resultant_a(std::move(resultant_a_))
+    , resultant_b(std::move(resultant_b_))
   {
     check_input(kappa > 0.0, "Joint " + name + ": the penalty stiffness must be > 0");
     if (b)
@@ -63,6 +68,40 @@ namespace flexmbd
     return g;
   }
 
+  void
+  RevoluteJoint::multipliers(const Vector<double>                        &u,
+                             std::vector<double>                         &lambda,
+                             std::vector<std::map<unsigned int, double>> *gradients) const
+  {
+    // lambda = force (and first moment) the joint applies to body a, estimated from the
+    // stress on both faces: (R_a - R_b)/2, or R_a at the ground (Eq. 24).
+    lambda.assign(6, 0.0);
+    if (gradients)
+      gradients->assign(6, {});
+    const double weight = b ? 0.5 : 1.0;
+    for (const auto &[resultant, sign] :
+         {std::make_pair(resultant_a, weight), std::make_pair(resultant_b, -weight)})
+      {
+        if (!resultant)
+          continue;
+        Tensor<1, 3>                                          force, moment;
+        std::map<unsigned int, FaceStressResultant::Derivative> d;
+        resultant->evaluate(u, force, moment, gradients ? &d : nullptr);
+        for (unsigned int c = 0; c < 3; ++c)
+          {
+            lambda[c] += sign * force[c];
+            lambda[3 + c] += sign * moment[c];
+          }
+        if (gradients)
+          for (const auto &[dof, derivative] : d)
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                (*gradients)[c][dof] += sign * derivative.force[c];
+                (*gradients)[3 + c][dof] += sign * derivative.moment[c];
+              }
+      }
+  }
+
   double
   RevoluteJoint::energy(const Vector<double> &u) const
   {
@@ -72,27 +111,55 @@ namespace flexmbd
         const double g = value(row, u);
         pi += 0.5 * row.kappa * g * g;
       }
+    if (is_nitsche())
+      {
+        std::vector<double> lambda;
+        multipliers(u, lambda, nullptr);
+        for (unsigned int k = 0; k < 6; ++k)
+          pi -= lambda[k] * value(rows[k], u);
+      }
     return pi;
   }
 
   void
   RevoluteJoint::add_force(const Vector<double> &u, Vector<double> &f) const
   {
-    for (const auto &row : rows)
+    std::vector<double> lambda(6, 0.0);
+    std::vector<std::map<unsigned int, double>> dlambda;
+    if (is_nitsche())
+      multipliers(u, lambda, &dlambda);
+    for (unsigned int k = 0; k < rows.size(); ++k)
       {
-        const double kg = row.kappa * value(row, u);
-        for (const auto &[dof, c] : row.entries)
-          f[dof] += kg * c;
+        const double g      = value(rows[k], u);
+        const double factor = rows[k].kappa * g - (k < 6 ? lambda[k] : 0.0);
+        for (const auto &[dof, c] : rows[k].entries)
+          f[dof] += factor * c;
+        if (is_nitsche() && k < 6)
+          for (const auto &[dof, dl] : dlambda[k])
+            f[dof] -= g * dl;
       }
   }
 
   void
-  RevoluteJoint::add_tangent(const double c, SparseMatrix<double> &A) const
+  RevoluteJoint::add_tangent(const Vector<double> &u, const double c, SparseMatrix<double> &A) const
   {
     for (const auto &row : rows)
       for (const auto &[i, ci] : row.entries)
         for (const auto &[j, cj] : row.entries)
           A.add(i, j, c * row.kappa * ci * cj);
+    if (!is_nitsche())
+      return;
+    std::vector<double>                         lambda;
+    std::vector<std::map<unsigned int, double>> dlambda;
+    multipliers(u, lambda, &dlambda);
+    for (unsigned int k = 0; k < 6; ++k)
+      for (const auto &[i, gi] : rows[k].entries)
+        for (const auto &[j, lj] : dlambda[k])
+          {
+            // -(dg dlambda^T + dlambda dg^T)
+            A.add(i, j, -c * gi * lj);
+            A.add(j, i, -c * gi * lj);
+          }
   }
 
   std::vector<unsigned int>
@@ -104,6 +171,12 @@ namespace flexmbd
     if (b)
       for (const auto &w : b->weights())
         result.push_back(w.dof);
+    for (const auto &resultant : {resultant_a, resultant_b})
+      if (resultant)
+        for (const unsigned int dof : resultant->dofs())
+          result.push_back(dof);
+    std::sort(result.begin(), result.end());
+    result.erase(std::unique(result.begin(), result.end()), result.end());
     return result;
   }
 

@@ -21,6 +21,13 @@ def theta_exact(t):
     return M0 / I_A * th
 
 
+# Nitsche's variant first (same closed form), then the penalty run used below.
+h = run(prm('pendulum.prm'), 'pendulum_nitsche', ["Body BAR/Young's modulus=7e7",
+                                                  'Joint HINGE/Enforcement=Nitsche'])
+theta = np.unwrap(np.arctan2(h['TIP_uy'], L + h['TIP_ux']))
+check_close('Nitsche: rotation at the end (rad)', theta[-1], theta_exact(h['time'][-1]), 1e-3)
+check_below('Nitsche: hinge gap / L', h['HINGE_gap'].max() / L, 1e-6)
+
 h = run(prm('pendulum.prm'), 'pendulum', ["Body BAR/Young's modulus=7e7"])
 t = h['time']
 theta = np.unwrap(np.arctan2(h['TIP_uy'], L + h['TIP_ux']))

@@ -4,7 +4,9 @@
 #include <deal.II/lac/vector.h>
 
 #include <flexmbd/joints/attachment.h>
+#include <flexmbd/joints/face_stress_resultant.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -35,22 +37,32 @@ namespace flexmbd
     /**
      * @param b        the second face; null: the ground
      * @param kappa    translational penalty stiffness (force/length)
+     * @param resultant_a, resultant_b  the faces' stress resultants: given, the joint is
+     *                 enforced by Nitsche's method (Eq. 24), otherwise by the penalty alone
      */
-    RevoluteJoint(const std::string                  &name,
-                  Type                                type,
-                  std::shared_ptr<const Attachment>   a,
-                  std::shared_ptr<const Attachment>   b,
-                  double                              kappa);
+    RevoluteJoint(const std::string                          &name,
+                  Type                                        type,
+                  std::shared_ptr<const Attachment>           a,
+                  std::shared_ptr<const Attachment>           b,
+                  double                                      kappa,
+                  std::shared_ptr<const FaceStressResultant>  resultant_a = nullptr,
+                  std::shared_ptr<const FaceStressResultant>  resultant_b = nullptr);
 
-    /** Stored energy Pi(u). */
+    /** The joint's potential: Pi(u) (penalty), -lambda(u).g(u) + Pi(u) (Nitsche). */
     double
     energy(const dealii::Vector<double> &u) const;
     /** f += dPi/du. */
     void
     add_force(const dealii::Vector<double> &u, dealii::Vector<double> &f) const;
-    /** A += c d2Pi/du2 (entries must be in A's sparsity: see dofs()). */
+    /** A += c d2Pi/du2 (entries must be in A's sparsity: see dofs()). Nitsche: without the
+     *  term g . d2lambda/du2, which vanishes with the violation. */
     void
-    add_tangent(double c, dealii::SparseMatrix<double> &A) const;
+    add_tangent(const dealii::Vector<double> &u, double c, dealii::SparseMatrix<double> &A) const;
+    bool
+    is_nitsche() const
+    {
+      return resultant_a != nullptr;
+    }
     /** The DoFs the joint couples (for the sparsity pattern). */
     std::vector<unsigned int>
     dofs() const;
@@ -86,7 +98,12 @@ namespace flexmbd
     };
     double
     value(const Row &row, const dealii::Vector<double> &u) const;
-
+    /** Nitsche's multiplier estimates for the first six rows and, if asked, their gradients. */
+    void
+    multipliers(const dealii::Vector<double>                         &u,
+                std::vector<double>                                  &lambda,
+                std::vector<std::map<unsigned int, double>>          *gradients) const;
+    std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
     std::string                        joint_name;
     std::shared_ptr<const Attachment>  a, b;
     std::vector<Row>                   rows; ///< 3 translation, 3 director (+3 in-plane: fixed)

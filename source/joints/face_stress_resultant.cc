@@ -1,0 +1,119 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <flexmbd/joints/face_stress_resultant.h>
+
+#include <set>
+
+namespace flexmbd
+{
+  using namespace dealii;
+
+  FaceStressResultant::FaceStressResultant(
+    const DoFHandler<3>                                   &dofs,
+    const Mapping<3>                                      &mapping,
+    const types::boundary_id                               face,
+    const dealii::Point<3>                                &reference_point,
+    const Tensor<1, 3>                                    &axis,
+    std::function<const Material &(types::material_id)>    material,
+    const bool                                             linear)
+    : linear(linear)
+  {
+    const auto        &fe = dofs.get_fe();
+    const QGauss<2>    quadrature(fe.degree + 1);
+    FEFaceValues<3>    fe_face(mapping, fe, quadrature,
+                            update_gradients | update_quadrature_points | update_JxW_values |
+                              update_normal_vectors);
+    std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+    const Tensor<1, 3> e = axis / axis.norm();
+    for (const auto &cell : dofs.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
+          {
+            fe_face.reinit(cell, f);
+            cell->get_dof_indices(indices);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                Point p;
+                p.material = &material(cell->material_id());
+                p.normal   = fe_face.normal_vector(q) * fe_face.JxW(q);
+                p.zeta     = (fe_face.quadrature_point(q) - reference_point) * e;
+                for (unsigned int i = 0; i < indices.size(); ++i)
+                  {
+                    p.dofs.push_back(indices[i]);
+                    p.components.push_back(fe.system_to_component_index(i).first);
+                    p.gradients.push_back(fe_face.shape_grad(i, q));
+                  }
+                points.push_back(std::move(p));
+              }
+          }
+  }
+
+  void
+  FaceStressResultant::evaluate(const Vector<double>              &u,
+                                Tensor<1, 3>                      &force,
+                                Tensor<1, 3>                      &moment,
+                                std::map<unsigned int, Derivative> *derivatives) const
+  {
+    force  = 0;
+    moment = 0;
+    if (derivatives)
+      derivatives->clear();
+    const Tensor<2, 3> I = unit_symmetric_tensor<3>();
+    for (const auto &p : points)
+      {
+        Tensor<2, 3> H;
+        for (unsigned int i = 0; i < p.dofs.size(); ++i)
+          H[p.components[i]] += u[p.dofs[i]] * p.gradients[i];
+        SymmetricTensor<2, 3> S;
+        SymmetricTensor<4, 3> C;
+        Tensor<2, 3>          P, F = I + H;
+        if (linear)
+          {
+            C = p.material->linear_elasticity_tensor();
+            P = C * symmetrize(H);
+          }
+        else
+          {
+            p.material->evaluate(H, S, derivatives ? &C : nullptr, nullptr);
+            P = F * Tensor<2, 3>(S);
+          }
+        const Tensor<1, 3> PN = P * p.normal;
+        force += PN;
+        moment += p.zeta * PN;
+        if (!derivatives)
+          continue;
+        for (unsigned int i = 0; i < p.dofs.size(); ++i)
+          {
+            // dP for dH = e_c x g: e_c x (S g) + F (C : sym(row_c(F) x g)) (TL), C_0 : sym(e_c x g).
+            const unsigned int c = p.components[i];
+            const Tensor<1, 3> &g = p.gradients[i];
+            Tensor<2, 3>        dP;
+            if (linear)
+              {
+                Tensor<2, 3> dH;
+                dH[c] = g;
+                dP    = C * symmetrize(dH);
+              }
+            else
+              {
+                dP[c] = Tensor<1, 3>(S * g);
+                dP += F * Tensor<2, 3>(C * symmetrize(outer_product(F[c], g)));
+              }
+            const Tensor<1, 3> dPN = dP * p.normal;
+            Derivative        &d   = (*derivatives)[p.dofs[i]];
+            d.force += dPN;
+            d.moment += p.zeta * dPN;
+          }
+      }
+  }
+
+  std::vector<unsigned int>
+  FaceStressResultant::dofs() const
+  {
+    std::set<unsigned int> all;
+    for (const auto &p : points)
+      all.insert(p.dofs.begin(), p.dofs.end());
+    return {all.begin(), all.end()};
+  }
+} // namespace flexmbd
