@@ -20,7 +20,9 @@ prm = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'prm', 'thr
 print('| enforcement | penalty factor | max gap (mm) | max tilt (rad) | crank 0.10 s | crank 0.15 s | crank 0.25 s | '
       'max E_joint / max W_ext | Newton iterations | wall s |')
 print('|---|---|---|---|---|---|---|---|---|---|')
-for enforcement, gamma in [(e, g) for e in ('Penalty', 'Nitsche') for g in (1, 10, 100, 1000, 10000)]:
+only = sys.argv[3] if len(sys.argv) > 3 else None  # 'Penalty' or 'Nitsche': one half only
+for enforcement, gamma in [(e, g) for e in ('Penalty', 'Nitsche') for g in (1, 10, 100, 1000, 10000)
+                           if only in (None, e)]:
     out = os.path.join(root, f'joints_{enforcement}_{gamma}')
     sets = ['Mesh/Elements along=8', 'Output/VTU interval=0', 'Stations=']
     sets += [f'Joint {j}/Penalty factor={gamma}' for j in 'ABCD']
@@ -28,7 +30,13 @@ for enforcement, gamma in [(e, g) for e in ('Penalty', 'Nitsche') for g in (1, 1
     cmd = [flexmbd, 'run', prm, '--set', f'Output directory={out}']
     for s in sets:
         cmd += ['--set', s]
-    subprocess.run(cmd, check=True, capture_output=True, env=dict(os.environ, OPENBLAS_NUM_THREADS='1'))
+    p = subprocess.run(cmd, capture_output=True, text=True,
+                       env=dict(os.environ, OPENBLAS_NUM_THREADS='1'))
+    if p.returncode != 0:
+        # Nitsche needs a large enough penalty to be stable; report where it is not.
+        reason = p.stderr.strip().splitlines()[-1][:80] if p.stderr.strip() else 'failed'
+        print(f'| {enforcement} | {gamma} | run failed: {reason} | | | | | | | |', flush=True)
+        continue
     h = read_history(os.path.join(out, 'history.csv'))
     info = json.load(open(os.path.join(out, 'run_info.json')))
     t = h['time']

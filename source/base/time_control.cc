@@ -46,18 +46,16 @@ namespace flexmbd
     current_time += dt;
     ++increment_count;
     const double tol = time_tolerance * std::max(dt, 1e-300);
-    if (std::abs(current_time - end_time) <= tol)
-      current_time = end_time;
-    if (output_interval <= 0.0)
-      return true;
-    bool due = false;
-    while (current_time >= next_output - tol)
+    bool         due = output_interval <= 0.0;
+    while (output_interval > 0.0 && current_time >= next_output - tol)
       {
         if (std::abs(current_time - next_output) <= tol)
           current_time = next_output;
-        due = true;
-        next_output += output_interval;
+        due         = true;
+        next_output = (++output_count) * output_interval;
       }
+    if (std::abs(current_time - end_time) <= tol)
+      current_time = end_time;
     return due || current_time >= end_time;
   }
 } // namespace flexmbd

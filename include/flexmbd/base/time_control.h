@@ -59,6 +59,7 @@ namespace flexmbd
     double       output_interval;
     double       current_time    = 0.0;
     double       next_output     = 0.0;
+    unsigned int output_count    = 1; ///< next_output = output_count * interval, no drift
     unsigned int increment_count = 0;
   };
 } // namespace flexmbd
