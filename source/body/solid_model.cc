@@ -1,5 +1,6 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/base/work_stream.h>
+#include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -93,6 +94,7 @@ namespace flexmbd
   SolidModel::setup()
   {
     dofs.distribute_dofs(fe);
+    DoFRenumbering::Cuthill_McKee(dofs);
     const unsigned int n = dofs.n_dofs();
 
     // Prescribed DoFs: gather them per motion with their support points and components.

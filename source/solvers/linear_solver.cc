@@ -5,15 +5,17 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/solvers/linear_solver.h>
 
+#include <algorithm>
+
 namespace flexmbd
 {
   LinearSolver::LinearSolver(const Parameters &parameters)
     : parameters(parameters)
   {
-    check_input(parameters.type == "Direct" || parameters.type == "KLU" ||
+    check_input(parameters.type == "UMFPACK" || parameters.type == "KLU" ||
                   parameters.type == "CG+AMG",
                 "Linear solver/Type: unknown '" + parameters.type +
-                  "' (use Direct, KLU or CG+AMG)");
+                  "' (use KLU, UMFPACK or CG+AMG)");
   }
 
   void
@@ -21,11 +23,23 @@ namespace flexmbd
   {
     matrix = &A;
     ++factorization_count;
-    if (parameters.type == "Direct")
+    if (parameters.type == "UMFPACK")
       umfpack.factorize(A);
     else
       {
         trilinos_matrix.reinit(A);
+        if (parameters.type == "KLU")
+          {
+            klu = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
+              direct_control,
+              dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+            klu->initialize(trilinos_matrix);
+            if (klu_x.size() != A.m())
+              {
+                klu_x.reinit(A.m());
+                klu_b.reinit(A.m());
+              }
+          }
         if (parameters.type == "CG+AMG")
           {
             amg = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
@@ -43,16 +57,16 @@ namespace flexmbd
   LinearSolver::solve(dealii::Vector<double> &x, const dealii::Vector<double> &b)
   {
     iterations = 0;
-    if (parameters.type == "Direct")
+    if (parameters.type == "UMFPACK")
       {
         x = b;
         umfpack.solve(x);
       }
     else if (parameters.type == "KLU")
       {
-        dealii::SolverControl                   control(1, 0);
-        dealii::TrilinosWrappers::SolverDirect  direct(control);
-        direct.solve(trilinos_matrix, x, b);
+        std::copy(b.begin(), b.end(), klu_b.begin());
+        klu->solve(klu_x, klu_b);
+        std::copy(klu_x.begin(), klu_x.end(), x.begin());
       }
     else
       {
@@ -69,7 +83,7 @@ namespace flexmbd
             throw SolverError("Linear solver: CG+AMG did not converge in " +
                               std::to_string(e.last_step) + " iterations (residual " +
                               std::to_string(e.last_residual) +
-                              "); raise Linear solver/Maximum iterations or use Direct");
+                              "); raise Linear solver/Maximum iterations or use KLU");
           }
         iterations = control.last_step();
       }

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <deal.II/lac/la_parallel_vector.h>
+#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -12,8 +15,8 @@
 namespace flexmbd
 {
   /**
-   * Solves with the system tangent: a sparse direct factorization (UMFPACK through deal.II,
-   * default; or Trilinos' KLU through Amesos) or CG preconditioned by Trilinos ML AMG.
+   * Solves with the system tangent: a sparse direct factorization (Trilinos' KLU through
+   * Amesos, default; or UMFPACK through deal.II) or CG preconditioned by Trilinos ML AMG.
    * factorize() once per tangent, then solve() as often as needed with the kept factors.
    */
   class LinearSolver
@@ -21,7 +24,7 @@ namespace flexmbd
   public:
     struct Parameters
     {
-      std::string type                = "Direct"; ///< Direct | KLU | CG+AMG
+      std::string type                = "KLU"; ///< KLU | UMFPACK | CG+AMG
       double      relative_tolerance  = 1e-10;    ///< for CG+AMG
       unsigned int max_iterations     = 5000;     ///< for CG+AMG
     };
@@ -54,6 +57,9 @@ namespace flexmbd
     dealii::SparseDirectUMFPACK                        umfpack;
     dealii::TrilinosWrappers::SparseMatrix             trilinos_matrix;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
+    dealii::SolverControl                                      direct_control;
+    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect>    klu; ///< factors kept
+    dealii::LinearAlgebra::distributed::Vector<double>         klu_x, klu_b;
     unsigned int                                       factorization_count = 0;
     unsigned int                                       iterations          = 0;
   };
