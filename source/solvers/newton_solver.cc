@@ -15,6 +15,9 @@ namespace flexmbd
     // iterations are idle. Accepted while |R| is within this factor of its tolerance.
     constexpr double round_off_correction = 1e-9;
     constexpr double round_off_residual_factor = 1e3;
+    // A correction at machine precision: nothing moves at all (e.g. every force is itself
+    // round-off, as in a free rigid motion, so |R|/scale is meaningless).
+    constexpr double machine_correction = 1e-13;
   } // namespace
 
   NewtonSolver::NewtonSolver(const Parameters &parameters, std::ostream &out)
@@ -52,7 +55,8 @@ namespace flexmbd
         if (it >= problem.min_iterations &&
             ((residual_ok && (correction_ok || it == 0)) || r <= round_off_residual ||
              (it > 0 && correction <= round_off_correction &&
-              r <= round_off_residual_factor * parameters.residual_tolerance)))
+              r <= round_off_residual_factor * parameters.residual_tolerance) ||
+             (it > 0 && correction <= machine_correction)))
           {
             result.converged = true;
             return result;
