@@ -412,6 +412,9 @@ namespace flexmbd
       out << "  body " << std::setw(6) << std::left << b.name << std::right << " mass "
           << std::setprecision(10) << solid->mass_of(b.id) << " (" << b.material->name()
           << ", E = " << b.material->youngs_modulus() << ")\n";
+    for (const auto &j : joints)
+      out << "  joint " << std::setw(5) << std::left << j->name() << std::right
+          << (j->is_nitsche() ? " Nitsche" : " penalty") << '\n';
   }
 
   void
@@ -569,7 +572,9 @@ namespace flexmbd
       vtu = std::make_unique<VtuWriter>(*solid, dir);
 
     integrator.initialize(state);
+    double     last_row_time = -1.0;
     const auto write_outputs = [&]() {
+      last_row_time = state.time;
       const auto &e = integrator.energies();
       std::vector<double> row = {state.time, e.external_work, e.kinetic, e.internal, e.joint, 0.0,
                                  e.damping_dissipation,
@@ -696,7 +701,8 @@ namespace flexmbd
     catch (const SolverError &)
       {
         status = "failed";
-        write_outputs();
+        if (state.time > last_row_time)
+          write_outputs(); // the last accepted state, unless its row is already there
         // fall through to run_info, then report
         std::ofstream info(dir + "/run_info.json");
         info << "{\n  \"status\": \"failed\",\n  \"time_reached\": " << state.time << "\n}\n";

@@ -109,6 +109,17 @@ namespace flexmbd
       }
   }
 
+  std::vector<unsigned int>
+  Attachment::dofs(const Attachment *other) const
+  {
+    std::vector<unsigned int> result;
+    for (const auto *face : {this, other})
+      if (face != nullptr)
+        for (const auto &w : face->dof_weights)
+          result.push_back(w.dof);
+    return result;
+  }
+
   Tensor<1, 3>
   Attachment::translation(const Vector<double> &u) const
   {

@@ -165,12 +165,7 @@ namespace flexmbd
   std::vector<unsigned int>
   RevoluteJoint::dofs() const
   {
-    std::vector<unsigned int> result;
-    for (const auto &w : a->weights())
-      result.push_back(w.dof);
-    if (b)
-      for (const auto &w : b->weights())
-        result.push_back(w.dof);
+    std::vector<unsigned int> result = a->dofs(b.get());
     for (const auto &resultant : {resultant_a, resultant_b})
       if (resultant)
         for (const unsigned int dof : resultant->dofs())

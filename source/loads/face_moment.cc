@@ -41,9 +41,6 @@ namespace flexmbd
   std::vector<unsigned int>
   FaceMoment::dofs() const
   {
-    std::vector<unsigned int> result;
-    for (const auto &w : face->weights())
-      result.push_back(w.dof);
-    return result;
+    return face->dofs();
   }
 } // namespace flexmbd

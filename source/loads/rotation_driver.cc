@@ -86,12 +86,6 @@ namespace flexmbd
   std::vector<unsigned int>
   RotationDriver::dofs() const
   {
-    std::vector<unsigned int> result;
-    for (const auto &w : a->weights())
-      result.push_back(w.dof);
-    if (b)
-      for (const auto &w : b->weights())
-        result.push_back(w.dof);
-    return result;
+    return a->dofs(b.get());
   }
 } // namespace flexmbd

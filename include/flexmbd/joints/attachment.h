@@ -78,6 +78,9 @@ namespace flexmbd
     {
       return dof_weights;
     }
+    /** The DoFs of the face (those the functionals depend on), with those of @p other. */
+    std::vector<unsigned int>
+    dofs(const Attachment *other = nullptr) const;
     const dealii::Point<3> &
     reference_point() const
     {
