@@ -12,14 +12,17 @@ namespace test
 
   /** |value - expected| <= tolerance * max(|expected|, floor); prints either way. */
   inline void
-  check_close(const std::string &what, double value, double expected, double relative_tolerance,
-              double floor = 1e-300)
+  check_close(const std::string &what,
+              double             value,
+              double             expected,
+              double             relative_tolerance,
+              double             floor = 1e-300)
   {
     const double error = std::abs(value - expected) / std::max(std::abs(expected), floor);
     const bool   ok    = error <= relative_tolerance && std::isfinite(value);
     std::cout << (ok ? "  ok    " : "  FAIL  ") << what << ": " << value << " (expected "
-              << expected << ", relative error " << error << ", tolerance "
-              << relative_tolerance << ")\n";
+              << expected << ", relative error " << error << ", tolerance " << relative_tolerance
+              << ")\n";
     if (!ok)
       ++failures;
   }
@@ -38,7 +41,8 @@ namespace test
   inline int
   result()
   {
-    std::cout << (failures == 0 ? "all checks passed" : "checks FAILED: ") << (failures ? std::to_string(failures) : "") << '\n';
+    std::cout << (failures == 0 ? "all checks passed" : "checks FAILED: ")
+              << (failures ? std::to_string(failures) : "") << '\n';
     return failures == 0 ? 0 : 1;
   }
 } // namespace test

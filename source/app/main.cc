@@ -25,7 +25,7 @@ main(int argc, char **argv)
   // Trilinos needs MPI initialized; flexmbd runs one process, assembling on all cores
   // (DEAL_II_NUM_THREADS limits the threads).
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
-  std::vector<std::string> args(argv + 1, argv + argc);
+  std::vector<std::string>                 args(argv + 1, argv + argc);
   if (args.empty())
     {
       usage(std::cerr);

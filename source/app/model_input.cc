@@ -73,28 +73,32 @@ namespace flexmbd
       return {parts, entry};
     }
 
-
     void
     declare_body(ParameterHandler &prm)
     {
-      prm.declare_entry("Physical group", "",
+      prm.declare_entry("Physical group",
+                        "",
                         Patterns::Anything(),
                         "Name of the volume physical group in the mesh that is this body; "
                         "empty: the body's own name.");
-      prm.declare_entry("Material model", "St. Venant-Kirchhoff",
+      prm.declare_entry("Material model",
+                        "St. Venant-Kirchhoff",
                         Patterns::Selection("St. Venant-Kirchhoff|Neo-Hookean"),
                         "Hyperelastic law (doc/theory.md, Eqs. 4-5).");
-      prm.declare_entry("Young's modulus", "70000", Patterns::Double(),
-                        "E (MPa in the mm-t-s system), > 0.");
+      prm.declare_entry(
+          "Young's modulus", "70000", Patterns::Double(), "E (MPa in the mm-t-s system), > 0.");
       prm.declare_entry("Poisson's ratio", "0.29", Patterns::Double(), "nu, in (-1, 0.5).");
-      prm.declare_entry("Density", "7.8e-9", Patterns::Double(),
+      prm.declare_entry("Density",
+                        "7.8e-9",
+                        Patterns::Double(),
                         "Mass density (t/mm^3 in the mm-t-s system), > 0.");
     }
 
     void
     declare_amplitude(ParameterHandler &prm)
     {
-      prm.declare_entry("Type", "Constant",
+      prm.declare_entry("Type",
+                        "Constant",
                         Patterns::Selection("Constant|Step|Smooth step|Table|Sum"),
                         "Constant: A = Value. Step: 3x^2 - 2x^3 and Smooth step: "
                         "10x^3 - 15x^4 + 6x^5, with x = (t - Start time)/(End time - Start "
@@ -106,31 +110,44 @@ namespace flexmbd
       prm.declare_entry("End time", "1", Patterns::Double(), "Step, Smooth step: t1 > t0 (s).");
       prm.declare_entry("Start value", "0", Patterns::Double(), "Step, Smooth step: A(t <= t0).");
       prm.declare_entry("End value", "1", Patterns::Double(), "Step, Smooth step: A(t >= t1).");
-      prm.declare_entry("Table file", "", Patterns::Anything(),
+      prm.declare_entry("Table file",
+                        "",
+                        Patterns::Anything(),
                         "Table: CSV file of 'time, value' rows, times increasing; relative to "
                         "the .prm file. '#' lines and one header row are skipped.");
-      prm.declare_entry("Terms", "", Patterns::Anything(),
+      prm.declare_entry("Terms",
+                        "",
+                        Patterns::Anything(),
                         "Sum: comma-separated 'coefficient*NAME' terms, e.g. '1*UP, -1*DOWN'.");
     }
 
     void
     declare_boundary_condition(ParameterHandler &prm)
     {
-      prm.declare_entry("Face", "", Patterns::Anything(),
+      prm.declare_entry("Face",
+                        "",
+                        Patterns::Anything(),
                         "Surface physical group where the displacement is prescribed.");
-      prm.declare_entry("Components", "x, y, z", Patterns::Anything(),
+      prm.declare_entry("Components",
+                        "x, y, z",
+                        Patterns::Anything(),
                         "Which displacement components are prescribed (subset of x, y, z).");
-      prm.declare_entry("Values", "0; 0; 0", Patterns::Anything(),
+      prm.declare_entry("Values",
+                        "0; 0; 0",
+                        Patterns::Anything(),
                         "Three expressions in x, y, z (reference coordinates) and t, separated "
                         "by ';': the prescribed displacement (length), times the amplitude.");
-      prm.declare_entry("Amplitude", "", Patterns::Anything(),
+      prm.declare_entry("Amplitude",
+                        "",
+                        Patterns::Anything(),
                         "Name of an amplitude that scales Values; empty: 1.");
     }
 
     void
     declare_load(ParameterHandler &prm)
     {
-      prm.declare_entry("Type", "Traction",
+      prm.declare_entry("Type",
+                        "Traction",
                         Patterns::Selection("Traction|Body force|Gravity|Moment"),
                         "Traction: force per reference area on Face (MPa), dead. Body force: "
                         "force per reference volume on Body (N/mm^3), dead. Gravity: an "
@@ -138,23 +155,33 @@ namespace flexmbd
                         "about the direction of Vector, of magnitude |Vector| (N mm), on Face, "
                         "working through the face's rotation angle (it turns with the face).");
       prm.declare_entry("Face", "", Patterns::Anything(), "Traction: surface physical group.");
-      prm.declare_entry("Body", "", Patterns::Anything(),
+      prm.declare_entry("Body",
+                        "",
+                        Patterns::Anything(),
                         "Body force, Gravity: the body's name; empty: every body.");
       prm.declare_entry("Vector", "0, 0, 0", Patterns::Anything(), "The load vector, x, y, z.");
-      prm.declare_entry("Amplitude", "", Patterns::Anything(),
+      prm.declare_entry("Amplitude",
+                        "",
+                        Patterns::Anything(),
                         "Name of an amplitude that scales the load; empty: 1.");
     }
 
     void
     declare_probe(ParameterHandler &prm)
     {
-      prm.declare_entry("Point", "0, 0, 0", Patterns::Anything(),
+      prm.declare_entry("Point",
+                        "0, 0, 0",
+                        Patterns::Anything(),
                         "Reference coordinates of the material point (length). history.csv gets "
                         "NAME_ux, NAME_uy, NAME_uz, NAME_vx, NAME_vy, NAME_vz.");
-      prm.declare_entry("Face", "", Patterns::Anything(),
+      prm.declare_entry("Face",
+                        "",
+                        Patterns::Anything(),
                         "Instead of a point: a surface physical group whose mean translation "
                         "and velocity are reported (e.g. a bar's end face at a joint).");
-      prm.declare_entry("Chord", "", Patterns::Anything(),
+      prm.declare_entry("Chord",
+                        "",
+                        Patterns::Anything(),
                         "Two other probe names: adds NAME_defl, the signed distance of this "
                         "probe's current position from the line through theirs, in the plane "
                         "normal to z (positive to the left of the chord's direction).");
@@ -163,26 +190,38 @@ namespace flexmbd
     void
     declare_joint(ParameterHandler &prm)
     {
-      prm.declare_entry("Type", "Revolute", Patterns::Selection("Revolute|Fixed"),
+      prm.declare_entry("Type",
+                        "Revolute",
+                        Patterns::Selection("Revolute|Fixed"),
                         "Revolute: the two faces share their mean translation and axis "
                         "director, rotation about the axis free. Fixed: all six relative "
                         "motions.");
       prm.declare_entry("Face", "", Patterns::Anything(), "Surface physical group of body a.");
-      prm.declare_entry("Other face", "", Patterns::Anything(),
+      prm.declare_entry("Other face",
+                        "",
+                        Patterns::Anything(),
                         "Surface physical group of body b; empty: the ground.");
       prm.declare_entry("Axis", "0, 0, 1", Patterns::Anything(), "Hinge axis direction.");
-      prm.declare_entry("Enforcement", "Penalty", Patterns::Selection("Penalty|Nitsche"),
+      prm.declare_entry("Enforcement",
+                        "Penalty",
+                        Patterns::Selection("Penalty|Nitsche"),
                         "Penalty: Pi = kappa/2 |g|^2 with kappa = gamma E |face| / h. Nitsche: "
                         "adds -lambda(u).g with lambda the faces' stress resultants, so the "
                         "constraint holds without kappa -> infinity (doc/theory.md, Sec. 6).");
-      prm.declare_entry("Driven rotation", "0", Patterns::Double(),
+      prm.declare_entry("Driven rotation",
+                        "0",
+                        Patterns::Double(),
                         "Revolute only: a motion driver. The relative rotation about the axis "
                         "follows Driven rotation x A(t) (rad) with A the Driver amplitude, held "
                         "by a rotational penalty kappa I_zeta; history.csv gets NAME_drive_moment "
                         "(the driving moment on the first body, force length).");
-      prm.declare_entry("Driver amplitude", "", Patterns::Anything(),
+      prm.declare_entry("Driver amplitude",
+                        "",
+                        Patterns::Anything(),
                         "Amplitude of the driven rotation; empty: no driver.");
-      prm.declare_entry("Penalty factor", "100", Patterns::Double(),
+      prm.declare_entry("Penalty factor",
+                        "100",
+                        Patterns::Double(),
                         "gamma > 0, dimensionless; E is the larger Young's modulus of the two "
                         "bodies, |face| the face area, h the cell height at the face. history.csv "
                         "gets NAME_angle (relative rotation, rad), NAME_gap (length) and "
@@ -192,18 +231,25 @@ namespace flexmbd
     void
     declare_station(ParameterHandler &prm)
     {
-      prm.declare_entry("Point", "0, 0, 0", Patterns::Anything(),
+      prm.declare_entry("Point",
+                        "0, 0, 0",
+                        Patterns::Anything(),
                         "Centre of the cross-section (reference coordinates).");
-      prm.declare_entry("Axis", "1, 0, 0", Patterns::Anything(),
-                        "Bar axis: the section's normal.");
-      prm.declare_entry("Up", "0, 0, 1", Patterns::Anything(),
+      prm.declare_entry("Axis", "1, 0, 0", Patterns::Anything(), "Bar axis: the section's normal.");
+      prm.declare_entry("Up",
+                        "0, 0, 1",
+                        Patterns::Anything(),
                         "A direction in the section giving its second side (not parallel to "
                         "Axis).");
-      prm.declare_entry("Half width", "5", Patterns::Double(0),
+      prm.declare_entry("Half width",
+                        "5",
+                        Patterns::Double(0),
                         "Half the section's extent along Up x Axis (length).");
-      prm.declare_entry("Half height", "5", Patterns::Double(0),
-                        "Half the section's extent along Up (length).");
-      prm.declare_entry("Samples per side", "5", Patterns::Integer(1, 50),
+      prm.declare_entry(
+          "Half height", "5", Patterns::Double(0), "Half the section's extent along Up (length).");
+      prm.declare_entry("Samples per side",
+                        "5",
+                        Patterns::Integer(1, 50),
                         "Grid of n x n sample points over the section; history.csv gets NAME_vm, "
                         "the largest von Mises stress among them.");
     }
@@ -213,118 +259,169 @@ namespace flexmbd
   ModelInput::named_sections()
   {
     static const std::vector<std::pair<std::string, std::string>> sections = {
-      {"Bodies", "Body"},
-      {"Amplitudes", "Amplitude"},
-      {"Boundary conditions", "Boundary condition"},
-      {"Loads", "Load"},
-      {"Probes", "Probe"},
-      {"Stations", "Station"},
-      {"Joints", "Joint"}};
+        {"Bodies", "Body"},
+        {"Amplitudes", "Amplitude"},
+        {"Boundary conditions", "Boundary condition"},
+        {"Loads", "Load"},
+        {"Probes", "Probe"},
+        {"Stations", "Station"},
+        {"Joints", "Joint"}};
     return sections;
   }
 
   void
   ModelInput::declare(ParameterHandler &prm, const std::vector<std::vector<std::string>> &names)
   {
-    prm.declare_entry("Output directory", "output", Patterns::Anything(),
+    prm.declare_entry("Output directory",
+                      "output",
+                      Patterns::Anything(),
                       "Folder for history.csv, run_info.json, solution.pvd and the VTU files, "
                       "relative to the working directory. Created if missing.");
-    prm.declare_entry("Bodies", "", Patterns::Anything(),
+    prm.declare_entry("Bodies",
+                      "",
+                      Patterns::Anything(),
                       "Names of the flexible bodies; each has a 'subsection Body NAME'. Every "
                       "volume physical group of the mesh must belong to one body.");
-    prm.declare_entry("Amplitudes", "", Patterns::Anything(),
+    prm.declare_entry("Amplitudes",
+                      "",
+                      Patterns::Anything(),
                       "Names of amplitude curves; each has a 'subsection Amplitude NAME'.");
-    prm.declare_entry("Boundary conditions", "", Patterns::Anything(),
+    prm.declare_entry("Boundary conditions",
+                      "",
+                      Patterns::Anything(),
                       "Names of prescribed displacements; each has a 'subsection Boundary "
                       "condition NAME'.");
-    prm.declare_entry("Loads", "", Patterns::Anything(),
-                      "Names of loads; each has a 'subsection Load NAME'.");
-    prm.declare_entry("Probes", "", Patterns::Anything(),
+    prm.declare_entry(
+        "Loads", "", Patterns::Anything(), "Names of loads; each has a 'subsection Load NAME'.");
+    prm.declare_entry("Probes",
+                      "",
+                      Patterns::Anything(),
                       "Names of probe points; each has a 'subsection Probe NAME'.");
-    prm.declare_entry("Stations", "", Patterns::Anything(),
+    prm.declare_entry("Stations",
+                      "",
+                      Patterns::Anything(),
                       "Names of stress stations; each has a 'subsection Station NAME'.");
-    prm.declare_entry("Joints", "", Patterns::Anything(),
-                      "Names of joints; each has a 'subsection Joint NAME'.");
+    prm.declare_entry(
+        "Joints", "", Patterns::Anything(), "Names of joints; each has a 'subsection Joint NAME'.");
 
     prm.enter_subsection("Mesh");
-    prm.declare_entry("Geometry file", "", Patterns::Anything(),
+    prm.declare_entry("Geometry file",
+                      "",
+                      Patterns::Anything(),
                       "gmsh .geo script, relative to the .prm file; meshed with gmsh when its "
                       ".msh is missing, older than the .geo or made with other parameters.");
-    prm.declare_entry("Mesh file", "", Patterns::Anything(),
+    prm.declare_entry("Mesh file",
+                      "",
+                      Patterns::Anything(),
                       "A ready ASCII .msh (4.1 or 2.2) used instead of the Geometry file.");
-    prm.declare_entry("Elements along", "16", Patterns::Integer(1),
+    prm.declare_entry("Elements along",
+                      "16",
+                      Patterns::Integer(1),
                       "Passed to the .geo as n_along: elements along each bar.");
-    prm.declare_entry("Elements across", "1", Patterns::Integer(1),
+    prm.declare_entry("Elements across",
+                      "1",
+                      Patterns::Integer(1),
                       "Passed to the .geo as n_across: elements across each bar, both ways.");
-    prm.declare_entry("Geometry parameters", "", Patterns::Anything(),
+    prm.declare_entry("Geometry parameters",
+                      "",
+                      Patterns::Anything(),
                       "Further .geo parameters as 'name=value' pairs, comma-separated "
                       "(e.g. 'L=400, a=10').");
     prm.leave_subsection();
 
     prm.enter_subsection("Discretization");
-    prm.declare_entry("Polynomial degree", "2", Patterns::Integer(1, 2),
+    prm.declare_entry("Polynomial degree",
+                      "2",
+                      Patterns::Integer(1, 2),
                       "k of FE_Q(k)^3 on the linear hexahedra: 1 or 2.");
-    prm.declare_entry("Formulation", "Total Lagrangian",
-                      Patterns::Selection("Total Lagrangian|Updated Lagrangian|Geometrically linear"),
-                      "Kinematics (doc/theory.md, Sec. 2). Geometrically linear cannot carry "
-                      "large rotations.");
+    prm.declare_entry(
+        "Formulation",
+        "Total Lagrangian",
+        Patterns::Selection("Total Lagrangian|Updated Lagrangian|Geometrically linear"),
+        "Kinematics (doc/theory.md, Sec. 2). Geometrically linear cannot carry "
+        "large rotations.");
     prm.leave_subsection();
 
     prm.enter_subsection("Damping");
-    prm.declare_entry("Mass coefficient", "0", Patterns::Double(0),
+    prm.declare_entry("Mass coefficient",
+                      "0",
+                      Patterns::Double(0),
                       "Rayleigh alpha_R (1/s): damping force alpha_R M v.");
-    prm.declare_entry("Stiffness coefficient", "0", Patterns::Double(0),
+    prm.declare_entry("Stiffness coefficient",
+                      "0",
+                      Patterns::Double(0),
                       "Rayleigh beta_R (s): viscous stress beta_R C : (objective strain rate).");
     prm.leave_subsection();
 
     prm.enter_subsection("Time integration");
-    prm.declare_entry("Scheme", "HHT", Patterns::Selection("HHT|Newmark|Static"),
+    prm.declare_entry("Scheme",
+                      "HHT",
+                      Patterns::Selection("HHT|Newmark|Static"),
                       "HHT-alpha (Abaqus' convention), Newmark (beta, gamma), or static load "
                       "stepping over the same time axis.");
     prm.declare_entry("End time", "1", Patterns::Double(0), "Simulated end time (s), > 0.");
-    prm.declare_entry("Time step size", "1e-3", Patterns::Double(0),
-                      "The (initial) increment (s), > 0.");
-    prm.declare_entry("HHT alpha", "-0.05", Patterns::Double(-1.0 / 3.0 - 1e-12, 0),
+    prm.declare_entry(
+        "Time step size", "1e-3", Patterns::Double(0), "The (initial) increment (s), > 0.");
+    prm.declare_entry("HHT alpha",
+                      "-0.05",
+                      Patterns::Double(-1.0 / 3.0 - 1e-12, 0),
                       "alpha in [-1/3, 0]; beta = (1-alpha)^2/4, gamma = 1/2-alpha.");
-    prm.declare_entry("Spectral radius", "-1", Patterns::Double(),
+    prm.declare_entry("Spectral radius",
+                      "-1",
+                      Patterns::Double(),
                       "If in [0.5, 1]: the high-frequency spectral radius rho_inf, which sets "
                       "alpha = (rho_inf - 1)/(rho_inf + 1) and overrides HHT alpha.");
-    prm.declare_entry("Newmark beta", "0.25", Patterns::Double(0),
-                      "Newmark only: beta >= (1/2 + gamma)^2/4.");
+    prm.declare_entry(
+        "Newmark beta", "0.25", Patterns::Double(0), "Newmark only: beta >= (1/2 + gamma)^2/4.");
     prm.declare_entry("Newmark gamma", "0.5", Patterns::Double(0), "Newmark only: gamma >= 1/2.");
-    prm.declare_entry("Automatic increments", "false", Patterns::Bool(),
+    prm.declare_entry("Automatic increments",
+                      "false",
+                      Patterns::Bool(),
                       "Grow and cut the increment on Newton behaviour and the local error "
                       "estimate, within the minimum and maximum increments.");
-    prm.declare_entry("Minimum increment", "1e-9", Patterns::Double(0),
+    prm.declare_entry("Minimum increment",
+                      "1e-9",
+                      Patterns::Double(0),
                       "Automatic increments: below this the run stops with an error (s).");
-    prm.declare_entry("Maximum increment", "1e-2", Patterns::Double(0),
-                      "Automatic increments: upper bound (s).");
-    prm.declare_entry("Displacement error tolerance", "1e-3", Patterns::Double(0),
+    prm.declare_entry(
+        "Maximum increment", "1e-2", Patterns::Double(0), "Automatic increments: upper bound (s).");
+    prm.declare_entry("Displacement error tolerance",
+                      "1e-3",
+                      Patterns::Double(0),
                       "Automatic increments: bound on the local error estimate "
                       "dt^2 |beta - 1/6| |a_{n+1} - a_n| (max norm, length).");
     prm.leave_subsection();
 
     prm.enter_subsection("Newton");
-    prm.declare_entry("Residual tolerance", "1e-6", Patterns::Double(0),
+    prm.declare_entry("Residual tolerance",
+                      "1e-6",
+                      Patterns::Double(0),
                       "Bound on |R| / force scale (largest of |M a|, |f_int|, |f_ext|, |f_d|).");
-    prm.declare_entry("Correction tolerance", "1e-6", Patterns::Double(0),
-                      "Bound on |du| / |u_{n+1} - u_n|.");
-    prm.declare_entry("Maximum iterations", "15", Patterns::Integer(1),
+    prm.declare_entry(
+        "Correction tolerance", "1e-6", Patterns::Double(0), "Bound on |du| / |u_{n+1} - u_n|.");
+    prm.declare_entry("Maximum iterations",
+                      "15",
+                      Patterns::Integer(1),
                       "Iterations before the increment is cut back.");
     prm.declare_entry("Verbose", "false", Patterns::Bool(), "Print the iteration table.");
-    prm.declare_entry("Tangent update", "Every iteration",
+    prm.declare_entry("Tangent update",
+                      "Every iteration",
                       Patterns::Selection("Every iteration|Adaptive"),
                       "Every iteration: full Newton-Raphson (quadratic). Adaptive: keep the "
                       "factorized tangent, also over increments of equal size, while each "
                       "iteration reduces the residual by at least the contraction factor; renew "
                       "it when not (modified Newton: same tolerances, fewer factorizations).");
-    prm.declare_entry("Contraction factor", "0.25", Patterns::Double(0, 1),
+    prm.declare_entry("Contraction factor",
+                      "0.25",
+                      Patterns::Double(0, 1),
                       "Adaptive: the residual reduction per iteration below which the kept "
                       "tangent is renewed.");
     prm.leave_subsection();
 
     prm.enter_subsection("Linear solver");
-    prm.declare_entry("Type", "KLU", Patterns::Selection("KLU|UMFPACK|CG+AMG"),
+    prm.declare_entry("Type",
+                      "KLU",
+                      Patterns::Selection("KLU|UMFPACK|CG+AMG"),
                       "KLU: sparse direct (Trilinos Amesos KLU), factors kept for repeated "
                       "solves (fastest here). UMFPACK: sparse direct through deal.II. Both keep "
                       "their factors while the tangent is constant or kept (modified Newton). "
@@ -334,34 +431,46 @@ namespace flexmbd
     prm.leave_subsection();
 
     prm.enter_subsection("Initial conditions");
-    prm.declare_entry("Velocity", "0, 0, 0", Patterns::Anything(),
+    prm.declare_entry("Velocity",
+                      "0, 0, 0",
+                      Patterns::Anything(),
                       "Rigid initial velocity: translation v_0 (length/s) ...");
-    prm.declare_entry("Angular velocity", "0, 0, 0", Patterns::Anything(),
+    prm.declare_entry("Angular velocity",
+                      "0, 0, 0",
+                      Patterns::Anything(),
                       "... plus omega x (X - Center), omega in rad/s.");
     prm.declare_entry("Center", "0, 0, 0", Patterns::Anything(), "Centre of the rigid spin.");
-    prm.declare_entry("Velocity field", "", Patterns::Anything(),
+    prm.declare_entry("Velocity field",
+                      "",
+                      Patterns::Anything(),
                       "Optional: three expressions in x, y, z separated by ';', added to the "
                       "rigid velocity (e.g. a mode shape for a free vibration).");
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
-    prm.declare_entry("Output interval", "0", Patterns::Double(0),
+    prm.declare_entry("Output interval",
+                      "0",
+                      Patterns::Double(0),
                       "Time between history rows (s); 0: every increment. Increments are cut "
                       "to land on these times.");
-    prm.declare_entry("VTU interval", "0", Patterns::Double(0),
+    prm.declare_entry("VTU interval",
+                      "0",
+                      Patterns::Double(0),
                       "Time between VTU frames (s), a multiple of the output interval; 0: no "
                       "VTU output.");
-    prm.declare_entry("Progress interval", "0", Patterns::Double(0),
+    prm.declare_entry("Progress interval",
+                      "0",
+                      Patterns::Double(0),
                       "Wall seconds between progress lines; 0: one line per output row.");
     prm.leave_subsection();
 
     const std::vector<void (*)(ParameterHandler &)> declarers = {&declare_body,
-                                                                  &declare_amplitude,
-                                                                  &declare_boundary_condition,
-                                                                  &declare_load,
-                                                                  &declare_probe,
-                                                                  &declare_station,
-                                                                  &declare_joint};
+                                                                 &declare_amplitude,
+                                                                 &declare_boundary_condition,
+                                                                 &declare_load,
+                                                                 &declare_probe,
+                                                                 &declare_station,
+                                                                 &declare_joint};
     for (std::size_t k = 0; k < named_sections().size(); ++k)
       for (const auto &name : names[k])
         {
@@ -381,7 +490,7 @@ namespace flexmbd
   }
 
   ModelInput::ModelInput(const std::string &file, const std::vector<std::string> &overrides)
-    : input_file(file)
+      : input_file(file)
   {
     check_input(std::filesystem::exists(file), "input file '" + file + "' does not exist");
     input_dir = std::filesystem::path(file).parent_path().string();

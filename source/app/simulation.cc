@@ -39,8 +39,8 @@ namespace flexmbd
     {
       const auto pieces = text::split(expressions, ';');
       check_input(pieces.size() == 3,
-                  context + ": expected three expressions separated by ';', got '" +
-                    expressions + "'");
+                  context + ": expected three expressions separated by ';', got '" + expressions +
+                      "'");
       auto f = std::make_shared<FunctionParser<3>>(3);
       try
         {
@@ -67,8 +67,8 @@ namespace flexmbd
   } // namespace
 
   Simulation::Simulation(const ModelInput &input, std::ostream &out)
-    : input(input)
-    , out(out)
+      : input(input)
+      , out(out)
   {
     build_mesh();
     build_amplitudes();
@@ -95,7 +95,7 @@ namespace flexmbd
             check_input(eq != std::string::npos,
                         where + "/Geometry parameters: expected name=value, got '" + pair + "'");
             parameters[text::trim(pair.substr(0, eq))] =
-              text::parse_double(pair.substr(eq + 1), where + "/Geometry parameters");
+                text::parse_double(pair.substr(eq + 1), where + "/Geometry parameters");
           }
         mesh_file = GmshMesher::mesh(geo, parameters);
       }
@@ -148,9 +148,12 @@ namespace flexmbd
               const double t1 = input.get_double(s + "End time");
               check_input(t1 > t0, ctx + ": End time must be greater than Start time");
               amplitudes[name] = std::make_shared<RampAmplitude>(
-                type == "Step" ? RampAmplitude::Shape::cubic_step :
-                                 RampAmplitude::Shape::smooth_step,
-                t0, t1, input.get_double(s + "Start value"), input.get_double(s + "End value"));
+                  type == "Step" ? RampAmplitude::Shape::cubic_step
+                                 : RampAmplitude::Shape::smooth_step,
+                  t0,
+                  t1,
+                  input.get_double(s + "Start value"),
+                  input.get_double(s + "End value"));
             }
           else if (type == "Table")
             {
@@ -179,9 +182,9 @@ namespace flexmbd
   void
   Simulation::build_model()
   {
-    const std::string file = input.file();
+    const std::string             file = input.file();
     std::vector<SolidModel::Body> bodies;
-    const auto body_names = input.get_list("Bodies");
+    const auto                    body_names = input.get_list("Bodies");
     check_input(!body_names.empty(), file + ": Bodies: list at least one body");
     std::set<unsigned int> claimed;
     for (const auto &name : body_names)
@@ -194,9 +197,9 @@ namespace flexmbd
         const unsigned int tag = names->tag(group, 3, ctx + "/Physical group");
         check_input(claimed.insert(tag).second,
                     ctx + ": physical group '" + group + "' already belongs to another body");
-        const double E   = input.get_double(s + "Young's modulus");
-        const double nu  = input.get_double(s + "Poisson's ratio");
-        const double rho = input.get_double(s + "Density");
+        const double                    E   = input.get_double(s + "Young's modulus");
+        const double                    nu  = input.get_double(s + "Poisson's ratio");
+        const double                    rho = input.get_double(s + "Density");
         std::shared_ptr<const Material> material;
         try
           {
@@ -215,7 +218,7 @@ namespace flexmbd
     for (const auto &[group, tag] : names->names(3))
       check_input(claimed.count(tag) > 0,
                   file + ": Bodies: the mesh's volume group '" + group +
-                    "' belongs to no body (list it in Bodies)");
+                      "' belongs to no body (list it in Bodies)");
 
     SolidModel::Damping damping;
     damping.mass_coefficient      = input.get_double("Damping/Mass coefficient");
@@ -224,7 +227,7 @@ namespace flexmbd
     linear.type               = input.get("Linear solver/Type");
     linear.relative_tolerance = input.get_double("Linear solver/Relative tolerance");
     linear.max_iterations     = input.get_integer("Linear solver/Maximum iterations");
-    solid = std::make_unique<SolidModel>(triangulation,
+    solid                     = std::make_unique<SolidModel>(triangulation,
                                          bodies,
                                          input.get_integer("Discretization/Polynomial degree"),
                                          parse_formulation(input.get("Discretization/Formulation")),
@@ -233,9 +236,9 @@ namespace flexmbd
 
     for (const auto &name : input.get_list("Boundary conditions"))
       {
-        const std::string s   = "Boundary condition " + name + "/";
-        const std::string ctx = file + ": Boundary condition " + name;
-        const unsigned int face = names->tag(input.get(s + "Face"), 2, ctx + "/Face");
+        const std::string   s    = "Boundary condition " + name + "/";
+        const std::string   ctx  = file + ": Boundary condition " + name;
+        const unsigned int  face = names->tag(input.get(s + "Face"), 2, ctx + "/Face");
         std::array<bool, 3> mask{{false, false, false}};
         const auto          components = input.get_list(s + "Components");
         check_input(!components.empty(), ctx + "/Components: give at least one of x, y, z");
@@ -245,26 +248,27 @@ namespace flexmbd
                         ctx + "/Components: '" + c + "' is not one of x, y, z");
             mask[c[0] - 'x'] = true;
           }
-        solid->add_prescribed_motion(face,
-                                     mask,
-                                     vector_expression(input.get(s + "Values"), true, ctx + "/Values"),
-                                     amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude"));
+        solid->add_prescribed_motion(
+            face,
+            mask,
+            vector_expression(input.get(s + "Values"), true, ctx + "/Values"),
+            amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude"));
       }
 
     for (const auto &name : input.get_list("Loads"))
       {
-        const std::string s      = "Load " + name + "/";
-        const std::string ctx    = file + ": Load " + name;
-        const std::string type   = input.get(s + "Type");
-        const Tensor<1, 3> vec   = text::parse_point(input.get(s + "Vector"), ctx + "/Vector");
-        const auto         ampl  = amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude");
+        const std::string  s    = "Load " + name + "/";
+        const std::string  ctx  = file + ": Load " + name;
+        const std::string  type = input.get(s + "Type");
+        const Tensor<1, 3> vec  = text::parse_point(input.get(s + "Vector"), ctx + "/Vector");
+        const auto         ampl = amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude");
         if (type == "Moment")
           continue; // attached to a face after setup(), with the joints
         if (type == "Traction")
           solid->add_traction(names->tag(input.get(s + "Face"), 2, ctx + "/Face"), vec, ampl);
         else
           {
-            const std::string body = input.get(s + "Body");
+            const std::string             body = input.get(s + "Body");
             std::vector<SolidModel::Body> targets;
             for (const auto &b : bodies)
               if (body.empty() || b.name == body)
@@ -272,9 +276,8 @@ namespace flexmbd
             check_input(!targets.empty(),
                         ctx + "/Body: unknown body '" + body + "' (not listed in Bodies)");
             for (const auto &b : targets)
-              solid->add_body_force(b.id,
-                                    type == "Gravity" ? b.material->density() * vec : vec,
-                                    ampl);
+              solid->add_body_force(
+                  b.id, type == "Gravity" ? b.material->density() * vec : vec, ampl);
           }
       }
     solid->setup();
@@ -289,13 +292,14 @@ namespace flexmbd
     std::map<unsigned int, std::pair<std::string, Tensor<1, 3>>> claims;
     for (const auto &name : input.get_list("Joints"))
       {
-        const std::string s   = "Joint " + name + "/";
-        const std::string ctx = file + ": Joint " + name;
+        const std::string  s    = "Joint " + name + "/";
+        const std::string  ctx  = file + ": Joint " + name;
         const Tensor<1, 3> axis = text::parse_point(input.get(s + "Axis"), ctx + "/Axis");
         check_input(axis.norm() > 0.0, ctx + "/Axis: the axis has zero length");
         const double gamma = input.get_double(s + "Penalty factor");
-        check_input(gamma > 0.0, ctx + "/Penalty factor must be > 0 (got " +
-                                   input.get(s + "Penalty factor") + ")");
+        check_input(gamma > 0.0,
+                    ctx + "/Penalty factor must be > 0 (got " + input.get(s + "Penalty factor") +
+                        ")");
         const std::string face_a = input.get(s + "Face");
         const std::string face_b = input.get(s + "Other face");
         check_input(!face_a.empty(), ctx + "/Face: name the face of body a");
@@ -303,14 +307,16 @@ namespace flexmbd
         for (const auto &face : {face_a, face_b})
           if (!face.empty())
             {
-              const unsigned int tag = names->tag(face, 2, ctx + (face == face_a ? "/Face" : "/Other face"));
+              const unsigned int tag =
+                  names->tag(face, 2, ctx + (face == face_a ? "/Face" : "/Other face"));
               const auto it = claims.find(tag);
               check_input(it == claims.end() ||
-                            std::abs(std::abs(it->second.second * axis) / axis.norm() /
-                                       it->second.second.norm() - 1.0) < 1e-12,
+                              std::abs(std::abs(it->second.second * axis) / axis.norm() /
+                                           it->second.second.norm() -
+                                       1.0) < 1e-12,
                           ctx + ": face " + face + " is also used by Joint " +
-                            (it == claims.end() ? std::string() : it->second.first) +
-                            " with another axis");
+                              (it == claims.end() ? std::string() : it->second.first) +
+                              " with another axis");
               claims[tag] = {name, axis};
             }
         std::shared_ptr<Attachment> a, b;
@@ -318,8 +324,8 @@ namespace flexmbd
           {
             a = solid->make_attachment(face_a, names->tag(face_a, 2, ctx + "/Face"), axis);
             if (!face_b.empty())
-              b = solid->make_attachment(face_b, names->tag(face_b, 2, ctx + "/Other face"), axis,
-                                         a->inplane_axis());
+              b = solid->make_attachment(
+                  face_b, names->tag(face_b, 2, ctx + "/Other face"), axis, a->inplane_axis());
           }
         catch (const InputError &e)
           {
@@ -329,8 +335,8 @@ namespace flexmbd
         if (b)
           E = std::max(E, solid->material(b->body()).youngs_modulus());
         const double kappa = gamma * E * a->area() / a->element_size();
-        const auto   type  = input.get(s + "Type") == "Fixed" ? RevoluteJoint::Type::fixed :
-                                                                RevoluteJoint::Type::revolute;
+        const auto   type  = input.get(s + "Type") == "Fixed" ? RevoluteJoint::Type::fixed
+                                                              : RevoluteJoint::Type::revolute;
         try
           {
             std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
@@ -340,19 +346,27 @@ namespace flexmbd
                   return solid->material(id);
                 };
                 const bool linear =
-                  solid->kinematic_formulation() == Formulation::geometrically_linear;
-                resultant_a = std::make_shared<FaceStressResultant>(
-                  solid->dof_handler(), solid->reference_mapping(),
-                  names->tag(face_a, 2, ctx + "/Face"), a->reference_point(), axis, material_of,
-                  linear);
+                    solid->kinematic_formulation() == Formulation::geometrically_linear;
+                resultant_a =
+                    std::make_shared<FaceStressResultant>(solid->dof_handler(),
+                                                          solid->reference_mapping(),
+                                                          names->tag(face_a, 2, ctx + "/Face"),
+                                                          a->reference_point(),
+                                                          axis,
+                                                          material_of,
+                                                          linear);
                 if (b)
                   resultant_b = std::make_shared<FaceStressResultant>(
-                    solid->dof_handler(), solid->reference_mapping(),
-                    names->tag(face_b, 2, ctx + "/Other face"), b->reference_point(), axis,
-                    material_of, linear);
+                      solid->dof_handler(),
+                      solid->reference_mapping(),
+                      names->tag(face_b, 2, ctx + "/Other face"),
+                      b->reference_point(),
+                      axis,
+                      material_of,
+                      linear);
               }
             auto joint =
-              std::make_shared<RevoluteJoint>(name, type, a, b, kappa, resultant_a, resultant_b);
+                std::make_shared<RevoluteJoint>(name, type, a, b, kappa, resultant_a, resultant_b);
             solid->add_joint(joint);
             joints.push_back(joint);
             const std::string driver_amplitude = input.get(s + "Driver amplitude");
@@ -362,9 +376,12 @@ namespace flexmbd
                             ctx + ": only a Revolute joint can be driven");
                 // The rotational penalty matches the director term of the joint (Eq. 22).
                 auto driver = std::make_shared<RotationDriver>(
-                  name, a, b, input.get_double(s + "Driven rotation"),
-                  amplitude(driver_amplitude, ctx + "/Driver amplitude"),
-                  kappa * a->axial_inertia());
+                    name,
+                    a,
+                    b,
+                    input.get_double(s + "Driven rotation"),
+                    amplitude(driver_amplitude, ctx + "/Driver amplitude"),
+                    kappa * a->axial_inertia());
                 solid->add_rotation_driver(driver);
                 drivers.push_back(driver);
               }
@@ -382,9 +399,10 @@ namespace flexmbd
         if (input.get(s + "Type") != "Moment")
           continue;
         const Tensor<1, 3> vec = text::parse_point(input.get(s + "Vector"), ctx + "/Vector");
-        check_input(vec.norm() > 0.0, ctx + "/Vector: a moment needs a nonzero vector (its "
-                                            "direction is the axis)");
-        const std::string face = input.get(s + "Face");
+        check_input(vec.norm() > 0.0,
+                    ctx + "/Vector: a moment needs a nonzero vector (its "
+                          "direction is the axis)");
+        const std::string           face = input.get(s + "Face");
         std::shared_ptr<Attachment> attachment;
         try
           {
@@ -395,7 +413,7 @@ namespace flexmbd
             throw InputError(ctx + ": " + e.what());
           }
         solid->add_face_moment(std::make_shared<FaceMoment>(
-          attachment, vec.norm(), amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude")));
+            attachment, vec.norm(), amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude")));
       }
   }
 
@@ -420,10 +438,10 @@ namespace flexmbd
   void
   Simulation::run()
   {
-    const auto        wall_start = std::chrono::steady_clock::now();
-    const std::clock_t cpu_start = std::clock();
-    const std::string file       = input.file();
-    const std::string dir        = input.get("Output directory");
+    const auto         wall_start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start  = std::clock();
+    const std::string  file       = input.file();
+    const std::string  dir        = input.get("Output directory");
     std::filesystem::create_directories(dir);
     input.write_effective(dir + "/parameters.prm");
 
@@ -435,18 +453,18 @@ namespace flexmbd
     ip.beta            = input.get_double("Time integration/Newmark beta");
     ip.gamma           = input.get_double("Time integration/Newmark gamma");
     NewtonSolver::Parameters np;
-    np.residual_tolerance   = input.get_double("Newton/Residual tolerance");
-    np.correction_tolerance = input.get_double("Newton/Correction tolerance");
-    np.max_iterations       = input.get_integer("Newton/Maximum iterations");
-    np.verbose              = input.get_bool("Newton/Verbose");
-    np.full_newton          = input.get("Newton/Tangent update") == "Every iteration";
+    np.residual_tolerance    = input.get_double("Newton/Residual tolerance");
+    np.correction_tolerance  = input.get_double("Newton/Correction tolerance");
+    np.max_iterations        = input.get_integer("Newton/Maximum iterations");
+    np.verbose               = input.get_bool("Newton/Verbose");
+    np.full_newton           = input.get("Newton/Tangent update") == "Every iteration";
     np.contraction_for_reuse = input.get_double("Newton/Contraction factor");
-    const double end_time   = input.get_double("Time integration/End time");
-    const double dt0        = input.get_double("Time integration/Time step size");
-    const bool   automatic  = input.get_bool("Time integration/Automatic increments");
-    const double dt_min     = input.get_double("Time integration/Minimum increment");
-    const double dt_max     = input.get_double("Time integration/Maximum increment");
-    const double error_tol  = input.get_double("Time integration/Displacement error tolerance");
+    const double end_time    = input.get_double("Time integration/End time");
+    const double dt0         = input.get_double("Time integration/Time step size");
+    const bool   automatic   = input.get_bool("Time integration/Automatic increments");
+    const double dt_min      = input.get_double("Time integration/Minimum increment");
+    const double dt_max      = input.get_double("Time integration/Maximum increment");
+    const double error_tol   = input.get_double("Time integration/Displacement error tolerance");
     check_input(end_time > 0.0, file + ": Time integration/End time must be > 0");
     check_input(dt0 > 0.0, file + ": Time integration/Time step size must be > 0");
     check_input(!automatic || (dt_min > 0.0 && dt_min <= dt0 && dt0 <= dt_max),
@@ -459,20 +477,22 @@ namespace flexmbd
     ImplicitIntegrator::State state;
     state.u.reinit(solid->n_dofs());
     solid->interpolate_rigid_velocity(
-      text::parse_point(input.get("Initial conditions/Velocity"), file + ": Initial conditions/Velocity"),
-      text::parse_point(input.get("Initial conditions/Angular velocity"),
-                        file + ": Initial conditions/Angular velocity"),
-      text::parse_point(input.get("Initial conditions/Center"), file + ": Initial conditions/Center"),
-      state.v);
+        text::parse_point(input.get("Initial conditions/Velocity"),
+                          file + ": Initial conditions/Velocity"),
+        text::parse_point(input.get("Initial conditions/Angular velocity"),
+                          file + ": Initial conditions/Angular velocity"),
+        text::parse_point(input.get("Initial conditions/Center"),
+                          file + ": Initial conditions/Center"),
+        state.v);
     const std::string field = input.get("Initial conditions/Velocity field");
     if (!field.empty())
       {
         Vector<double> extra(solid->n_dofs());
-        VectorTools::interpolate(solid->reference_mapping(),
-                                 solid->dof_handler(),
-                                 *vector_expression(field, false,
-                                                    file + ": Initial conditions/Velocity field"),
-                                 extra);
+        VectorTools::interpolate(
+            solid->reference_mapping(),
+            solid->dof_handler(),
+            *vector_expression(field, false, file + ": Initial conditions/Velocity field"),
+            extra);
         state.v += extra;
       }
     if (integrator.is_static())
@@ -508,9 +528,9 @@ namespace flexmbd
           }
         else
           {
-            p.face = solid->make_attachment(face, names->tag(face, 2, ctx + "/Face"),
-                                            Tensor<1, 3>({0, 0, 1}));
-            p.X    = p.face->reference_point();
+            p.face = solid->make_attachment(
+                face, names->tag(face, 2, ctx + "/Face"), Tensor<1, 3>({0, 0, 1}));
+            p.X = p.face->reference_point();
           }
         for (const auto &other : input.get_list(s + "Chord"))
           {
@@ -530,22 +550,23 @@ namespace flexmbd
         const std::string ctx = file + ": Station " + name;
         try
           {
-        stations.emplace_back(*solid,
-                              name,
-                              Point<3>(text::parse_point(input.get(s + "Point"), ctx + "/Point")),
-                              text::parse_point(input.get(s + "Axis"), ctx + "/Axis"),
-                              text::parse_point(input.get(s + "Up"), ctx + "/Up"),
-                              input.get_double(s + "Half width"),
-                              input.get_double(s + "Half height"),
-                              input.get_integer(s + "Samples per side"));
+            stations.emplace_back(
+                *solid,
+                name,
+                Point<3>(text::parse_point(input.get(s + "Point"), ctx + "/Point")),
+                text::parse_point(input.get(s + "Axis"), ctx + "/Axis"),
+                text::parse_point(input.get(s + "Up"), ctx + "/Up"),
+                input.get_double(s + "Half width"),
+                input.get_double(s + "Half height"),
+                input.get_integer(s + "Samples per side"));
           }
         catch (const InputError &e)
           {
             throw InputError(file + ": " + e.what());
           }
       }
-    std::vector<std::string> columns = {"time", "W_ext", "E_kin", "E_int", "E_joint",
-                                        "E_visc", "E_damp", "E_total"};
+    std::vector<std::string> columns = {
+        "time", "W_ext", "E_kin", "E_int", "E_joint", "E_visc", "E_damp", "E_total"};
     for (const auto &p : probes)
       for (const char *q : {"_ux", "_uy", "_uz", "_vx", "_vy", "_vz"})
         columns.push_back(p.name + q);
@@ -559,14 +580,14 @@ namespace flexmbd
         columns.push_back(j->name() + q);
     for (const auto &d : drivers)
       columns.push_back(d->name() + "_drive_moment");
-    std::vector<double> joint_angles(joints.size(), 0.0);
-    HistoryWriter history(dir + "/history.csv",
+    std::vector<double>        joint_angles(joints.size(), 0.0);
+    HistoryWriter              history(dir + "/history.csv",
                           {"flexmbd " + std::string(FLEXMBD_VERSION),
-                           "input: " + file,
-                           "mesh: " + mesh_file,
-                           "units: the model's (mm, t, s -> N, MPa, mJ in the examples)"},
+                                        "input: " + file,
+                                        "mesh: " + mesh_file,
+                                        "units: the model's (mm, t, s -> N, MPa, mJ in the examples)"},
                           columns);
-    const double vtu_interval = input.get_double("Output/VTU interval");
+    const double               vtu_interval = input.get_double("Output/VTU interval");
     std::unique_ptr<VtuWriter> vtu;
     if (vtu_interval > 0.0)
       vtu = std::make_unique<VtuWriter>(*solid, dir);
@@ -574,12 +595,17 @@ namespace flexmbd
     integrator.initialize(state);
     double     last_row_time = -1.0;
     const auto write_outputs = [&]() {
-      last_row_time = state.time;
-      const auto &e = integrator.energies();
-      std::vector<double> row = {state.time, e.external_work, e.kinetic, e.internal, e.joint, 0.0,
+      last_row_time           = state.time;
+      const auto         &e   = integrator.energies();
+      std::vector<double> row = {state.time,
+                                 e.external_work,
+                                 e.kinetic,
+                                 e.internal,
+                                 e.joint,
+                                 0.0,
                                  e.damping_dissipation,
                                  e.kinetic + e.internal + e.joint + e.damping_dissipation -
-                                   e.external_work};
+                                     e.external_work};
       for (const auto &p : probes)
         {
           const Tensor<1, 3> u = p.value(state.u), v = p.value(state.v);
@@ -588,14 +614,14 @@ namespace flexmbd
       for (const auto &p : probes)
         if (!p.chord.empty())
           {
-            const auto position = [&](const Probe &q) { return q.X + q.value(state.u); };
-            const Tensor<1, 3> x  = position(p);
-            const Tensor<1, 3> x1 = position(probes[p.chord[0]]);
-            const Tensor<1, 3> x2 = position(probes[p.chord[1]]);
-            Tensor<1, 3>       c  = x2 - x1;
-            c[2]                  = 0.0;
-            Tensor<1, 3> r        = x - x1;
-            r[2]                  = 0.0;
+            const auto         position = [&](const Probe &q) { return q.X + q.value(state.u); };
+            const Tensor<1, 3> x        = position(p);
+            const Tensor<1, 3> x1       = position(probes[p.chord[0]]);
+            const Tensor<1, 3> x2       = position(probes[p.chord[1]]);
+            Tensor<1, 3>       c        = x2 - x1;
+            c[2]                        = 0.0;
+            Tensor<1, 3> r              = x - x1;
+            r[2]                        = 0.0;
             row.push_back((c[0] * r[1] - c[1] * r[0]) / c.norm());
           }
       for (const auto &s : stations)
@@ -604,20 +630,26 @@ namespace flexmbd
         {
           // Unwrap: the joint turns by less than pi between two output rows.
           const double raw = joints[k]->relative_angle(state.u);
-          joint_angles[k] += std::remainder(raw - std::remainder(joint_angles[k], 2 * M_PI), 2 * M_PI);
+          joint_angles[k] +=
+              std::remainder(raw - std::remainder(joint_angles[k], 2 * M_PI), 2 * M_PI);
           const Tensor<1, 3> F = joints[k]->reaction_force(state.u);
           row.insert(row.end(),
-                     {joint_angles[k], joints[k]->gap(state.u), joints[k]->tilt(state.u), F[0],
-                      F[1], F[2], joints[k]->reaction_moment(state.u)});
+                     {joint_angles[k],
+                      joints[k]->gap(state.u),
+                      joints[k]->tilt(state.u),
+                      F[0],
+                      F[1],
+                      F[2],
+                      joints[k]->reaction_moment(state.u)});
         }
       for (const auto &d : drivers)
         row.push_back(d->moment(state.time, state.u));
       history.write_row(row);
     };
     write_outputs();
-    double output_seconds = 0.0;
-    double next_vtu       = 0.0;
-    const auto write_vtu  = [&]() {
+    double     output_seconds = 0.0;
+    double     next_vtu       = 0.0;
+    const auto write_vtu      = [&]() {
       if (vtu && state.time >= next_vtu - 1e-9 * vtu_interval)
         {
           vtu->write(state.time, state.u, state.v);
@@ -637,9 +669,8 @@ namespace flexmbd
         while (!time_control.is_finished())
           {
             const double dt     = time_control.next_increment();
-            const auto   result = integrator.step(state, dt,
-                                                automatic ? error_tol :
-                                                            std::numeric_limits<double>::infinity());
+            const auto   result = integrator.step(
+                state, dt, automatic ? error_tol : std::numeric_limits<double>::infinity());
             if (!result.accepted)
               {
                 std::ostringstream why;
@@ -653,7 +684,8 @@ namespace flexmbd
                                     " s; reduce Time integration/Time step size or set "
                                     "Automatic increments = true");
                 const double factor =
-                  result.converged ? std::max(0.25, 0.8 * std::cbrt(error_tol / result.error)) : 0.25;
+                    result.converged ? std::max(0.25, 0.8 * std::cbrt(error_tol / result.error))
+                                     : 0.25;
                 const double new_dt = dt * factor;
                 ++cutbacks;
                 out << "  cutback at t = " << state.time << " s: " << why.str() << "; dt " << dt
@@ -661,13 +693,14 @@ namespace flexmbd
                 if (new_dt < dt_min)
                   throw SolverError(file + ": at t = " + std::to_string(state.time) +
                                     " s the increment fell below Time integration/Minimum "
-                                    "increment (" + std::to_string(dt_min) + " s): " + why.str());
+                                    "increment (" +
+                                    std::to_string(dt_min) + " s): " + why.str());
                 time_control.set_wanted_increment(new_dt);
                 continue;
               }
             newton_total += result.iterations;
-            max_iterations     = std::max(max_iterations, result.iterations);
-            const bool due     = time_control.advance(dt);
+            max_iterations = std::max(max_iterations, result.iterations);
+            const bool due = time_control.advance(dt);
             if (automatic && dt >= time_control.wanted() * (1.0 - 1e-9))
               {
                 double wanted = time_control.wanted();
@@ -687,13 +720,13 @@ namespace flexmbd
                 if (progress_interval <= 0.0 || wall - last_progress >= progress_interval ||
                     time_control.is_finished())
                   {
-                    last_progress    = wall;
-                    const double eta = wall * (end_time - state.time) / std::max(state.time, 1e-300);
+                    last_progress = wall;
+                    const double eta =
+                        wall * (end_time - state.time) / std::max(state.time, 1e-300);
                     out << "  t = " << std::setw(10) << std::setprecision(5) << state.time
                         << " s  dt = " << std::setw(10) << dt << "  incr " << std::setw(6)
                         << time_control.n_increments() << "  Newton " << std::setw(2)
-                        << result.iterations << "  ETA " << std::setprecision(3) << eta
-                        << " s\n";
+                        << result.iterations << "  ETA " << std::setprecision(3) << eta << " s\n";
                   }
               }
           }
@@ -709,8 +742,8 @@ namespace flexmbd
         throw;
       }
 
-    const double wall = seconds(wall_start);
-    const double cpu  = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    const double  wall = seconds(wall_start);
+    const double  cpu  = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     std::ofstream info(dir + "/run_info.json");
     info << std::setprecision(10) << "{\n"
          << "  \"status\": \"" << status << "\",\n"

@@ -34,8 +34,8 @@ namespace flexmbd::text
   double
   parse_double(const std::string &s, const std::string &what)
   {
-    const std::string t = trim(s);
-    char             *end = nullptr;
+    const std::string t     = trim(s);
+    char             *end   = nullptr;
     const double      value = std::strtod(t.c_str(), &end);
     check_input(!t.empty() && end != nullptr && *end == '\0',
                 what + ": '" + s + "' is not a number");

@@ -14,11 +14,12 @@ namespace flexmbd
   TimeControl::TimeControl(const double end_time,
                            const double initial_increment,
                            const double output_interval)
-    : end_time(end_time)
-    , wanted_increment(initial_increment)
-    , output_interval(output_interval)
-    , next_output(output_interval)
-  {}
+      : end_time(end_time)
+      , wanted_increment(initial_increment)
+      , output_interval(output_interval)
+      , next_output(output_interval)
+  {
+  }
 
   bool
   TimeControl::is_finished() const
@@ -33,8 +34,8 @@ namespace flexmbd
     if (output_interval > 0.0)
       dt = std::min(dt, next_output - current_time);
     // Avoid a sliver of an increment just before an output time: take two halves instead.
-    const double to_target = (output_interval > 0.0 ? std::min(next_output, end_time) : end_time) -
-                             current_time;
+    const double to_target =
+        (output_interval > 0.0 ? std::min(next_output, end_time) : end_time) - current_time;
     if (to_target > dt && to_target < dt * (1.0 + 1e-6))
       dt = to_target;
     return dt;

@@ -32,26 +32,26 @@ namespace flexmbd
                          const Formulation               formulation,
                          const Damping                  &damping,
                          const LinearSolver::Parameters &linear_solver)
-    : triangulation(triangulation)
-    , body_list(bodies)
-    , formulation(formulation)
-    , kinematics(KinematicsKernel::create(formulation))
-    , damping(damping)
-    , fe(FE_Q<3>(degree), 3)
-    , quadrature(degree + 1)
-    , face_quadrature(degree + 1)
-    , dofs(triangulation)
-    , solver(linear_solver)
+      : triangulation(triangulation)
+      , body_list(bodies)
+      , formulation(formulation)
+      , kinematics(KinematicsKernel::create(formulation))
+      , damping(damping)
+      , fe(FE_Q<3>(degree), 3)
+      , quadrature(degree + 1)
+      , face_quadrature(degree + 1)
+      , dofs(triangulation)
+      , solver(linear_solver)
   {
     check_input(degree == 1 || degree == 2,
                 "Discretization/Polynomial degree must be 1 or 2 (got " + std::to_string(degree) +
-                  ")");
+                    ")");
     for (const auto &b : body_list)
       materials[b.id] = b.material.get();
     for (const auto &cell : triangulation.active_cell_iterators())
       check_input(materials.count(cell->material_id()) > 0,
                   "the mesh has cells of volume tag " + std::to_string(cell->material_id()) +
-                    " that no body claims (list every body's physical group in Bodies)");
+                      " that no body claims (list every body's physical group in Bodies)");
   }
 
   const Material &
@@ -125,8 +125,9 @@ namespace flexmbd
                       }
                   }
               }
-        check_input(found_face, "a boundary condition names face tag " + std::to_string(m.face) +
-                                  " that has no faces on the mesh boundary");
+        check_input(found_face,
+                    "a boundary condition names face tag " + std::to_string(m.face) +
+                        " that has no faces on the mesh boundary");
       }
     build_sparsity();
     assemble_loads();
@@ -194,7 +195,7 @@ namespace flexmbd
     for (const auto &cell : dofs.active_cell_iterators())
       {
         fe_values.reinit(cell);
-        cell_mass = 0.0;
+        cell_mass        = 0.0;
         const double rho = material(cell->material_id()).density();
         for (unsigned int q = 0; q < quadrature.size(); ++q)
           for (unsigned int i = 0; i < n_local; ++i)
@@ -213,8 +214,8 @@ namespace flexmbd
   void
   SolidModel::assemble_loads()
   {
-    FEValues<3>     fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
-    FEFaceValues<3> fe_face(mapping, fe, face_quadrature, update_values | update_JxW_values);
+    FEValues<3>        fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
+    FEFaceValues<3>    fe_face(mapping, fe, face_quadrature, update_values | update_JxW_values);
     const unsigned int n_local = fe.n_dofs_per_cell();
     std::vector<types::global_dof_index> indices(n_local);
     for (const auto &load : pending_loads)
@@ -234,8 +235,8 @@ namespace flexmbd
                       for (unsigned int q = 0; q < face_quadrature.size(); ++q)
                         for (unsigned int i = 0; i < n_local; ++i)
                           dead.unit_vector[indices[i]] +=
-                            load.vector[fe.system_to_component_index(i).first] *
-                            fe_face.shape_value(i, q) * fe_face.JxW(q);
+                              load.vector[fe.system_to_component_index(i).first] *
+                              fe_face.shape_value(i, q) * fe_face.JxW(q);
                     }
               }
             else if (cell->material_id() == load.id)
@@ -245,14 +246,15 @@ namespace flexmbd
                 for (unsigned int q = 0; q < quadrature.size(); ++q)
                   for (unsigned int i = 0; i < n_local; ++i)
                     dead.unit_vector[indices[i]] +=
-                      load.vector[fe.system_to_component_index(i).first] *
-                      fe_values.shape_value(i, q) * fe_values.JxW(q);
+                        load.vector[fe.system_to_component_index(i).first] *
+                        fe_values.shape_value(i, q) * fe_values.JxW(q);
               }
           }
-        check_input(found, std::string(load.is_traction ? "a traction names face tag " :
-                                                          "a body force names volume tag ") +
-                             std::to_string(load.id) + " that has no " +
-                             (load.is_traction ? "boundary faces" : "cells"));
+        check_input(found,
+                    std::string(load.is_traction ? "a traction names face tag "
+                                                 : "a body force names volume tag ") +
+                        std::to_string(load.id) + " that has no " +
+                        (load.is_traction ? "boundary faces" : "cells"));
         loads.push_back(std::move(dead));
       }
   }
@@ -272,9 +274,9 @@ namespace flexmbd
         cell->get_dof_indices(indices);
         for (unsigned int i = 0; i < indices.size(); ++i)
           {
-            const unsigned int c   = fe.system_to_component_index(i).first;
+            const unsigned int c = fe.system_to_component_index(i).first;
             const Tensor<1, 3> vel =
-              translation + cross_product_3d(angular_velocity, points[indices[i]] - center);
+                translation + cross_product_3d(angular_velocity, points[indices[i]] - center);
             v[indices[i]] = vel[c];
           }
       }
@@ -283,7 +285,7 @@ namespace flexmbd
   double
   SolidModel::mass_of(const material_id body) const
   {
-    Vector<double> ones(dofs.n_dofs()), Mones(dofs.n_dofs());
+    Vector<double>                       ones(dofs.n_dofs()), Mones(dofs.n_dofs());
     std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->material_id() == body)
@@ -342,27 +344,27 @@ namespace flexmbd
                        SystemForces              &forces,
                        const TangentCoefficients *tangent)
   {
-    const auto start = std::chrono::steady_clock::now();
-    const unsigned int n = dofs.n_dofs();
+    const auto         start = std::chrono::steady_clock::now();
+    const unsigned int n     = dofs.n_dofs();
     forces.reinit(n);
     forces.strain_energy = 0.0;
 
     // A linear model's tangent depends on the coefficients only: keep its factorization.
     const bool reuse = tangent != nullptr && has_constant_tangent() && face_moments.empty() &&
-                       drivers.empty() &&
-                       tangent_assembled &&
+                       drivers.empty() && tangent_assembled &&
                        tangent->mass == factorized_coefficients.mass &&
                        tangent->damping == factorized_coefficients.damping &&
                        tangent->stiffness == factorized_coefficients.stiffness;
     const bool   assemble_matrix = tangent != nullptr && !reuse;
     const double c_material =
-      assemble_matrix ? tangent->stiffness + tangent->damping * damping.stiffness_coefficient : 0.0;
+        assemble_matrix ? tangent->stiffness + tangent->damping * damping.stiffness_coefficient
+                        : 0.0;
     const double c_geometric  = assemble_matrix ? tangent->stiffness : 0.0;
     const bool   stiffness_on = c_material != 0.0 || c_geometric != 0.0;
     if (assemble_matrix)
       tangent_matrix = 0.0;
 
-    const bool current = kinematics->uses_current_configuration();
+    const bool                           current = kinematics->uses_current_configuration();
     std::unique_ptr<MappingQEulerian<3>> eulerian;
     if (current)
       {
@@ -370,10 +372,10 @@ namespace flexmbd
         eulerian = std::make_unique<MappingQEulerian<3>>(fe.degree, dofs, current_displacement);
       }
     const Mapping<3> &cell_mapping = current ? static_cast<const Mapping<3> &>(*eulerian) : mapping;
-    const unsigned int n_local = fe.n_dofs_per_cell();
-    const unsigned int n_q     = quadrature.size();
-    const double       beta_R  = damping.stiffness_coefficient;
-    const bool         with_matrix = assemble_matrix && stiffness_on;
+    const unsigned int        n_local     = fe.n_dofs_per_cell();
+    const unsigned int        n_q         = quadrature.size();
+    const double              beta_R      = damping.stiffness_coefficient;
+    const bool                with_matrix = assemble_matrix && stiffness_on;
     std::vector<unsigned int> component(n_local);
     for (unsigned int i = 0; i < n_local; ++i)
       component[i] = fe.system_to_component_index(i).first;
@@ -383,17 +385,20 @@ namespace flexmbd
     struct Scratch
     {
       Scratch(const Mapping<3> &m, const FiniteElement<3> &fe, const Quadrature<3> &q)
-        : fe_values(m, fe, q, update_gradients | update_JxW_values)
-        , local_u(fe.n_dofs_per_cell())
-        , local_v(fe.n_dofs_per_cell())
-        , grad(fe.n_dofs_per_cell())
-        , B(fe.n_dofs_per_cell())
-        , CB(fe.n_dofs_per_cell())
-      {}
+          : fe_values(m, fe, q, update_gradients | update_JxW_values)
+          , local_u(fe.n_dofs_per_cell())
+          , local_v(fe.n_dofs_per_cell())
+          , grad(fe.n_dofs_per_cell())
+          , B(fe.n_dofs_per_cell())
+          , CB(fe.n_dofs_per_cell())
+      {
+      }
       Scratch(const Scratch &other)
-        : Scratch(other.fe_values.get_mapping(), other.fe_values.get_fe(),
-                  other.fe_values.get_quadrature())
-      {}
+          : Scratch(other.fe_values.get_mapping(),
+                    other.fe_values.get_fe(),
+                    other.fe_values.get_quadrature())
+      {
+      }
       FEValues<3>                        fe_values;
       Vector<double>                     local_u, local_v;
       std::vector<Tensor<1, 3>>          grad;
@@ -410,7 +415,8 @@ namespace flexmbd
     std::string failure;
 
     const auto worker = [&](const typename DoFHandler<3>::active_cell_iterator &cell,
-                            Scratch &scratch, Copy &copy) {
+                            Scratch                                            &scratch,
+                            Copy                                               &copy) {
       copy.indices.resize(n_local);
       copy.internal.reinit(n_local);
       copy.damping.reinit(n_local);
@@ -441,7 +447,8 @@ namespace flexmbd
                       grad_v[component[i]][d] += scratch.local_v[i] * grad[i][d];
                     }
                 }
-              const KernelResponse r = kinematics->evaluate(mat, grad_u, grad_v, beta_R, with_matrix);
+              const KernelResponse r =
+                  kinematics->evaluate(mat, grad_u, grad_v, beta_R, with_matrix);
               const double JxW = fe_values.JxW(q);
               copy.energy += r.energy_density * JxW;
               for (unsigned int i = 0; i < n_local; ++i)
@@ -462,8 +469,8 @@ namespace flexmbd
               for (unsigned int i = 0; i < n_local; ++i)
                 {
                   const Tensor<1, 3> row = r.strain_map[component[i]];
-                  scratch.B[i]  = symmetrize(outer_product(row, grad[i]));
-                  scratch.CB[i] = r.tangent * scratch.B[i];
+                  scratch.B[i]           = symmetrize(outer_product(row, grad[i]));
+                  scratch.CB[i]          = r.tangent * scratch.B[i];
                 }
               for (unsigned int i = 0; i < n_local; ++i)
                 {
@@ -502,8 +509,12 @@ namespace flexmbd
       if (with_matrix)
         tangent_matrix.add(copy.indices, copy.matrix);
     };
-    WorkStream::run(dofs.begin_active(), dofs.end(), worker, copier,
-                    Scratch(cell_mapping, fe, quadrature), Copy());
+    WorkStream::run(dofs.begin_active(),
+                    dofs.end(),
+                    worker,
+                    copier,
+                    Scratch(cell_mapping, fe, quadrature),
+                    Copy());
     if (!failure.empty())
       throw SolverError(failure);
 
@@ -549,7 +560,8 @@ namespace flexmbd
         for (unsigned int i = 0; i < n; ++i)
           diagonal_scale = std::max(diagonal_scale, std::abs(tangent_matrix.diag_element(i)));
         for (unsigned int i = 0; i < n; ++i)
-          for (auto entry = constrained_matrix.begin(i); entry != constrained_matrix.end(i); ++entry)
+          for (auto entry = constrained_matrix.begin(i); entry != constrained_matrix.end(i);
+               ++entry)
             if (prescribed[i] || prescribed[entry->column()])
               entry->value() = (entry->column() == i) ? diagonal_scale : 0.0;
         // Factorized on the first solve: the last Newton evaluation of a step needs none.

@@ -12,26 +12,28 @@ namespace flexmbd
 {
   using namespace dealii;
 
-  Attachment::Attachment(const std::string      &name,
-                         const DoFHandler<3>    &dofs,
-                         const Mapping<3>       &mapping,
+  Attachment::Attachment(const std::string       &name,
+                         const DoFHandler<3>     &dofs,
+                         const Mapping<3>        &mapping,
                          const types::boundary_id face,
-                         const Tensor<1, 3>     &axis,
-                         const Tensor<1, 3>     &inplane_direction)
-    : attachment_name(name)
+                         const Tensor<1, 3>      &axis,
+                         const Tensor<1, 3>      &inplane_direction)
+      : attachment_name(name)
   {
     check_input(axis.norm() > 0.0, "Attachment " + name + ": the axis has zero length");
-    e = axis / axis.norm();
-    const auto        &fe = dofs.get_fe();
-    const QGauss<2>    quadrature(fe.degree + 1);
-    FEFaceValues<3>    fe_face(mapping, fe, quadrature,
+    e                                       = axis / axis.norm();
+    const auto                          &fe = dofs.get_fe();
+    const QGauss<2>                      quadrature(fe.degree + 1);
+    FEFaceValues<3>                      fe_face(mapping,
+                            fe,
+                            quadrature,
                             update_values | update_quadrature_points | update_JxW_values |
-                              update_normal_vectors);
+                                update_normal_vectors);
     std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
 
     // Pass 1: area, centroid, mean normal, cell height, the body.
-    Tensor<1, 3> first_moment, normal_sum;
-    double       cell_volume = 0;
+    Tensor<1, 3>                 first_moment, normal_sum;
+    double                       cell_volume = 0;
     std::set<types::material_id> bodies;
     for (const auto &cell : dofs.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
@@ -47,13 +49,14 @@ namespace flexmbd
             cell_volume += cell->measure();
             bodies.insert(cell->material_id());
           }
-    check_input(face_area > 0.0, "Attachment " + name + ": face tag " + std::to_string(face) +
-                                   " has no faces on the mesh boundary");
+    check_input(face_area > 0.0,
+                "Attachment " + name + ": face tag " + std::to_string(face) +
+                    " has no faces on the mesh boundary");
     check_input(bodies.size() == 1,
                 "Attachment " + name + ": the face belongs to more than one body");
-    body_id  = *bodies.begin();
-    centroid = Point<3>(first_moment / face_area);
-    h        = cell_volume / face_area;
+    body_id              = *bodies.begin();
+    centroid             = Point<3>(first_moment / face_area);
+    h                    = cell_volume / face_area;
     const Tensor<1, 3> n = normal_sum / normal_sum.norm();
     if (inplane_direction.norm() > 0.0)
       e_h = inplane_direction - (inplane_direction * e) * e;
@@ -62,15 +65,15 @@ namespace flexmbd
     if (e_h.norm() < 1e-8)
       {
         // Axis along the normal: any direction normal to e lies in the face.
-        const Tensor<1, 3> trial = std::abs(e[0]) < 0.9 ? Tensor<1, 3>({1, 0, 0}) :
-                                                          Tensor<1, 3>({0, 1, 0});
+        const Tensor<1, 3> trial =
+            std::abs(e[0]) < 0.9 ? Tensor<1, 3>({1, 0, 0}) : Tensor<1, 3>({0, 1, 0});
         e_h = trial - (trial * e) * e;
       }
     e_h /= e_h.norm();
 
     // Pass 2: second moments and the DoF weights.
-    const double                                            w = 1.0 / face_area;
-    std::map<unsigned int, Weight>                          by_dof;
+    const double                   w = 1.0 / face_area;
+    std::map<unsigned int, Weight> by_dof;
     for (const auto &cell : dofs.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
         if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
@@ -99,8 +102,8 @@ namespace flexmbd
           }
     check_input(I_zeta > 1e-12 * face_area,
                 "Attachment " + name +
-                  ": the face has no extent along the axis, so the axis director is undefined "
-                  "(a revolute joint needs a face that contains its axis direction)");
+                    ": the face has no extent along the axis, so the axis director is undefined "
+                    "(a revolute joint needs a face that contains its axis direction)");
     for (auto &[dof, wt] : by_dof)
       {
         wt.axial /= I_zeta;
@@ -164,8 +167,9 @@ namespace flexmbd
     if (hessian != nullptr)
       {
         const double r4 = r2 * r2;
-        *hessian        = (2.0 * x * y / r4) * (outer_product(e_h, e_h) - outer_product(e_perp, e_perp)) +
-                   ((y * y - x * x) / r4) * (outer_product(e_h, e_perp) + outer_product(e_perp, e_h));
+        *hessian =
+            (2.0 * x * y / r4) * (outer_product(e_h, e_h) - outer_product(e_perp, e_perp)) +
+            ((y * y - x * x) / r4) * (outer_product(e_h, e_perp) + outer_product(e_perp, e_h));
       }
     return (x * e_perp - y * e_h) / r2;
   }

@@ -10,22 +10,24 @@ namespace flexmbd
   using namespace dealii;
 
   FaceStressResultant::FaceStressResultant(
-    const DoFHandler<3>                                   &dofs,
-    const Mapping<3>                                      &mapping,
-    const types::boundary_id                               face,
-    const dealii::Point<3>                                &reference_point,
-    const Tensor<1, 3>                                    &axis,
-    std::function<const Material &(types::material_id)>    material,
-    const bool                                             linear)
-    : linear(linear)
+      const DoFHandler<3>                                &dofs,
+      const Mapping<3>                                   &mapping,
+      const types::boundary_id                            face,
+      const dealii::Point<3>                             &reference_point,
+      const Tensor<1, 3>                                 &axis,
+      std::function<const Material &(types::material_id)> material,
+      const bool                                          linear)
+      : linear(linear)
   {
-    const auto        &fe = dofs.get_fe();
-    const QGauss<2>    quadrature(fe.degree + 1);
-    FEFaceValues<3>    fe_face(mapping, fe, quadrature,
+    const auto                          &fe = dofs.get_fe();
+    const QGauss<2>                      quadrature(fe.degree + 1);
+    FEFaceValues<3>                      fe_face(mapping,
+                            fe,
+                            quadrature,
                             update_gradients | update_quadrature_points | update_JxW_values |
-                              update_normal_vectors);
+                                update_normal_vectors);
     std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
-    const Tensor<1, 3> e = axis / axis.norm();
+    const Tensor<1, 3>                   e = axis / axis.norm();
     for (const auto &cell : dofs.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
         if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
@@ -50,9 +52,9 @@ namespace flexmbd
   }
 
   void
-  FaceStressResultant::evaluate(const Vector<double>              &u,
-                                Tensor<1, 3>                      &force,
-                                Tensor<1, 3>                      &moment,
+  FaceStressResultant::evaluate(const Vector<double>               &u,
+                                Tensor<1, 3>                       &force,
+                                Tensor<1, 3>                       &moment,
                                 std::map<unsigned int, Derivative> *derivatives) const
   {
     force  = 0;
@@ -85,8 +87,9 @@ namespace flexmbd
           continue;
         for (unsigned int i = 0; i < p.dofs.size(); ++i)
           {
-            // dP for dH = e_c x g: e_c x (S g) + F (C : sym(row_c(F) x g)) (TL), C_0 : sym(e_c x g).
-            const unsigned int c = p.components[i];
+            // dP for dH = e_c x g: e_c x (S g) + F (C : sym(row_c(F) x g)) (TL), C_0 : sym(e_c x
+            // g).
+            const unsigned int  c = p.components[i];
             const Tensor<1, 3> &g = p.gradients[i];
             Tensor<2, 3>        dP;
             if (linear)

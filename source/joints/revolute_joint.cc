@@ -16,11 +16,11 @@ namespace flexmbd
                                const double                               kappa,
                                std::shared_ptr<const FaceStressResultant> resultant_a_,
                                std::shared_ptr<const FaceStressResultant> resultant_b_)
-    : joint_name(name)
-    , a(std::move(a_))
-    , b(std::move(b_))
-    , resultant_a(std::move(resultant_a_))
-    , resultant_b(std::move(resultant_b_))
+      : joint_name(name)
+      , a(std::move(a_))
+      , b(std::move(b_))
+      , resultant_a(std::move(resultant_a_))
+      , resultant_b(std::move(resultant_b_))
   {
     check_input(kappa > 0.0, "Joint " + name + ": the penalty stiffness must be > 0");
     if (b)
@@ -28,9 +28,9 @@ namespace flexmbd
         const double size = std::sqrt(a->area());
         check_input(a->reference_point().distance(b->reference_point()) <= 1e-6 * size,
                     "Joint " + name + ": faces " + a->name() + " and " + b->name() +
-                      " do not meet at one point (centroids " +
-                      std::to_string(a->reference_point().distance(b->reference_point())) +
-                      " apart)");
+                        " do not meet at one point (centroids " +
+                        std::to_string(a->reference_point().distance(b->reference_point())) +
+                        " apart)");
         check_input(std::abs(std::abs(a->axis() * b->axis()) - 1.0) < 1e-12,
                     "Joint " + name + ": the two faces were given different axes");
       }
@@ -84,7 +84,7 @@ namespace flexmbd
       {
         if (!resultant)
           continue;
-        Tensor<1, 3>                                          force, moment;
+        Tensor<1, 3>                                            force, moment;
         std::map<unsigned int, FaceStressResultant::Derivative> d;
         resultant->evaluate(u, force, moment, gradients ? &d : nullptr);
         for (unsigned int c = 0; c < 3; ++c)
@@ -124,7 +124,7 @@ namespace flexmbd
   void
   RevoluteJoint::add_force(const Vector<double> &u, Vector<double> &f) const
   {
-    std::vector<double> lambda(6, 0.0);
+    std::vector<double>                         lambda(6, 0.0);
     std::vector<std::map<unsigned int, double>> dlambda;
     if (is_nitsche())
       multipliers(u, lambda, &dlambda);

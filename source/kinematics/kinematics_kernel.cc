@@ -116,8 +116,7 @@ namespace flexmbd
     SymmetricTensor<2, 3> S;
     material.evaluate(grad_X_u, S, nullptr, nullptr);
     // sigma = F S F^T / J (theory Eq. 7)
-    return dealii::symmetrize(F * Tensor<2, 3>(S) * dealii::transpose(F)) /
-           dealii::determinant(F);
+    return dealii::symmetrize(F * Tensor<2, 3>(S) * dealii::transpose(F)) / dealii::determinant(F);
   }
 
   KernelResponse
@@ -127,21 +126,21 @@ namespace flexmbd
                                   const double        beta_R,
                                   const bool          need_tangent) const
   {
-    KernelResponse r;
-    const Tensor<2, 3> F = identity + grad_u;
+    KernelResponse        r;
+    const Tensor<2, 3>    F = identity + grad_u;
     SymmetricTensor<2, 3> S;
     // The tangent is needed for the viscous stress too.
     const bool want_C = need_tangent || beta_R != 0.0;
     material.evaluate(grad_u, S, want_C ? &r.tangent : nullptr, &r.energy_density);
-    r.stress     = F * Tensor<2, 3>(S);
-    r.strain_map = F;
+    r.stress           = F * Tensor<2, 3>(S);
+    r.strain_map       = F;
     r.geometric_stress = S;
     if (beta_R != 0.0)
       {
         // Objective rate of Green-Lagrange strain, E_dot = sym(F^T grad v) (theory Eq. 15).
         const SymmetricTensor<2, 3> E_dot = dealii::symmetrize(dealii::transpose(F) * grad_v);
         const SymmetricTensor<2, 3> S_v   = beta_R * (r.tangent * E_dot);
-        r.viscous_stress = F * Tensor<2, 3>(S_v);
+        r.viscous_stress                  = F * Tensor<2, 3>(S_v);
         r.geometric_stress += S_v;
       }
     return r;
@@ -169,7 +168,7 @@ namespace flexmbd
     material.evaluate(F * grad_x_u, S, want_C ? &C : nullptr, &r.energy_density);
     r.energy_density /= J; // per unit current volume, so that W/J dv = W dV
     const SymmetricTensor<2, 3> sigma =
-      dealii::symmetrize(F * Tensor<2, 3>(S) * dealii::transpose(F)) / J;
+        dealii::symmetrize(F * Tensor<2, 3>(S) * dealii::transpose(F)) / J;
     r.stress           = sigma;
     r.geometric_stress = sigma;
     r.strain_map       = identity;
@@ -179,7 +178,7 @@ namespace flexmbd
       {
         // Rate of deformation d = sym(grad_x v): the push-forward of E_dot (theory Eq. 15).
         const SymmetricTensor<2, 3> sigma_v = beta_R * (r.tangent * dealii::symmetrize(grad_x_v));
-        r.viscous_stress = sigma_v;
+        r.viscous_stress                    = sigma_v;
         r.geometric_stress += sigma_v;
       }
     return r;
@@ -193,12 +192,12 @@ namespace flexmbd
                                       const bool /*need_tangent*/) const
   {
     KernelResponse r;
-    r.tangent    = material.linear_elasticity_tensor();
-    r.strain_map = identity;
+    r.tangent                         = material.linear_elasticity_tensor();
+    r.strain_map                      = identity;
     const SymmetricTensor<2, 3> eps   = dealii::symmetrize(grad_u);
     const SymmetricTensor<2, 3> sigma = r.tangent * eps;
-    r.stress         = sigma;
-    r.energy_density = 0.5 * (sigma * eps);
+    r.stress                          = sigma;
+    r.energy_density                  = 0.5 * (sigma * eps);
     if (beta_R != 0.0)
       r.viscous_stress = beta_R * (r.tangent * dealii::symmetrize(grad_v));
     return r; // no geometric stiffness in the linear theory

@@ -5,10 +5,11 @@ namespace flexmbd
   FaceMoment::FaceMoment(std::shared_ptr<const Attachment> face,
                          const double                      moment,
                          std::shared_ptr<const Amplitude>  amplitude)
-    : face(std::move(face))
-    , moment(moment)
-    , amplitude(std::move(amplitude))
-  {}
+      : face(std::move(face))
+      , moment(moment)
+      , amplitude(std::move(amplitude))
+  {
+  }
 
   void
   FaceMoment::add_force(const double                  t,
@@ -35,7 +36,8 @@ namespace flexmbd
     face->angle_gradient(u, &hessian);
     for (const auto &wi : face->weights())
       for (const auto &wj : face->weights())
-        A.add(wi.dof, wj.dof, -c * M * hessian[wi.component][wj.component] * wi.inplane * wj.inplane);
+        A.add(
+            wi.dof, wj.dof, -c * M * hessian[wi.component][wj.component] * wi.inplane * wj.inplane);
   }
 
   std::vector<unsigned int>

@@ -11,12 +11,12 @@ namespace flexmbd
                                  const double                      value,
                                  std::shared_ptr<const Amplitude>  amplitude,
                                  const double                      kappa_theta)
-    : driver_name(name)
-    , a(std::move(a))
-    , b(std::move(b))
-    , value(value)
-    , amplitude(std::move(amplitude))
-    , kappa_theta(kappa_theta)
+      : driver_name(name)
+      , a(std::move(a))
+      , b(std::move(b))
+      , value(value)
+      , amplitude(std::move(amplitude))
+      , kappa_theta(kappa_theta)
   {
     check_input(kappa_theta > 0.0, "Joint " + name + ": the driver's penalty must be > 0");
   }
@@ -38,7 +38,7 @@ namespace flexmbd
   RotationDriver::angle_gradient(const dealii::Vector<double> &u) const
   {
     std::vector<std::pair<unsigned int, double>> g;
-    const Tensor<1, 3> ga = a->angle_gradient(u);
+    const Tensor<1, 3>                           ga = a->angle_gradient(u);
     for (const auto &w : a->weights())
       g.emplace_back(w.dof, ga[w.component] * w.inplane);
     if (b)
@@ -51,8 +51,9 @@ namespace flexmbd
   }
 
   void
-  RotationDriver::add_force(const double t, const dealii::Vector<double> &u,
-                            dealii::Vector<double> &f) const
+  RotationDriver::add_force(const double                  t,
+                            const dealii::Vector<double> &u,
+                            dealii::Vector<double>       &f) const
   {
     const double M = moment(t, u);
     for (const auto &[dof, g] : angle_gradient(u))
@@ -60,7 +61,9 @@ namespace flexmbd
   }
 
   void
-  RotationDriver::add_tangent(const double t, const dealii::Vector<double> &u, const double c,
+  RotationDriver::add_tangent(const double                  t,
+                              const dealii::Vector<double> &u,
+                              const double                  c,
                               dealii::SparseMatrix<double> &A) const
   {
     // -df/du = kappa_theta (grad theta grad theta^T + e d2theta/du2).
@@ -77,9 +80,10 @@ namespace flexmbd
         face->angle_gradient(u, &hessian);
         for (const auto &wi : face->weights())
           for (const auto &wj : face->weights())
-            A.add(wi.dof, wj.dof,
+            A.add(wi.dof,
+                  wj.dof,
                   c * kappa_theta * e * sign * hessian[wi.component][wj.component] * wi.inplane *
-                    wj.inplane);
+                      wj.inplane);
       }
   }
 

@@ -10,10 +10,10 @@ namespace flexmbd
                      const double       youngs_modulus,
                      const double       poissons_ratio,
                      const double       density)
-    : material_name(name)
-    , E(youngs_modulus)
-    , nu(poissons_ratio)
-    , rho(density)
+      : material_name(name)
+      , E(youngs_modulus)
+      , nu(poissons_ratio)
+      , rho(density)
   {
     std::ostringstream got_E, got_nu, got_rho;
     got_E << E;
@@ -31,8 +31,7 @@ namespace flexmbd
   Material::linear_elasticity_tensor() const
   {
     const SymmetricTensor<2, 3> I = dealii::unit_symmetric_tensor<3>();
-    return lame_lambda * dealii::outer_product(I, I) +
-           2.0 * lame_mu * dealii::identity_tensor<3>();
+    return lame_lambda * dealii::outer_product(I, I) + 2.0 * lame_mu * dealii::identity_tensor<3>();
   }
 
   double

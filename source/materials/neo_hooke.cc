@@ -5,11 +5,10 @@
 
 namespace flexmbd
 {
-  NeoHooke::NeoHooke(const double youngs_modulus,
-                     const double poissons_ratio,
-                     const double density)
-    : Material("Neo-Hookean", youngs_modulus, poissons_ratio, density)
-  {}
+  NeoHooke::NeoHooke(const double youngs_modulus, const double poissons_ratio, const double density)
+      : Material("Neo-Hookean", youngs_modulus, poissons_ratio, density)
+  {
+  }
 
   void
   NeoHooke::evaluate(const Tensor<2, 3>    &H,
@@ -18,15 +17,15 @@ namespace flexmbd
                      double                *W) const
   {
     // J - 1 = tr H + (tr^2 H - tr H^2)/2 + det H, without cancellation for small H.
-    const double tr_H  = dealii::trace(H);
-    const double J_m1  = tr_H + 0.5 * (tr_H * tr_H - dealii::trace(H * H)) + dealii::determinant(H);
-    const double J     = 1.0 + J_m1;
+    const double tr_H = dealii::trace(H);
+    const double J_m1 = tr_H + 0.5 * (tr_H * tr_H - dealii::trace(H * H)) + dealii::determinant(H);
+    const double J    = 1.0 + J_m1;
     if (!(J > 0.0))
       throw SolverError("neo-Hookean material: det F = " + std::to_string(J) +
                         " <= 0 (element inverted)");
-    const SymmetricTensor<2, 3> I     = dealii::unit_symmetric_tensor<3>();
-    const SymmetricTensor<2, 3> two_E = dealii::symmetrize(H + dealii::transpose(H) +
-                                                           dealii::transpose(H) * H);
+    const SymmetricTensor<2, 3> I = dealii::unit_symmetric_tensor<3>();
+    const SymmetricTensor<2, 3> two_E =
+        dealii::symmetrize(H + dealii::transpose(H) + dealii::transpose(H) * H);
     const SymmetricTensor<2, 3> C_inv = dealii::invert(I + two_E);
     const double                log_J = std::log1p(J_m1);
     // I - C^-1 = C^-1 (C - I) = C^-1 2E, again without cancellation.

@@ -34,8 +34,8 @@ namespace flexmbd
     if (fs::exists(msh) && fs::last_write_time(msh) >= fs::last_write_time(geo))
       return msh.string();
 
-    const fs::path tmp = dir / (msh.filename().string() + ".tmp" + std::to_string(::getpid()));
-    const fs::path log = dir / (msh.filename().string() + ".log" + std::to_string(::getpid()));
+    const fs::path    tmp = dir / (msh.filename().string() + ".tmp" + std::to_string(::getpid()));
+    const fs::path    log = dir / (msh.filename().string() + ".log" + std::to_string(::getpid()));
     const std::string command = "gmsh -3 -format msh41 -v 2" + set_numbers.str() + " '" +
                                 geo.string() + "' -o '" + tmp.string() + "' > '" + log.string() +
                                 "' 2>&1";

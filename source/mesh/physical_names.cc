@@ -7,7 +7,7 @@
 namespace flexmbd
 {
   PhysicalNames::PhysicalNames(const std::string &msh_file)
-    : file(msh_file)
+      : file(msh_file)
   {
     std::ifstream in(msh_file);
     check_input(static_cast<bool>(in), "cannot open mesh file '" + msh_file + "'");
@@ -59,8 +59,9 @@ namespace flexmbd
     std::ostringstream known;
     for (const auto &[n, t] : names(dim))
       known << (known.tellp() > 0 ? ", " : "") << n;
-    throw InputError(context + ": no " + (dim == 3 ? std::string("volume") : std::string("surface")) +
-                     " physical group named '" + name + "' in mesh '" + file + "' (it has: " +
-                     known.str() + ")");
+    throw InputError(context + ": no " +
+                     (dim == 3 ? std::string("volume") : std::string("surface")) +
+                     " physical group named '" + name + "' in mesh '" + file +
+                     "' (it has: " + known.str() + ")");
   }
 } // namespace flexmbd

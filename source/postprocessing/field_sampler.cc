@@ -12,15 +12,14 @@ namespace flexmbd
   using namespace dealii;
 
   FieldSampler::FieldSampler(const SolidModel &model, const Point<3> &X, const std::string &what)
-    : model(&model)
-    , X(X)
+      : model(&model)
+      , X(X)
   {
     std::pair<DoFHandler<3>::active_cell_iterator, Point<3>> found;
     try
       {
-        found = GridTools::find_active_cell_around_point(model.reference_mapping(),
-                                                         model.dof_handler(),
-                                                         X);
+        found = GridTools::find_active_cell_around_point(
+            model.reference_mapping(), model.dof_handler(), X);
       }
     catch (...)
       {
@@ -38,8 +37,7 @@ namespace flexmbd
     for (unsigned int d = 0; d < 3; ++d)
       xi[d] = std::min(1.0, std::max(0.0, xi[d]));
     const Quadrature<3> point(xi);
-    FEValues<3>         fe_values(model.reference_mapping(), fe, point,
-                          update_values | update_gradients);
+    FEValues<3> fe_values(model.reference_mapping(), fe, point, update_values | update_gradients);
     fe_values.reinit(cell);
     std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
     cell->get_dof_indices(indices);

@@ -8,8 +8,8 @@ namespace flexmbd
   HistoryWriter::HistoryWriter(const std::string              &file,
                                const std::vector<std::string> &provenance,
                                const std::vector<std::string> &columns)
-    : out(file)
-    , n_columns(columns.size())
+      : out(file)
+      , n_columns(columns.size())
   {
     check_input(static_cast<bool>(out), "cannot write '" + file + "'");
     for (const auto &line : provenance)

@@ -15,7 +15,7 @@ namespace flexmbd
                                const double        half_width,
                                const double        half_height,
                                const unsigned int  samples_per_side)
-    : station_name(name)
+      : station_name(name)
   {
     const std::string what = "Station " + name;
     check_input(axis.norm() > 0.0 && up.norm() > 0.0, what + ": Axis and Up must be nonzero");
@@ -31,12 +31,9 @@ namespace flexmbd
     for (unsigned int i = 0; i < samples_per_side; ++i)
       for (unsigned int j = 0; j < samples_per_side; ++j)
         {
-          const double s1 =
-            samples_per_side == 1 ? 0.0 : -1.0 + 2.0 * i / (samples_per_side - 1.0);
-          const double s2 =
-            samples_per_side == 1 ? 0.0 : -1.0 + 2.0 * j / (samples_per_side - 1.0);
-          const Point<3> p =
-            center + inset * (s1 * half_width * e1 + s2 * half_height * e2);
+          const double s1 = samples_per_side == 1 ? 0.0 : -1.0 + 2.0 * i / (samples_per_side - 1.0);
+          const double s2 = samples_per_side == 1 ? 0.0 : -1.0 + 2.0 * j / (samples_per_side - 1.0);
+          const Point<3> p = center + inset * (s1 * half_width * e1 + s2 * half_height * e2);
           samples.emplace_back(model, p, what);
         }
   }

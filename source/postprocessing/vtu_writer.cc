@@ -19,12 +19,13 @@ namespace flexmbd
     {
     public:
       explicit StressPostprocessor(const SolidModel &model)
-        : model(model)
-      {}
+          : model(model)
+      {
+      }
 
       void
       evaluate_vector_field(const DataPostprocessorInputs::Vector<3> &inputs,
-                            std::vector<Vector<double>> &computed) const override
+                            std::vector<Vector<double>>              &computed) const override
       {
         const auto      cell = inputs.template get_cell<3>();
         const Material &mat  = model.material(cell->material_id());
@@ -53,7 +54,7 @@ namespace flexmbd
       get_data_component_interpretation() const override
       {
         std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
-          9, DataComponentInterpretation::component_is_part_of_tensor);
+            9, DataComponentInterpretation::component_is_part_of_tensor);
         kinds.push_back(DataComponentInterpretation::component_is_scalar);
         return kinds;
       }
@@ -70,8 +71,8 @@ namespace flexmbd
   } // namespace
 
   VtuWriter::VtuWriter(const SolidModel &model, const std::string &output_directory)
-    : model(model)
-    , directory(output_directory)
+      : model(model)
+      , directory(output_directory)
   {
     std::filesystem::create_directories(directory + "/solution");
   }
@@ -80,19 +81,15 @@ namespace flexmbd
   VtuWriter::write(const double time, const Vector<double> &u, const Vector<double> &v)
   {
     const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_kind(
-      3, DataComponentInterpretation::component_is_part_of_vector);
+        3, DataComponentInterpretation::component_is_part_of_vector);
     StressPostprocessor stresses(model);
     DataOut<3>          data_out;
     data_out.attach_dof_handler(model.dof_handler());
-    data_out.add_data_vector(u,
-                             std::vector<std::string>(3, "displacement"),
-                             DataOut<3>::type_dof_data,
-                             vector_kind);
+    data_out.add_data_vector(
+        u, std::vector<std::string>(3, "displacement"), DataOut<3>::type_dof_data, vector_kind);
     if (v.size() == u.size())
-      data_out.add_data_vector(v,
-                               std::vector<std::string>(3, "velocity"),
-                               DataOut<3>::type_dof_data,
-                               vector_kind);
+      data_out.add_data_vector(
+          v, std::vector<std::string>(3, "velocity"), DataOut<3>::type_dof_data, vector_kind);
     data_out.add_data_vector(u, stresses);
     Vector<float> body(model.dof_handler().get_triangulation().n_active_cells());
     for (const auto &cell : model.dof_handler().active_cell_iterators())

@@ -10,12 +10,11 @@
 namespace flexmbd
 {
   LinearSolver::LinearSolver(const Parameters &parameters)
-    : parameters(parameters)
+      : parameters(parameters)
   {
-    check_input(parameters.type == "UMFPACK" || parameters.type == "KLU" ||
-                  parameters.type == "CG+AMG",
-                "Linear solver/Type: unknown '" + parameters.type +
-                  "' (use KLU, UMFPACK or CG+AMG)");
+    check_input(
+        parameters.type == "UMFPACK" || parameters.type == "KLU" || parameters.type == "CG+AMG",
+        "Linear solver/Type: unknown '" + parameters.type + "' (use KLU, UMFPACK or CG+AMG)");
   }
 
   void
@@ -31,8 +30,8 @@ namespace flexmbd
         if (parameters.type == "KLU")
           {
             klu = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
-              direct_control,
-              dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+                direct_control,
+                dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
             klu->initialize(trilinos_matrix);
             if (klu_x.size() != A.m())
               {
@@ -70,7 +69,7 @@ namespace flexmbd
       }
     else
       {
-        dealii::SolverControl control(parameters.max_iterations,
+        dealii::SolverControl                    control(parameters.max_iterations,
                                       parameters.relative_tolerance * b.l2_norm());
         dealii::SolverCG<dealii::Vector<double>> cg(control);
         x = 0.0;

@@ -13,7 +13,7 @@ namespace flexmbd
     // A correction this far below the increment moves nothing: the iterate has reached the
     // round-off floor of |R| (about cond(K) eps for a slender or very stiff body), so more
     // iterations are idle. Accepted while |R| is within this factor of its tolerance.
-    constexpr double round_off_correction = 1e-9;
+    constexpr double round_off_correction      = 1e-9;
     constexpr double round_off_residual_factor = 1e3;
     // A correction at machine precision: nothing moves at all (e.g. every force is itself
     // round-off, as in a free rigid motion, so |R|/scale is meaningless).
@@ -21,12 +21,15 @@ namespace flexmbd
   } // namespace
 
   NewtonSolver::NewtonSolver(const Parameters &parameters, std::ostream &out)
-    : parameters(parameters)
-    , out(out)
-  {}
+      : parameters(parameters)
+      , out(out)
+  {
+  }
 
   NewtonSolver::Result
-  NewtonSolver::solve(const Problem &problem, const unsigned int n_dofs, const bool have_tangent) const
+  NewtonSolver::solve(const Problem     &problem,
+                      const unsigned int n_dofs,
+                      const bool         have_tangent) const
   {
     Result                 result;
     dealii::Vector<double> residual(n_dofs), du(n_dofs);
@@ -40,13 +43,13 @@ namespace flexmbd
         const bool may_iterate = it < parameters.max_iterations;
         double     scale       = problem.residual(residual, refresh && may_iterate);
         result.tangents += (refresh && may_iterate) ? 1 : 0;
-        double r = residual.l2_norm() / std::max(scale, 1e-300);
+        double r          = residual.l2_norm() / std::max(scale, 1e-300);
         result.residual   = r;
         result.iterations = it;
         if (parameters.verbose)
-          out << "      " << std::setw(4) << it << "   " << std::scientific
-              << std::setprecision(3) << r << "   " << (it == 0 ? 0.0 : correction)
-              << (refresh ? "" : "   (kept tangent)") << '\n'
+          out << "      " << std::setw(4) << it << "   " << std::scientific << std::setprecision(3)
+              << r << "   " << (it == 0 ? 0.0 : correction) << (refresh ? "" : "   (kept tangent)")
+              << '\n'
               << std::defaultfloat;
         if (!std::isfinite(r))
           return result;

@@ -10,14 +10,13 @@ namespace flexmbd
                                          const NewtonSolver::Parameters &newton_parameters,
                                          SecondOrderSystem              &system,
                                          std::ostream                   &out)
-    : system(system)
-    , newton(newton_parameters, out)
-    , out(out)
-    , static_analysis(p.scheme == "Static")
+      : system(system)
+      , newton(newton_parameters, out)
+      , out(out)
+      , static_analysis(p.scheme == "Static")
   {
     check_input(p.scheme == "HHT" || p.scheme == "Newmark" || p.scheme == "Static",
-                "Time integration/Scheme: unknown '" + p.scheme +
-                  "' (use HHT, Newmark or Static)");
+                "Time integration/Scheme: unknown '" + p.scheme + "' (use HHT, Newmark or Static)");
     if (p.scheme == "HHT")
       {
         alpha_hht = p.alpha;
@@ -25,12 +24,12 @@ namespace flexmbd
           {
             check_input(p.spectral_radius >= 0.5 && p.spectral_radius <= 1.0,
                         "Time integration/Spectral radius must lie in [0.5, 1] (got " +
-                          std::to_string(p.spectral_radius) + ")");
+                            std::to_string(p.spectral_radius) + ")");
             alpha_hht = (p.spectral_radius - 1.0) / (p.spectral_radius + 1.0);
           }
         check_input(alpha_hht >= -1.0 / 3.0 - 1e-12 && alpha_hht <= 0.0,
                     "Time integration/HHT alpha must lie in [-1/3, 0] (got " +
-                      std::to_string(alpha_hht) + ")");
+                        std::to_string(alpha_hht) + ")");
         beta_nm  = 0.25 * (1.0 - alpha_hht) * (1.0 - alpha_hht);
         gamma_nm = 0.5 - alpha_hht;
       }
@@ -38,10 +37,11 @@ namespace flexmbd
       {
         beta_nm  = p.beta;
         gamma_nm = p.gamma;
-        check_input(gamma_nm >= 0.5 && beta_nm >= 0.25 * (0.5 + gamma_nm) * (0.5 + gamma_nm) - 1e-14,
+        check_input(gamma_nm >= 0.5 &&
+                        beta_nm >= 0.25 * (0.5 + gamma_nm) * (0.5 + gamma_nm) - 1e-14,
                     "Time integration: Newmark needs gamma >= 1/2 and beta >= (1/2 + gamma)^2/4 "
-                    "for unconditional stability (got beta = " + std::to_string(beta_nm) +
-                      ", gamma = " + std::to_string(gamma_nm) + ")");
+                    "for unconditional stability (got beta = " +
+                        std::to_string(beta_nm) + ", gamma = " + std::to_string(gamma_nm) + ")");
       }
   }
 
@@ -113,11 +113,11 @@ namespace flexmbd
   ImplicitIntegrator::StepResult
   ImplicitIntegrator::step(State &state, const double dt, const double error_tolerance)
   {
-    const unsigned int n      = system.n_dofs();
-    const double       t_new  = state.time + dt;
-    const double       beta   = beta_nm;
-    const double       gamma  = gamma_nm;
-    const double       alpha  = alpha_hht;
+    const unsigned int n     = system.n_dofs();
+    const double       t_new = state.time + dt;
+    const double       beta  = beta_nm;
+    const double       gamma = gamma_nm;
+    const double       alpha = alpha_hht;
 
     // Newmark predictors: the parts of u_{n+1}, v_{n+1} known from step n.
     Vector<double> u_tilde(state.u), v_tilde(state.v);
@@ -139,8 +139,8 @@ namespace flexmbd
     Vector<double> prescribed_jump(u);
     system.set_prescribed_values(t_new, prescribed_jump);
     prescribed_jump -= u; // nonzero at prescribed DoFs only
-    bool first_correction = true;
-    const auto kinematics = [&]() {
+    bool       first_correction = true;
+    const auto kinematics       = [&]() {
       if (static_analysis)
         return;
       a = u;
@@ -157,7 +157,7 @@ namespace flexmbd
     else
       coefficients = {1.0 / (beta * dt * dt), (1.0 + alpha) * gamma / (beta * dt), 1.0 + alpha};
 
-    SystemForces   forces;
+    SystemForces forces;
     forces.reinit(n);
     Vector<double> Ma(n);
     // Old-time part of the HHT residual, -alpha (f_n - f_ext,n), fixed over the step.
@@ -183,10 +183,8 @@ namespace flexmbd
           residual += old_part;
           scale = Ma.l2_norm();
         }
-      scale = std::max({scale,
-                        forces.internal.l2_norm(),
-                        forces.external.l2_norm(),
-                        forces.damping.l2_norm()});
+      scale = std::max(
+          {scale, forces.internal.l2_norm(), forces.external.l2_norm(), forces.damping.l2_norm()});
       system.zero_prescribed_entries(residual);
       return scale;
     };
@@ -201,7 +199,7 @@ namespace flexmbd
       system.solve_tangent(du, minus_r);
     };
     problem.min_iterations = prescribed_jump.linfty_norm() > 0.0 ? 1 : 0;
-    problem.update = [&](const Vector<double> &du) {
+    problem.update         = [&](const Vector<double> &du) {
       u += du;
       kinematics();
     };
@@ -211,7 +209,7 @@ namespace flexmbd
       return du.l2_norm();
     };
 
-    StepResult result;
+    StepResult           result;
     NewtonSolver::Result newton_result;
     try
       {

@@ -1,6 +1,7 @@
 // The consistent mass of each bar of the three-bar mesh equals rho a^2 L, with L the
 // joint-to-joint distance of the spec's points, to 1e-12; also for Q1 and a refined section.
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_in.h>
 
 #include <flexmbd/body/solid_model.h>
@@ -9,8 +10,6 @@
 #include <flexmbd/mesh/physical_names.h>
 
 #include <fstream>
-
-#include <deal.II/base/mpi.h>
 
 #include "check.h"
 
@@ -23,22 +22,21 @@ main(int argc, char **argv)
   // The Trilinos-backed solvers need MPI, even serially.
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const Point<3> A(0, 0, 0), D(250, 0, 0), B(0, 400, 0), C(475.04675423, 468.77922139, 0);
-  const std::map<std::string, double> length = {{"P", A.distance(B)},
-                                                {"Q", B.distance(C)},
-                                                {"L", D.distance(C)}};
+  const std::map<std::string, double> length = {
+      {"P", A.distance(B)}, {"Q", B.distance(C)}, {"L", D.distance(C)}};
   const double rho = 7.8e-9, a = 10.0;
   for (const auto &[n_across, degree] : std::vector<std::pair<int, unsigned int>>{{1, 2}, {2, 1}})
     {
-      const std::string msh =
-        GmshMesher::mesh(FLEXMBD_SOURCE_DIR "/meshes/three_bar.geo",
-                         {{"n_along", 8}, {"n_across", double(n_across)}}, "meshes");
-      Triangulation<3> tria;
-      GridIn<3>        grid_in;
+      const std::string msh = GmshMesher::mesh(FLEXMBD_SOURCE_DIR "/meshes/three_bar.geo",
+                                               {{"n_along", 8}, {"n_across", double(n_across)}},
+                                               "meshes");
+      Triangulation<3>  tria;
+      GridIn<3>         grid_in;
       grid_in.attach_triangulation(tria);
       std::ifstream in(msh);
       grid_in.read_msh(in);
       const PhysicalNames names(msh);
-      auto material = std::make_shared<StVenantKirchhoff>(70000, 0.29, rho);
+      auto                material = std::make_shared<StVenantKirchhoff>(70000, 0.29, rho);
       std::vector<SolidModel::Body> bodies;
       for (const auto &[name, L] : length)
         bodies.push_back({name, static_cast<material_id>(names.tag(name, 3, "test")), material});
@@ -47,8 +45,8 @@ main(int argc, char **argv)
       std::cout << "n_across = " << n_across << ", Q" << degree << ", " << model.n_dofs()
                 << " DoFs\n";
       for (const auto &b : bodies)
-        test::check_close("mass of " + b.name, model.mass_of(b.id), rho * a * a * length.at(b.name),
-                          1e-12);
+        test::check_close(
+            "mass of " + b.name, model.mass_of(b.id), rho * a * a * length.at(b.name), 1e-12);
     }
   return test::result();
 }

@@ -25,9 +25,9 @@ namespace
     U[2][2] = 1.03;
     U[0][1] = U[1][0] = 0.04;
     U[1][2] = U[2][1] = -0.03;
-    U[0][2] = U[2][0] = 0.02;
+    U[0][2] = U[2][0]    = 0.02;
     const Tensor<2, 3> R = Physics::Transformations::Rotations::rotation_matrix_3d(
-      Tensor<1, 3>({0.3, -0.5, 0.8}) / std::sqrt(0.98), 1.1);
+        Tensor<1, 3>({0.3, -0.5, 0.8}) / std::sqrt(0.98), 1.1);
     return R * U;
   }
 
@@ -36,7 +36,7 @@ namespace
   perturbed_F(const Tensor<2, 3> &F0, const SymmetricTensor<2, 3> &dE)
   {
     // Right stretch of the new C via the symmetric square root (spectral decomposition).
-    const SymmetricTensor<2, 3> C = symmetrize(transpose(F0) * F0) + 2.0 * dE;
+    const SymmetricTensor<2, 3> C   = symmetrize(transpose(F0) * F0) + 2.0 * dE;
     const auto                  eig = eigenvectors(C);
     Tensor<2, 3>                U;
     for (const auto &[lambda, n] : eig)
@@ -68,7 +68,7 @@ namespace
           m.evaluate(perturbed_F(F, -dE) - I3, Sm, nullptr, &Wm);
           const SymmetricTensor<2, 3> dS_fd = (Sp - Sm) / (2.0 * h);
           SymmetricTensor<2, 3>       unit;
-          unit[k][l] = (k == l) ? 1.0 : 0.5;
+          unit[k][l]                        = (k == l) ? 1.0 : 0.5;
           const SymmetricTensor<2, 3> dS_an = C * unit;
           max_tangent_error = std::max(max_tangent_error, (dS_fd - dS_an).norm() / scale_C);
           // dW = S : dE
@@ -81,7 +81,7 @@ namespace
 
     // Objectivity: F -> Q F leaves S and W unchanged.
     const Tensor<2, 3> Q = Physics::Transformations::Rotations::rotation_matrix_3d(
-      Tensor<1, 3>({1.0, 2.0, -2.0}) / 3.0, 2.3);
+        Tensor<1, 3>({1.0, 2.0, -2.0}) / 3.0, 2.3);
     SymmetricTensor<2, 3> SQ;
     double                WQ;
     m.evaluate(Q * F - I3, SQ, nullptr, &WQ);
@@ -92,7 +92,8 @@ namespace
     SymmetricTensor<4, 3> C0;
     m.evaluate(Tensor<2, 3>(), S, &C0, &W);
     test::check_below("tangent at F = I equals lambda I x I + 2 mu II",
-                      (C0 - m.linear_elasticity_tensor()).norm() / C0.norm(), 1e-14);
+                      (C0 - m.linear_elasticity_tensor()).norm() / C0.norm(),
+                      1e-14);
     test::check_below("stress free at F = I", S.norm(), 1e-10);
   }
 } // namespace
@@ -105,7 +106,9 @@ main()
   // Lame constants of the spec's material against their definitions.
   const StVenantKirchhoff m(70000, 0.29, 7.8e-9);
   test::check_close("mu = E / (2 (1 + nu))", m.mu(), 70000 / 2.58, 1e-15);
-  test::check_close("c_d = sqrt((lambda + 2 mu) / rho) (mm/s)", m.dilatational_wave_speed(),
-                    std::sqrt((70000 * 0.29 / (1.29 * 0.42) + 70000 / 1.29) / 7.8e-9), 1e-14);
+  test::check_close("c_d = sqrt((lambda + 2 mu) / rho) (mm/s)",
+                    m.dilatational_wave_speed(),
+                    std::sqrt((70000 * 0.29 / (1.29 * 0.42) + 70000 / 1.29) / 7.8e-9),
+                    1e-14);
   return test::result();
 }

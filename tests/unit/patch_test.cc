@@ -3,6 +3,7 @@
 // stress uniform, for TL and UL, Q1 and Q2, and both materials.
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -16,8 +17,6 @@
 
 #include <sstream>
 
-#include <deal.II/base/mpi.h>
-
 #include "check.h"
 
 using namespace dealii;
@@ -30,9 +29,10 @@ namespace
   {
   public:
     explicit HomogeneousDisplacement(const Tensor<2, 3> &H)
-      : Function<3>(3)
-      , H(H)
-    {}
+        : Function<3>(3)
+        , H(H)
+    {
+    }
     double
     value(const Point<3> &X, const unsigned int c) const override
     {
@@ -52,8 +52,8 @@ namespace
     std::cout << label.str() << '\n';
 
     Triangulation<3> tria;
-    GridGenerator::subdivided_hyper_rectangle(tria, {3, 3, 3}, Point<3>(0, 0, 0),
-                                              Point<3>(30, 20, 10));
+    GridGenerator::subdivided_hyper_rectangle(
+        tria, {3, 3, 3}, Point<3>(0, 0, 0), Point<3>(30, 20, 10));
     GridTools::distort_random(0.3, tria, /*keep_boundary*/ true, /*seed*/ 7);
     for (const auto &cell : tria.active_cell_iterators())
       {
@@ -72,18 +72,18 @@ namespace
 
     // A large homogeneous deformation: stretch and shear, then a 40 degree rotation.
     Tensor<2, 3> U = unit_symmetric_tensor<3>();
-    U[0][0] = 1.06;
-    U[1][1] = 0.97;
+    U[0][0]        = 1.06;
+    U[1][1]        = 0.97;
     U[0][1] = U[1][0] = 0.03;
-    U[1][2] = U[2][1] = 0.02;
+    U[1][2] = U[2][1]    = 0.02;
     const Tensor<2, 3> F = Physics::Transformations::Rotations::rotation_matrix_3d(
-                             Tensor<1, 3>({0.0, 0.6, 0.8}), 40.0 * M_PI / 180.0) *
+                               Tensor<1, 3>({0.0, 0.6, 0.8}), 40.0 * M_PI / 180.0) *
                            U;
-    const Tensor<2, 3> H = F - Tensor<2, 3>(unit_symmetric_tensor<3>());
-    auto ramp = std::make_shared<TableAmplitude>(
-      std::vector<std::pair<double, double>>{{0.0, 0.0}, {1.0, 1.0}});
-    model.add_prescribed_motion(1, {{true, true, true}},
-                                std::make_shared<HomogeneousDisplacement>(H), ramp);
+    const Tensor<2, 3> H    = F - Tensor<2, 3>(unit_symmetric_tensor<3>());
+    auto               ramp = std::make_shared<TableAmplitude>(
+        std::vector<std::pair<double, double>>{{0.0, 0.0}, {1.0, 1.0}});
+    model.add_prescribed_motion(
+        1, {{true, true, true}}, std::make_shared<HomogeneousDisplacement>(H), ramp);
     model.setup();
 
     ImplicitIntegrator::Parameters p;
@@ -92,7 +92,7 @@ namespace
     np.residual_tolerance   = 1e-12;
     np.correction_tolerance = 1e-12;
     np.max_iterations       = 25;
-    ImplicitIntegrator integrator(p, np, model, std::cout);
+    ImplicitIntegrator        integrator(p, np, model, std::cout);
     ImplicitIntegrator::State state;
     state.u.reinit(model.n_dofs());
     state.v.reinit(model.n_dofs());
@@ -126,14 +126,14 @@ namespace
     SymmetricTensor<2, 3> S;
     material->evaluate(H, S, nullptr, nullptr);
     const SymmetricTensor<2, 3> sigma_exact =
-      symmetrize(F * Tensor<2, 3>(S) * transpose(F)) / determinant(F);
+        symmetrize(F * Tensor<2, 3>(S) * transpose(F)) / determinant(F);
     double stress_error = 0;
     for (const Point<3> p : {Point<3>(13.1, 9.7, 4.3), Point<3>(2.2, 17.5, 8.1)})
       {
         const FieldSampler sampler(model, p, "patch point");
         stress_error =
-          std::max(stress_error, (sampler.cauchy_stress(state.u) - sigma_exact).norm() /
-                                   sigma_exact.norm());
+            std::max(stress_error,
+                     (sampler.cauchy_stress(state.u) - sigma_exact).norm() / sigma_exact.norm());
       }
     test::check_below("|sigma - sigma(F)| / |sigma(F)| at interior points", stress_error, 1e-9);
   }

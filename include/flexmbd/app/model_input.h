@@ -61,8 +61,8 @@ namespace flexmbd
     static void
     declare(dealii::ParameterHandler &prm, const std::vector<std::vector<std::string>> &names);
 
-    std::string                       input_file;
-    std::string                       input_dir;
-    mutable dealii::ParameterHandler  prm;
+    std::string                      input_file;
+    std::string                      input_dir;
+    mutable dealii::ParameterHandler prm;
   };
 } // namespace flexmbd

@@ -52,15 +52,15 @@ namespace flexmbd
     std::shared_ptr<const Amplitude>
     amplitude(const std::string &name, const std::string &context) const;
 
-    const ModelInput                                         &input;
-    std::ostream                                             &out;
-    std::string                                               mesh_file;
-    dealii::Triangulation<3>                                  triangulation;
-    std::unique_ptr<PhysicalNames>                            names;
-    std::map<std::string, std::shared_ptr<const Amplitude>>  amplitudes;
-    std::map<std::string, material_id>                        body_ids;
-    std::unique_ptr<SolidModel>                               solid;
-    std::vector<std::shared_ptr<const RevoluteJoint>>         joints;
-    std::vector<std::shared_ptr<const RotationDriver>>        drivers;
+    const ModelInput                                       &input;
+    std::ostream                                           &out;
+    std::string                                             mesh_file;
+    dealii::Triangulation<3>                                triangulation;
+    std::unique_ptr<PhysicalNames>                          names;
+    std::map<std::string, std::shared_ptr<const Amplitude>> amplitudes;
+    std::map<std::string, material_id>                      body_ids;
+    std::unique_ptr<SolidModel>                             solid;
+    std::vector<std::shared_ptr<const RevoluteJoint>>       joints;
+    std::vector<std::shared_ptr<const RotationDriver>>      drivers;
   };
 } // namespace flexmbd

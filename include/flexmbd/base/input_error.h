@@ -14,8 +14,9 @@ namespace flexmbd
   {
   public:
     explicit InputError(const std::string &message)
-      : std::runtime_error(message)
-    {}
+        : std::runtime_error(message)
+    {
+    }
   };
 
   /**
@@ -26,8 +27,9 @@ namespace flexmbd
   {
   public:
     explicit SolverError(const std::string &message)
-      : std::runtime_error(message)
-    {}
+        : std::runtime_error(message)
+    {
+    }
   };
 
   /** Throw an InputError with @p message unless @p condition holds. */

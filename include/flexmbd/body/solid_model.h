@@ -11,9 +11,9 @@
 
 #include <flexmbd/joints/revolute_joint.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
+#include <flexmbd/loads/amplitude.h>
 #include <flexmbd/loads/face_moment.h>
 #include <flexmbd/loads/rotation_driver.h>
-#include <flexmbd/loads/amplitude.h>
 #include <flexmbd/materials/material.h>
 #include <flexmbd/solvers/linear_solver.h>
 #include <flexmbd/time_integration/second_order_system.h>
@@ -73,12 +73,14 @@ namespace flexmbd
 
     /** A dead traction (force per reference area) on a face, scaled by A(t). */
     void
-    add_traction(boundary_id face, const Tensor<1, 3> &traction,
+    add_traction(boundary_id                      face,
+                 const Tensor<1, 3>              &traction,
                  std::shared_ptr<const Amplitude> amplitude);
 
     /** A dead body force (force per reference volume) on one body, scaled by A(t). */
     void
-    add_body_force(material_id body, const Tensor<1, 3> &force_per_volume,
+    add_body_force(material_id                      body,
+                   const Tensor<1, 3>              &force_per_volume,
                    std::shared_ptr<const Amplitude> amplitude);
 
     /** Distribute DoFs, build the sparsity, mass and load vectors. Call once, after the adds
@@ -88,7 +90,9 @@ namespace flexmbd
 
     /** An attachment on @p face with axis @p axis (after setup()). */
     std::shared_ptr<Attachment>
-    make_attachment(const std::string &name, boundary_id face, const Tensor<1, 3> &axis,
+    make_attachment(const std::string  &name,
+                    boundary_id         face,
+                    const Tensor<1, 3> &axis,
                     const Tensor<1, 3> &inplane_direction = Tensor<1, 3>()) const;
 
     /** A joint or a face moment (after setup(); the sparsity grows to hold their couplings). */
@@ -179,13 +183,13 @@ namespace flexmbd
   private:
     struct PrescribedMotion
     {
-      std::vector<unsigned int>             dofs;
-      std::vector<unsigned int>             components;
-      std::vector<dealii::Point<3>>         points;
-      std::shared_ptr<dealii::Function<3>>  value;
-      std::shared_ptr<const Amplitude>      amplitude;
-      boundary_id                           face;
-      std::array<bool, 3>                   mask;
+      std::vector<unsigned int>            dofs;
+      std::vector<unsigned int>            components;
+      std::vector<dealii::Point<3>>        points;
+      std::shared_ptr<dealii::Function<3>> value;
+      std::shared_ptr<const Amplitude>     amplitude;
+      boundary_id                          face;
+      std::array<bool, 3>                  mask;
     };
     struct DeadLoad
     {
@@ -205,36 +209,36 @@ namespace flexmbd
     void
     assemble_loads();
 
-    const dealii::Triangulation<3>    &triangulation;
-    std::vector<Body>                  body_list;
+    const dealii::Triangulation<3>         &triangulation;
+    std::vector<Body>                       body_list;
     std::map<material_id, const Material *> materials;
-    Formulation                        formulation;
-    std::unique_ptr<KinematicsKernel>  kinematics;
-    Damping                            damping;
-    dealii::FESystem<3>                fe;
-    dealii::MappingQ1<3>               mapping;
-    dealii::QGauss<3>                  quadrature;
-    dealii::QGauss<2>                  face_quadrature;
-    dealii::DoFHandler<3>              dofs;
-    std::vector<bool>                  prescribed;
-    dealii::SparsityPattern            sparsity;
-    dealii::SparseMatrix<double>       mass_matrix;        ///< consistent mass
-    dealii::SparseMatrix<double>       tangent_matrix;     ///< c_M M + c_C C + c_K K, all DoFs
-    dealii::SparseMatrix<double>       constrained_matrix; ///< the same, prescribed rows/columns
-                                                           ///< replaced by the identity
-    LinearSolver                       solver;
-    bool                               tangent_assembled  = false;
-    bool                               tangent_factorized = false;
-    TangentCoefficients                factorized_coefficients;
-    std::vector<PrescribedMotion>      motions;
-    std::vector<PendingLoad>           pending_loads;
-    std::vector<DeadLoad>              loads;
-    std::vector<std::shared_ptr<const RevoluteJoint>> joints;
-    std::vector<std::shared_ptr<const FaceMoment>>    face_moments;
+    Formulation                             formulation;
+    std::unique_ptr<KinematicsKernel>       kinematics;
+    Damping                                 damping;
+    dealii::FESystem<3>                     fe;
+    dealii::MappingQ1<3>                    mapping;
+    dealii::QGauss<3>                       quadrature;
+    dealii::QGauss<2>                       face_quadrature;
+    dealii::DoFHandler<3>                   dofs;
+    std::vector<bool>                       prescribed;
+    dealii::SparsityPattern                 sparsity;
+    dealii::SparseMatrix<double>            mass_matrix;    ///< consistent mass
+    dealii::SparseMatrix<double>            tangent_matrix; ///< c_M M + c_C C + c_K K, all DoFs
+    dealii::SparseMatrix<double> constrained_matrix;        ///< the same, prescribed rows/columns
+                                                            ///< replaced by the identity
+    LinearSolver                                       solver;
+    bool                                               tangent_assembled  = false;
+    bool                                               tangent_factorized = false;
+    TangentCoefficients                                factorized_coefficients;
+    std::vector<PrescribedMotion>                      motions;
+    std::vector<PendingLoad>                           pending_loads;
+    std::vector<DeadLoad>                              loads;
+    std::vector<std::shared_ptr<const RevoluteJoint>>  joints;
+    std::vector<std::shared_ptr<const FaceMoment>>     face_moments;
     std::vector<std::shared_ptr<const RotationDriver>> drivers;
-    std::vector<std::vector<unsigned int>>            coupled_dofs; ///< extra sparsity blocks
+    std::vector<std::vector<unsigned int>>             coupled_dofs; ///< extra sparsity blocks
     void
-    build_sparsity();
-    Vector<double>                     current_displacement; ///< for the Eulerian mapping (UL)
+                   build_sparsity();
+    Vector<double> current_displacement; ///< for the Eulerian mapping (UL)
   };
 } // namespace flexmbd

@@ -124,7 +124,7 @@ namespace flexmbd
     dealii::Point<3>           centroid;
     Tensor<1, 3>               e, e_h;
     double                     face_area = 0, I_zeta = 0, I_eta = 0, h = 0;
-    dealii::types::material_id body_id   = 0;
+    dealii::types::material_id body_id = 0;
     std::vector<Weight>        dof_weights;
   };
 } // namespace flexmbd

@@ -38,20 +38,20 @@ namespace flexmbd
      * @param material   the material of a cell's body
      * @param linear     geometrically linear kinematics: P = C_0 : sym(H)
      */
-    FaceStressResultant(const dealii::DoFHandler<3>                          &dofs,
-                        const dealii::Mapping<3>                             &mapping,
-                        dealii::types::boundary_id                            face,
-                        const dealii::Point<3>                               &reference_point,
-                        const Tensor<1, 3>                                   &axis,
+    FaceStressResultant(const dealii::DoFHandler<3>                                &dofs,
+                        const dealii::Mapping<3>                                   &mapping,
+                        dealii::types::boundary_id                                  face,
+                        const dealii::Point<3>                                     &reference_point,
+                        const Tensor<1, 3>                                         &axis,
                         std::function<const Material &(dealii::types::material_id)> material,
-                        bool                                                  linear);
+                        bool                                                        linear);
 
     /** R and R_zeta at @p u; with @p derivatives, also d/du (keyed by DoF). */
     void
-    evaluate(const dealii::Vector<double>        &u,
-             Tensor<1, 3>                        &force,
-             Tensor<1, 3>                        &moment,
-             std::map<unsigned int, Derivative>  *derivatives) const;
+    evaluate(const dealii::Vector<double>       &u,
+             Tensor<1, 3>                       &force,
+             Tensor<1, 3>                       &moment,
+             std::map<unsigned int, Derivative> *derivatives) const;
 
     /** All DoFs the resultants depend on (of the cells on the face). */
     std::vector<unsigned int>

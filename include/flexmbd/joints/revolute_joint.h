@@ -40,13 +40,13 @@ namespace flexmbd
      * @param resultant_a, resultant_b  the faces' stress resultants: given, the joint is
      *                 enforced by Nitsche's method (Eq. 24), otherwise by the penalty alone
      */
-    RevoluteJoint(const std::string                          &name,
-                  Type                                        type,
-                  std::shared_ptr<const Attachment>           a,
-                  std::shared_ptr<const Attachment>           b,
-                  double                                      kappa,
-                  std::shared_ptr<const FaceStressResultant>  resultant_a = nullptr,
-                  std::shared_ptr<const FaceStressResultant>  resultant_b = nullptr);
+    RevoluteJoint(const std::string                         &name,
+                  Type                                       type,
+                  std::shared_ptr<const Attachment>          a,
+                  std::shared_ptr<const Attachment>          b,
+                  double                                     kappa,
+                  std::shared_ptr<const FaceStressResultant> resultant_a = nullptr,
+                  std::shared_ptr<const FaceStressResultant> resultant_b = nullptr);
 
     /** The joint's potential: Pi(u) (penalty), -lambda(u).g(u) + Pi(u) (Nitsche). */
     double
@@ -100,12 +100,12 @@ namespace flexmbd
     value(const Row &row, const dealii::Vector<double> &u) const;
     /** Nitsche's multiplier estimates for the first six rows and, if asked, their gradients. */
     void
-    multipliers(const dealii::Vector<double>                         &u,
-                std::vector<double>                                  &lambda,
-                std::vector<std::map<unsigned int, double>>          *gradients) const;
+                                               multipliers(const dealii::Vector<double>                &u,
+                                                           std::vector<double>                         &lambda,
+                                                           std::vector<std::map<unsigned int, double>> *gradients) const;
     std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
-    std::string                        joint_name;
-    std::shared_ptr<const Attachment>  a, b;
-    std::vector<Row>                   rows; ///< 3 translation, 3 director (+3 in-plane: fixed)
+    std::string                                joint_name;
+    std::shared_ptr<const Attachment>          a, b;
+    std::vector<Row> rows; ///< 3 translation, 3 director (+3 in-plane: fixed)
   };
 } // namespace flexmbd

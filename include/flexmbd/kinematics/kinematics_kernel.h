@@ -88,7 +88,7 @@ namespace flexmbd
   public:
     KernelResponse
     evaluate(const Material &, const Tensor<2, 3> &, const Tensor<2, 3> &, double, bool)
-      const override;
+        const override;
   };
 
   /**
@@ -100,7 +100,7 @@ namespace flexmbd
   public:
     KernelResponse
     evaluate(const Material &, const Tensor<2, 3> &, const Tensor<2, 3> &, double, bool)
-      const override;
+        const override;
     bool
     uses_current_configuration() const override
     {
@@ -114,7 +114,7 @@ namespace flexmbd
   public:
     KernelResponse
     evaluate(const Material &, const Tensor<2, 3> &, const Tensor<2, 3> &, double, bool)
-      const override;
+        const override;
     SymmetricTensor<2, 3>
     cauchy_stress(const Material &material, const Tensor<2, 3> &grad_X_u) const override;
   };

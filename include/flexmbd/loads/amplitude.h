@@ -24,8 +24,9 @@ namespace flexmbd
   {
   public:
     explicit ConstantAmplitude(double c)
-      : c(c)
-    {}
+        : c(c)
+    {
+    }
     double
     value(double) const override
     {

@@ -30,7 +30,9 @@ namespace flexmbd
     add_force(double t, const dealii::Vector<double> &u, dealii::Vector<double> &f) const;
     /** A += c d(-f)/du = -c M A(t) d2theta/du2. */
     void
-    add_tangent(double t, const dealii::Vector<double> &u, double c,
+    add_tangent(double                        t,
+                const dealii::Vector<double> &u,
+                double                        c,
                 dealii::SparseMatrix<double> &A) const;
     std::vector<unsigned int>
     dofs() const;

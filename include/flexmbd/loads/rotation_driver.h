@@ -40,7 +40,9 @@ namespace flexmbd
     add_force(double t, const dealii::Vector<double> &u, dealii::Vector<double> &f) const;
     /** A += c d(-f)/du. */
     void
-    add_tangent(double t, const dealii::Vector<double> &u, double c,
+    add_tangent(double                        t,
+                const dealii::Vector<double> &u,
+                double                        c,
                 dealii::SparseMatrix<double> &A) const;
     std::vector<unsigned int>
     dofs() const;

@@ -31,10 +31,10 @@ namespace flexmbd
      * large), so the caller can cut back.
      */
     virtual void
-    evaluate(const Tensor<2, 3>     &H,
-             SymmetricTensor<2, 3>  &S,
-             SymmetricTensor<4, 3>  *C,
-             double                 *W) const = 0;
+    evaluate(const Tensor<2, 3>    &H,
+             SymmetricTensor<2, 3> &S,
+             SymmetricTensor<4, 3> *C,
+             double                *W) const = 0;
 
     /** The small-strain elasticity tensor lambda I x I + 2 mu II (the tangent at F = I). */
     SymmetricTensor<4, 3>

@@ -28,7 +28,7 @@ namespace flexmbd
     names(unsigned int dim) const;
 
   private:
-    std::string                                                      file;
+    std::string                                                  file;
     std::map<std::string, std::pair<unsigned int, unsigned int>> groups;
   };
 } // namespace flexmbd

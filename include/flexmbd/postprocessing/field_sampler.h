@@ -46,12 +46,12 @@ namespace flexmbd
     }
 
   private:
-    const SolidModel                   *model;
-    dealii::Point<3>                    X;
-    material_id                         body_id;
-    std::vector<unsigned int>           dofs;
-    std::vector<unsigned int>           components;
-    std::vector<double>                 values;
-    std::vector<Tensor<1, 3>>           gradients;
+    const SolidModel         *model;
+    dealii::Point<3>          X;
+    material_id               body_id;
+    std::vector<unsigned int> dofs;
+    std::vector<unsigned int> components;
+    std::vector<double>       values;
+    std::vector<Tensor<1, 3>> gradients;
   };
 } // namespace flexmbd

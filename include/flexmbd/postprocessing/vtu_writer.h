@@ -31,8 +31,8 @@ namespace flexmbd
     }
 
   private:
-    const SolidModel                         &model;
-    std::string                               directory;
+    const SolidModel                           &model;
+    std::string                                 directory;
     std::vector<std::pair<double, std::string>> record;
   };
 } // namespace flexmbd

@@ -3,9 +3,9 @@
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparse_direct.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
@@ -24,9 +24,9 @@ namespace flexmbd
   public:
     struct Parameters
     {
-      std::string type                = "KLU"; ///< KLU | UMFPACK | CG+AMG
-      double      relative_tolerance  = 1e-10;    ///< for CG+AMG
-      unsigned int max_iterations     = 5000;     ///< for CG+AMG
+      std::string  type               = "KLU"; ///< KLU | UMFPACK | CG+AMG
+      double       relative_tolerance = 1e-10; ///< for CG+AMG
+      unsigned int max_iterations     = 5000;  ///< for CG+AMG
     };
 
     explicit LinearSolver(const Parameters &parameters);
@@ -52,15 +52,15 @@ namespace flexmbd
     }
 
   private:
-    Parameters                                         parameters;
-    const dealii::SparseMatrix<double>                *matrix = nullptr;
-    dealii::SparseDirectUMFPACK                        umfpack;
-    dealii::TrilinosWrappers::SparseMatrix             trilinos_matrix;
+    Parameters                                                 parameters;
+    const dealii::SparseMatrix<double>                        *matrix = nullptr;
+    dealii::SparseDirectUMFPACK                                umfpack;
+    dealii::TrilinosWrappers::SparseMatrix                     trilinos_matrix;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
     dealii::SolverControl                                      direct_control;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect>    klu; ///< factors kept
     dealii::LinearAlgebra::distributed::Vector<double>         klu_x, klu_b;
-    unsigned int                                       factorization_count = 0;
-    unsigned int                                       iterations          = 0;
+    unsigned int                                               factorization_count = 0;
+    unsigned int                                               iterations          = 0;
   };
 } // namespace flexmbd

@@ -36,8 +36,7 @@ namespace flexmbd
        *  return the force scale the residual is measured against. */
       std::function<double(dealii::Vector<double> &residual, bool assemble_tangent)> residual;
       /** du = -K^-1 R with the tangent assembled by the last residual call. */
-      std::function<void(dealii::Vector<double> &du, const dealii::Vector<double> &residual)>
-        solve;
+      std::function<void(dealii::Vector<double> &du, const dealii::Vector<double> &residual)> solve;
       /** u += du and whatever depends on it. */
       std::function<void(const dealii::Vector<double> &du)> update;
       /** Size of the current increment, to normalize corrections. */
@@ -50,7 +49,7 @@ namespace flexmbd
     {
       bool         converged  = false;
       unsigned int iterations = 0;
-      unsigned int tangents   = 0; ///< tangents assembled
+      unsigned int tangents   = 0;   ///< tangents assembled
       double       residual   = 0.0; ///< last normalized residual
     };
 

@@ -42,10 +42,10 @@ namespace flexmbd
     /** Energy account since t = 0 (model units, mJ in the examples). */
     struct Energies
     {
-      double external_work     = 0.0;
-      double kinetic           = 0.0;
-      double internal          = 0.0;
-      double joint             = 0.0;
+      double external_work       = 0.0;
+      double kinetic             = 0.0;
+      double internal            = 0.0;
+      double joint               = 0.0;
       double damping_dissipation = 0.0;
     };
 
@@ -118,9 +118,9 @@ namespace flexmbd
     double             beta_nm   = 0.25;
     double             gamma_nm  = 0.5;
 
-    SystemForces        forces_old; ///< forces at the last accepted state
+    SystemForces        forces_old;                          ///< forces at the last accepted state
     TangentCoefficients last_coefficients{-1.0, -1.0, -1.0}; ///< of the system's factorization
-    Vector<double> reactions_old;
-    Energies       energy;
+    Vector<double>      reactions_old;
+    Energies            energy;
   };
 } // namespace flexmbd

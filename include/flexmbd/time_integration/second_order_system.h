@@ -9,9 +9,9 @@ namespace flexmbd
   /** The force vectors of a semi-discrete system M a + f_d(u, v) + f_int(u) = f_ext(t, u). */
   struct SystemForces
   {
-    Vector<double> internal; ///< f_int(u), elastic
-    Vector<double> damping;  ///< f_d(u, v), Rayleigh (mass and stiffness parts)
-    Vector<double> external; ///< f_ext(t, u)
+    Vector<double> internal;            ///< f_int(u), elastic
+    Vector<double> damping;             ///< f_d(u, v), Rayleigh (mass and stiffness parts)
+    Vector<double> external;            ///< f_ext(t, u)
     double         strain_energy = 0.0; ///< E_int
     double         joint_energy  = 0.0; ///< E_joint, stored in joint penalties
 
