@@ -703,9 +703,13 @@ namespace flexmbd
             const bool due = time_control.advance(dt);
             if (automatic && dt >= time_control.wanted() * (1.0 - 1e-9))
               {
-                double wanted = time_control.wanted();
-                if (result.iterations <= 4 && result.error < 0.5 * error_tol)
-                  wanted = std::min(dt_max, 1.25 * wanted);
+                // Aim at 0.7 of the tolerance (the error grows as dt^3): grow by at most 1.25
+                // while Newton is easy, so the increment settles instead of see-sawing.
+                double       wanted = time_control.wanted();
+                const double aim =
+                    0.9 * std::cbrt(error_tol / std::max(result.error, 1e-300 * error_tol));
+                if (result.iterations <= 4)
+                  wanted = std::min(dt_max, std::min(1.25, aim) * wanted);
                 else if (result.iterations >= 8)
                   wanted = std::max(dt_min, 0.75 * wanted);
                 time_control.set_wanted_increment(wanted);

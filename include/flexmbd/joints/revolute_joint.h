@@ -100,12 +100,13 @@ namespace flexmbd
     value(const Row &row, const dealii::Vector<double> &u) const;
     /** Nitsche's multiplier estimates for the first six rows and, if asked, their gradients. */
     void
-                                               multipliers(const dealii::Vector<double>                &u,
-                                                           std::vector<double>                         &lambda,
-                                                           std::vector<std::map<unsigned int, double>> *gradients) const;
-    std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
+    multipliers(const dealii::Vector<double>                &u,
+                std::vector<double>                         &lambda,
+                std::vector<std::map<unsigned int, double>> *gradients) const;
+
     std::string                                joint_name;
     std::shared_ptr<const Attachment>          a, b;
+    std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
     std::vector<Row> rows; ///< 3 translation, 3 director (+3 in-plane: fixed)
   };
 } // namespace flexmbd
