@@ -17,7 +17,7 @@ namespace flexmbd
    * The stress resultants a body transmits through one of its faces, from the first
    * Piola–Kirchhoff stress of the cells on the face (doc/theory.md, Sec. 6, Eq. 24):
    *
-   *   R(u)      = int_G P N dA           (force)
+   *   R(u)      = int_G P N dA           (force; from the stress averaged over the face's cells)
    *   R_zeta(u) = int_G zeta P N dA      (first moment about the face's reference point,
    *                                        conjugate to the axis director; force length)
    *
@@ -60,11 +60,12 @@ namespace flexmbd
   private:
     struct Point
     {
-      std::vector<unsigned int> dofs;       ///< of the cell
-      std::vector<unsigned int> components; ///< of each cell DoF
-      std::vector<Tensor<1, 3>> gradients;  ///< reference shape gradients
-      Tensor<1, 3>              normal;     ///< N times JxW
-      double                    zeta;
+      std::vector<unsigned int> dofs;             ///< of the cell
+      std::vector<unsigned int> components;       ///< of each cell DoF
+      std::vector<Tensor<1, 3>> gradients;        ///< reference shape gradients
+      Tensor<1, 3>              normal;           ///< N times JxW
+      double                    zeta;             ///< 0 for the cell points
+      bool                      for_force = true; ///< cell point (force) or face point (moment)
       const Material           *material;
     };
     std::vector<Point> points;
