@@ -162,27 +162,32 @@ namespace flexmbd
   }
 
   void
+  SolidModel::add_coupling(const std::vector<unsigned int> &coupled)
+  {
+    // Setup only: each coupling widens the pattern, so matrices are rebuilt (a few ms).
+    coupled_dofs.push_back(coupled);
+    build_sparsity();
+  }
+
+  void
   SolidModel::add_joint(std::shared_ptr<const RevoluteJoint> joint)
   {
-    coupled_dofs.push_back(joint->dofs());
+    add_coupling(joint->dofs());
     joints.push_back(std::move(joint));
-    build_sparsity();
   }
 
   void
   SolidModel::add_rotation_driver(std::shared_ptr<const RotationDriver> driver)
   {
-    coupled_dofs.push_back(driver->dofs());
+    add_coupling(driver->dofs());
     drivers.push_back(std::move(driver));
-    build_sparsity();
   }
 
   void
   SolidModel::add_face_moment(std::shared_ptr<const FaceMoment> moment)
   {
-    coupled_dofs.push_back(moment->dofs());
+    add_coupling(moment->dofs());
     face_moments.push_back(std::move(moment));
-    build_sparsity();
   }
 
   void

@@ -124,30 +124,32 @@ namespace flexmbd
   }
 
   Tensor<1, 3>
+  Attachment::functional(const Vector<double> &u,
+                         double Weight::    *weight,
+                         const Tensor<1, 3> &offset) const
+  {
+    Tensor<1, 3> result = offset;
+    for (const auto &w : dof_weights)
+      result[w.component] += w.*weight * u[w.dof];
+    return result;
+  }
+
+  Tensor<1, 3>
   Attachment::translation(const Vector<double> &u) const
   {
-    Tensor<1, 3> t;
-    for (const auto &w : dof_weights)
-      t[w.component] += w.translation * u[w.dof];
-    return t;
+    return functional(u, &Weight::translation, Tensor<1, 3>());
   }
 
   Tensor<1, 3>
   Attachment::axis_director(const Vector<double> &u) const
   {
-    Tensor<1, 3> d = e;
-    for (const auto &w : dof_weights)
-      d[w.component] += w.axial * u[w.dof];
-    return d;
+    return functional(u, &Weight::axial, e);
   }
 
   Tensor<1, 3>
   Attachment::inplane_director(const Vector<double> &u) const
   {
-    Tensor<1, 3> d = e_h;
-    for (const auto &w : dof_weights)
-      d[w.component] += w.inplane * u[w.dof];
-    return d;
+    return functional(u, &Weight::inplane, e_h);
   }
 
   double

@@ -237,8 +237,12 @@ namespace flexmbd
     std::vector<std::shared_ptr<const FaceMoment>>     face_moments;
     std::vector<std::shared_ptr<const RotationDriver>> drivers;
     std::vector<std::vector<unsigned int>>             coupled_dofs; ///< extra sparsity blocks
-    void
-                   build_sparsity();
     Vector<double> current_displacement; ///< for the Eulerian mapping (UL)
+
+    void
+    build_sparsity();
+    /** Add a dense block over @p coupled to the sparsity (joints, face loads). */
+    void
+    add_coupling(const std::vector<unsigned int> &coupled);
   };
 } // namespace flexmbd

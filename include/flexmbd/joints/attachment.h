@@ -120,6 +120,12 @@ namespace flexmbd
     }
 
   private:
+    /** offset + sum_i weight_i u_i e_(c_i): the common form of the three functionals. */
+    Tensor<1, 3>
+    functional(const dealii::Vector<double> &u,
+               double Weight::    *weight,
+               const Tensor<1, 3> &offset) const;
+
     std::string                attachment_name;
     dealii::Point<3>           centroid;
     Tensor<1, 3>               e, e_h;
