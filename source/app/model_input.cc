@@ -356,9 +356,10 @@ namespace flexmbd
     prm.enter_subsection("Time integration");
     prm.declare_entry("Scheme",
                       "HHT",
-                      Patterns::Selection("HHT|Newmark|Static"),
-                      "HHT-alpha (Abaqus' convention), Newmark (beta, gamma), or static load "
-                      "stepping over the same time axis.");
+                      Patterns::Selection("HHT|Newmark|Static|Central difference"),
+                      "HHT-alpha (Abaqus' convention), Newmark (beta, gamma), static load "
+                      "stepping over the same time axis, or explicit central differences with a "
+                      "lumped mass (settings in subsection Explicit).");
     prm.declare_entry("End time", "1", Patterns::Double(0), "Simulated end time (s), > 0.");
     prm.declare_entry(
         "Time step size", "1e-3", Patterns::Double(0), "The (initial) increment (s), > 0.");
@@ -390,6 +391,55 @@ namespace flexmbd
                       Patterns::Double(0),
                       "Automatic increments: bound on the local error estimate "
                       "dt^2 |beta - 1/6| |a_{n+1} - a_n| (max norm, length).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Explicit");
+    prm.declare_entry("Increment",
+                      "Automatic",
+                      Patterns::Selection("Automatic|Fixed"),
+                      "Central difference: Automatic takes Safety factor x the stable increment "
+                      "dt_crit, re-estimated every Refresh interval increments; Fixed takes Time "
+                      "integration/Time step size, refused when above dt_crit.");
+    prm.declare_entry("Safety factor",
+                      "0.9",
+                      Patterns::Double(0),
+                      "dt = safety factor x dt_crit. Above 1 the scheme is unstable: the run "
+                      "goes on with a warning until the energy guard stops it.");
+    prm.declare_entry("Stable increment estimate",
+                      "Global",
+                      Patterns::Selection("Global|Element"),
+                      "How omega_max of M_L^-1 K is estimated: Global, a Lanczos upper bound on "
+                      "the assembled operator at the current configuration (joint penalties "
+                      "included); Element, the largest of the elements' own and the "
+                      "couplings' own (more conservative).");
+    prm.declare_entry("Refresh interval",
+                      "2000",
+                      Patterns::Integer(0),
+                      "Increments between estimates of dt_crit as the configuration changes; "
+                      "0: estimate once at the start.");
+    prm.declare_entry("Linear bulk viscosity",
+                      "0.06",
+                      Patterns::Double(0),
+                      "b1 of the bulk-viscosity pressure q = rho L_e eps_vol_dot (b1 c_d - "
+                      "b2^2 L_e min(0, eps_vol_dot)) (Abaqus/Explicit's default 0.06); its "
+                      "dissipation is E_visc.");
+    prm.declare_entry("Quadratic bulk viscosity",
+                      "1.2",
+                      Patterns::Double(0),
+                      "b2 of the bulk-viscosity pressure (Abaqus/Explicit's default 1.2); acts "
+                      "in compression only.");
+    prm.declare_entry("Mass scaling target increment",
+                      "0",
+                      Patterns::Double(0),
+                      "If > 0: fixed mass scaling; every element whose own stable increment is "
+                      "below this (s) gets its lumped mass scaled so that it reaches it. The "
+                      "added mass is printed and written to run_info.json. 0: off.");
+    prm.declare_entry("Energy guard",
+                      "0.1",
+                      Patterns::Double(0),
+                      "Stop the run (exit 3, outputs kept) when |E_total| exceeds this fraction "
+                      "of the largest energy put in (initial energy, max |W_ext|): the signature "
+                      "of an unstable increment.");
     prm.leave_subsection();
 
     prm.enter_subsection("Newton");

@@ -2,6 +2,7 @@
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <flexmbd/app/model_output.h>
 #include <flexmbd/app/simulation.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
@@ -10,10 +11,7 @@
 #include <flexmbd/materials/neo_hooke.h>
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 #include <flexmbd/mesh/gmsh_mesher.h>
-#include <flexmbd/postprocessing/field_sampler.h>
-#include <flexmbd/postprocessing/history_writer.h>
-#include <flexmbd/postprocessing/stress_station.h>
-#include <flexmbd/postprocessing/vtu_writer.h>
+#include <flexmbd/time_integration/explicit_integrator.h>
 
 #include <algorithm>
 #include <chrono>
@@ -435,46 +433,11 @@ namespace flexmbd
           << (j->is_nitsche() ? " Nitsche" : " penalty") << '\n';
   }
 
-  void
-  Simulation::run()
+  IntegrationState
+  Simulation::initial_state() const
   {
-    const auto         wall_start = std::chrono::steady_clock::now();
-    const std::clock_t cpu_start  = std::clock();
-    const std::string  file       = input.file();
-    const std::string  dir        = input.get("Output directory");
-    std::filesystem::create_directories(dir);
-    input.write_effective(dir + "/parameters.prm");
-
-    // Integrator settings.
-    ImplicitIntegrator::Parameters ip;
-    ip.scheme          = input.get("Time integration/Scheme");
-    ip.alpha           = input.get_double("Time integration/HHT alpha");
-    ip.spectral_radius = input.get_double("Time integration/Spectral radius");
-    ip.beta            = input.get_double("Time integration/Newmark beta");
-    ip.gamma           = input.get_double("Time integration/Newmark gamma");
-    NewtonSolver::Parameters np;
-    np.residual_tolerance    = input.get_double("Newton/Residual tolerance");
-    np.correction_tolerance  = input.get_double("Newton/Correction tolerance");
-    np.max_iterations        = input.get_integer("Newton/Maximum iterations");
-    np.verbose               = input.get_bool("Newton/Verbose");
-    np.full_newton           = input.get("Newton/Tangent update") == "Every iteration";
-    np.contraction_for_reuse = input.get_double("Newton/Contraction factor");
-    const double end_time    = input.get_double("Time integration/End time");
-    const double dt0         = input.get_double("Time integration/Time step size");
-    const bool   automatic   = input.get_bool("Time integration/Automatic increments");
-    const double dt_min      = input.get_double("Time integration/Minimum increment");
-    const double dt_max      = input.get_double("Time integration/Maximum increment");
-    const double error_tol   = input.get_double("Time integration/Displacement error tolerance");
-    check_input(end_time > 0.0, file + ": Time integration/End time must be > 0");
-    check_input(dt0 > 0.0, file + ": Time integration/Time step size must be > 0");
-    check_input(!automatic || (dt_min > 0.0 && dt_min <= dt0 && dt0 <= dt_max),
-                file + ": Time integration: automatic increments need 0 < Minimum increment <= "
-                       "Time step size <= Maximum increment");
-    ImplicitIntegrator integrator(ip, np, *solid, out);
-    out << "  integrator  " << integrator.describe() << '\n';
-
-    // Initial state.
-    ImplicitIntegrator::State state;
+    const std::string file = input.file();
+    IntegrationState  state;
     state.u.reinit(solid->n_dofs());
     solid->interpolate_rigid_velocity(
         text::parse_point(input.get("Initial conditions/Velocity"),
@@ -495,252 +458,58 @@ namespace flexmbd
             extra);
         state.v += extra;
       }
-    if (integrator.is_static())
-      state.v = 0.0;
+    return state;
+  }
 
-    // Outputs: probes are material points or face means; a chord adds the deflection.
-    struct Probe
-    {
-      std::string                   name;
-      std::unique_ptr<FieldSampler> point;
-      std::shared_ptr<Attachment>   face;
-      Tensor<1, 3>                  X;
-      std::vector<unsigned int>     chord;
-      Tensor<1, 3>
-      value(const Vector<double> &field) const
-      {
-        return point ? point->value(field) : face->translation(field);
-      }
-    };
-    std::vector<Probe> probes;
-    const auto         probe_names = input.get_list("Probes");
-    for (const auto &name : probe_names)
-      {
-        const std::string s   = "Probe " + name + "/";
-        const std::string ctx = file + ": Probe " + name;
-        Probe             p;
-        p.name                 = name;
-        const std::string face = input.get(s + "Face");
-        if (face.empty())
-          {
-            p.X     = text::parse_point(input.get(s + "Point"), ctx + "/Point");
-            p.point = std::make_unique<FieldSampler>(*solid, Point<3>(p.X), ctx);
-          }
-        else
-          {
-            p.face = solid->make_attachment(
-                face, names->tag(face, 2, ctx + "/Face"), Tensor<1, 3>({0, 0, 1}));
-            p.X = p.face->reference_point();
-          }
-        for (const auto &other : input.get_list(s + "Chord"))
-          {
-            const auto it = std::find(probe_names.begin(), probe_names.end(), other);
-            check_input(it != probe_names.end() && other != name,
-                        ctx + "/Chord: '" + other + "' is not another probe");
-            p.chord.push_back(it - probe_names.begin());
-          }
-        check_input(p.chord.empty() || p.chord.size() == 2,
-                    ctx + "/Chord: name exactly two other probes");
-        probes.push_back(std::move(p));
-      }
-    std::vector<StressStation> stations;
-    for (const auto &name : input.get_list("Stations"))
-      {
-        const std::string s   = "Station " + name + "/";
-        const std::string ctx = file + ": Station " + name;
-        try
-          {
-            stations.emplace_back(
-                *solid,
-                name,
-                Point<3>(text::parse_point(input.get(s + "Point"), ctx + "/Point")),
-                text::parse_point(input.get(s + "Axis"), ctx + "/Axis"),
-                text::parse_point(input.get(s + "Up"), ctx + "/Up"),
-                input.get_double(s + "Half width"),
-                input.get_double(s + "Half height"),
-                input.get_integer(s + "Samples per side"));
-          }
-        catch (const InputError &e)
-          {
-            throw InputError(file + ": " + e.what());
-          }
-      }
-    std::vector<std::string> columns = {
-        "time", "W_ext", "E_kin", "E_int", "E_joint", "E_visc", "E_damp", "E_total"};
-    for (const auto &p : probes)
-      for (const char *q : {"_ux", "_uy", "_uz", "_vx", "_vy", "_vz"})
-        columns.push_back(p.name + q);
-    for (const auto &p : probes)
-      if (!p.chord.empty())
-        columns.push_back(p.name + "_defl");
-    for (const auto &s : stations)
-      columns.push_back(s.name() + "_vm");
-    for (const auto &j : joints)
-      for (const char *q : {"_angle", "_gap", "_tilt", "_Fx", "_Fy", "_Fz", "_Mtilt"})
-        columns.push_back(j->name() + q);
-    for (const auto &d : drivers)
-      columns.push_back(d->name() + "_drive_moment");
-    std::vector<double>        joint_angles(joints.size(), 0.0);
-    HistoryWriter              history(dir + "/history.csv",
-                          {"flexmbd " + std::string(FLEXMBD_VERSION),
-                                        "input: " + file,
-                                        "mesh: " + mesh_file,
-                                        "units: the model's (mm, t, s -> N, MPa, mJ in the examples)"},
-                          columns);
-    const double               vtu_interval = input.get_double("Output/VTU interval");
-    std::unique_ptr<VtuWriter> vtu;
-    if (vtu_interval > 0.0)
-      vtu = std::make_unique<VtuWriter>(*solid, dir);
+  void
+  Simulation::report_progress(const IntegrationState &state,
+                              const double            dt,
+                              const unsigned int      increments,
+                              const std::string      &extra,
+                              const bool              force)
+  {
+    const double wall     = seconds(wall_start);
+    const double interval = input.get_double("Output/Progress interval");
+    if (!force && interval > 0.0 && wall - last_progress < interval)
+      return;
+    last_progress    = wall;
+    const double end = input.get_double("Time integration/End time");
+    const double eta = wall * (end - state.time) / std::max(state.time, 1e-300);
+    out << "  t = " << std::setw(10) << std::setprecision(5) << state.time
+        << " s  dt = " << std::setw(10) << dt << "  incr " << std::setw(7) << increments << extra
+        << "  ETA " << std::setprecision(3) << eta << " s\n";
+  }
 
-    integrator.initialize(state);
-    double     last_row_time = -1.0;
-    const auto write_outputs = [&]() {
-      last_row_time           = state.time;
-      const auto         &e   = integrator.energies();
-      std::vector<double> row = {state.time,
-                                 e.external_work,
-                                 e.kinetic,
-                                 e.internal,
-                                 e.joint,
-                                 0.0,
-                                 e.damping_dissipation,
-                                 e.kinetic + e.internal + e.joint + e.damping_dissipation -
-                                     e.external_work};
-      for (const auto &p : probes)
-        {
-          const Tensor<1, 3> u = p.value(state.u), v = p.value(state.v);
-          row.insert(row.end(), {u[0], u[1], u[2], v[0], v[1], v[2]});
-        }
-      for (const auto &p : probes)
-        if (!p.chord.empty())
-          {
-            const auto         position = [&](const Probe &q) { return q.X + q.value(state.u); };
-            const Tensor<1, 3> x        = position(p);
-            const Tensor<1, 3> x1       = position(probes[p.chord[0]]);
-            const Tensor<1, 3> x2       = position(probes[p.chord[1]]);
-            Tensor<1, 3>       c        = x2 - x1;
-            c[2]                        = 0.0;
-            Tensor<1, 3> r              = x - x1;
-            r[2]                        = 0.0;
-            row.push_back((c[0] * r[1] - c[1] * r[0]) / c.norm());
-          }
-      for (const auto &s : stations)
-        row.push_back(s.von_mises(state.u));
-      for (unsigned int k = 0; k < joints.size(); ++k)
-        {
-          // Unwrap: the joint turns by less than pi between two output rows.
-          const double raw = joints[k]->relative_angle(state.u);
-          joint_angles[k] +=
-              std::remainder(raw - std::remainder(joint_angles[k], 2 * M_PI), 2 * M_PI);
-          const Tensor<1, 3> F = joints[k]->reaction_force(state.u);
-          row.insert(row.end(),
-                     {joint_angles[k],
-                      joints[k]->gap(state.u),
-                      joints[k]->tilt(state.u),
-                      F[0],
-                      F[1],
-                      F[2],
-                      joints[k]->reaction_moment(state.u)});
-        }
-      for (const auto &d : drivers)
-        row.push_back(d->moment(state.time, state.u));
-      history.write_row(row);
-    };
-    write_outputs();
-    double     output_seconds = 0.0;
-    double     next_vtu       = 0.0;
-    const auto write_vtu      = [&]() {
-      if (vtu && state.time >= next_vtu - 1e-9 * vtu_interval)
-        {
-          vtu->write(state.time, state.u, state.v);
-          while (next_vtu <= state.time + 1e-9 * vtu_interval)
-            next_vtu += vtu_interval;
-        }
-    };
-    write_vtu();
+  void
+  Simulation::run()
+  {
+    wall_start                   = std::chrono::steady_clock::now();
+    last_progress                = 0.0;
+    const std::clock_t cpu_start = std::clock();
+    const std::string  file      = input.file();
+    const std::string  dir       = input.get("Output directory");
+    const double       end_time  = input.get_double("Time integration/End time");
+    check_input(end_time > 0.0, file + ": Time integration/End time must be > 0");
+    check_input(input.get_double("Time integration/Time step size") > 0.0,
+                file + ": Time integration/Time step size must be > 0");
+    std::filesystem::create_directories(dir);
+    input.write_effective(dir + "/parameters.prm");
 
-    TimeControl  time_control(end_time, dt0, input.get_double("Output/Output interval"));
-    const double progress_interval = input.get_double("Output/Progress interval");
-    unsigned int newton_total = 0, cutbacks = 0, max_iterations = 0;
-    double       last_progress = 0.0;
-    std::string  status        = "completed";
+    IntegrationState state = initial_state();
+    ModelOutput      output(input, *solid, *names, joints, drivers, dir, mesh_file);
+    RunRecord        record;
+    const bool       explicit_scheme = input.get("Time integration/Scheme") == "Central difference";
     try
       {
-        while (!time_control.is_finished())
-          {
-            const double dt     = time_control.next_increment();
-            const auto   result = integrator.step(
-                state, dt, automatic ? error_tol : std::numeric_limits<double>::infinity());
-            if (!result.accepted)
-              {
-                std::ostringstream why;
-                if (!result.converged)
-                  why << "Newton did not converge in " << result.iterations << " iterations";
-                else
-                  why << "local error " << result.error << " > tolerance " << error_tol;
-                if (!automatic)
-                  throw SolverError(file + ": at t = " + std::to_string(state.time) + " s, " +
-                                    why.str() + " with an increment of " + std::to_string(dt) +
-                                    " s; reduce Time integration/Time step size or set "
-                                    "Automatic increments = true");
-                const double factor =
-                    result.converged ? std::max(0.25, 0.8 * std::cbrt(error_tol / result.error))
-                                     : 0.25;
-                const double new_dt = dt * factor;
-                ++cutbacks;
-                out << "  cutback at t = " << state.time << " s: " << why.str() << "; dt " << dt
-                    << " -> " << new_dt << " s\n";
-                if (new_dt < dt_min)
-                  throw SolverError(file + ": at t = " + std::to_string(state.time) +
-                                    " s the increment fell below Time integration/Minimum "
-                                    "increment (" +
-                                    std::to_string(dt_min) + " s): " + why.str());
-                time_control.set_wanted_increment(new_dt);
-                continue;
-              }
-            newton_total += result.iterations;
-            max_iterations = std::max(max_iterations, result.iterations);
-            const bool due = time_control.advance(dt);
-            if (automatic && dt >= time_control.wanted() * (1.0 - 1e-9))
-              {
-                // Aim at 0.7 of the tolerance (the error grows as dt^3): grow by at most 1.25
-                // while Newton is easy, so the increment settles instead of see-sawing.
-                double       wanted = time_control.wanted();
-                const double aim =
-                    0.9 * std::cbrt(error_tol / std::max(result.error, 1e-300 * error_tol));
-                if (result.iterations <= 4)
-                  wanted = std::min(dt_max, std::min(1.25, aim) * wanted);
-                else if (result.iterations >= 8)
-                  wanted = std::max(dt_min, 0.75 * wanted);
-                time_control.set_wanted_increment(wanted);
-              }
-            if (due)
-              {
-                const auto t_out = std::chrono::steady_clock::now();
-                write_outputs();
-                write_vtu();
-                output_seconds += seconds(t_out);
-                const double wall = seconds(wall_start);
-                if (progress_interval <= 0.0 || wall - last_progress >= progress_interval ||
-                    time_control.is_finished())
-                  {
-                    last_progress = wall;
-                    const double eta =
-                        wall * (end_time - state.time) / std::max(state.time, 1e-300);
-                    out << "  t = " << std::setw(10) << std::setprecision(5) << state.time
-                        << " s  dt = " << std::setw(10) << dt << "  incr " << std::setw(6)
-                        << time_control.n_increments() << "  Newton " << std::setw(2)
-                        << result.iterations << "  ETA " << std::setprecision(3) << eta << " s\n";
-                  }
-              }
-          }
+        if (explicit_scheme)
+          run_explicit(state, output, record);
+        else
+          run_implicit(state, output, record);
       }
     catch (const SolverError &)
       {
-        status = "failed";
-        if (state.time > last_row_time)
-          write_outputs(); // the last accepted state, unless its row is already there
-        // fall through to run_info, then report
+        if (state.time > output.last_row_time())
+          output.write_row(state, record.energies); // the last accepted state
         std::ofstream info(dir + "/run_info.json");
         info << "{\n  \"status\": \"failed\",\n  \"time_reached\": " << state.time << "\n}\n";
         throw;
@@ -750,29 +519,231 @@ namespace flexmbd
     const double  cpu  = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     std::ofstream info(dir + "/run_info.json");
     info << std::setprecision(10) << "{\n"
-         << "  \"status\": \"" << status << "\",\n"
+         << "  \"status\": \"completed\",\n"
          << "  \"model\": \"" << file << "\",\n"
          << "  \"mesh\": \"" << mesh_file << "\",\n"
          << "  \"cells\": " << triangulation.n_active_cells() << ",\n"
          << "  \"element\": \"FE_Q(" << solid->degree() << ")^3\",\n"
          << "  \"formulation\": \"" << to_string(solid->kinematic_formulation()) << "\",\n"
          << "  \"dofs\": " << solid->n_dofs() << ",\n"
-         << "  \"integrator\": \"" << integrator.describe() << "\",\n"
-         << "  \"linear_solver\": \"" << input.get("Linear solver/Type") << "\",\n"
+         << "  \"integrator\": \"" << record.integrator << "\",\n"
+         << "  \"linear_solver\": \""
+         << (explicit_scheme ? "none" : input.get("Linear solver/Type")) << "\",\n"
          << "  \"end_time\": " << state.time << ",\n"
-         << "  \"increments\": " << time_control.n_increments() << ",\n"
-         << "  \"newton_iterations\": " << newton_total << ",\n"
-         << "  \"max_newton_iterations_per_increment\": " << max_iterations << ",\n"
-         << "  \"cutbacks\": " << cutbacks << ",\n"
-         << "  \"factorizations\": " << solid->linear_solver().n_factorizations() << ",\n"
-         << "  \"wall_seconds\": " << wall << ",\n"
+         << "  \"increments\": " << record.increments << ",\n";
+    for (const auto &[key, value] : record.numbers)
+      info << "  \"" << key << "\": " << value << ",\n";
+    info << "  \"wall_seconds\": " << wall << ",\n"
          << "  \"cpu_seconds\": " << cpu << ",\n"
          << "  \"assembly_seconds\": " << solid->assembly_seconds << ",\n"
          << "  \"solver_seconds\": " << solid->solver_seconds << ",\n"
-         << "  \"output_seconds\": " << output_seconds << "\n"
+         << "  \"output_seconds\": " << record.output_seconds << "\n"
          << "}\n";
-    out << "  done: " << time_control.n_increments() << " increments, " << newton_total
-        << " Newton iterations, " << cutbacks << " cutbacks, " << std::setprecision(4) << wall
-        << " s wall\n";
+    out << "  done: " << record.increments << " increments, " << record.summary
+        << std::setprecision(4) << wall << " s wall\n";
+  }
+
+  void
+  Simulation::run_implicit(IntegrationState &state, ModelOutput &output, RunRecord &record)
+  {
+    const std::string              file = input.file();
+    ImplicitIntegrator::Parameters ip;
+    ip.scheme          = input.get("Time integration/Scheme");
+    ip.alpha           = input.get_double("Time integration/HHT alpha");
+    ip.spectral_radius = input.get_double("Time integration/Spectral radius");
+    ip.beta            = input.get_double("Time integration/Newmark beta");
+    ip.gamma           = input.get_double("Time integration/Newmark gamma");
+    NewtonSolver::Parameters np;
+    np.residual_tolerance    = input.get_double("Newton/Residual tolerance");
+    np.correction_tolerance  = input.get_double("Newton/Correction tolerance");
+    np.max_iterations        = input.get_integer("Newton/Maximum iterations");
+    np.verbose               = input.get_bool("Newton/Verbose");
+    np.full_newton           = input.get("Newton/Tangent update") == "Every iteration";
+    np.contraction_for_reuse = input.get_double("Newton/Contraction factor");
+    const double end_time    = input.get_double("Time integration/End time");
+    const double dt0         = input.get_double("Time integration/Time step size");
+    const bool   automatic   = input.get_bool("Time integration/Automatic increments");
+    const double dt_min      = input.get_double("Time integration/Minimum increment");
+    const double dt_max      = input.get_double("Time integration/Maximum increment");
+    const double error_tol   = input.get_double("Time integration/Displacement error tolerance");
+    check_input(!automatic || (dt_min > 0.0 && dt_min <= dt0 && dt0 <= dt_max),
+                file + ": Time integration: automatic increments need 0 < Minimum increment <= "
+                       "Time step size <= Maximum increment");
+    ImplicitIntegrator integrator(ip, np, *solid, out);
+    record.integrator = integrator.describe();
+    out << "  integrator  " << record.integrator << '\n';
+    if (integrator.is_static())
+      state.v = 0.0;
+
+    integrator.initialize(state);
+    record.energies = integrator.energies();
+    output.write_row(state, record.energies);
+    output.write_frame_if_due(state);
+
+    TimeControl  time_control(end_time, dt0, input.get_double("Output/Output interval"));
+    unsigned int newton_total = 0, cutbacks = 0, max_iterations = 0;
+    while (!time_control.is_finished())
+      {
+        const double dt     = time_control.next_increment();
+        const auto   result = integrator.step(
+            state, dt, automatic ? error_tol : std::numeric_limits<double>::infinity());
+        if (!result.accepted)
+          {
+            std::ostringstream why;
+            if (!result.converged)
+              why << "Newton did not converge in " << result.iterations << " iterations";
+            else
+              why << "local error " << result.error << " > tolerance " << error_tol;
+            if (!automatic)
+              throw SolverError(file + ": at t = " + std::to_string(state.time) + " s, " +
+                                why.str() + " with an increment of " + std::to_string(dt) +
+                                " s; reduce Time integration/Time step size or set "
+                                "Automatic increments = true");
+            const double factor =
+                result.converged ? std::max(0.25, 0.8 * std::cbrt(error_tol / result.error)) : 0.25;
+            const double new_dt = dt * factor;
+            ++cutbacks;
+            out << "  cutback at t = " << state.time << " s: " << why.str() << "; dt " << dt
+                << " -> " << new_dt << " s\n";
+            if (new_dt < dt_min)
+              throw SolverError(file + ": at t = " + std::to_string(state.time) +
+                                " s the increment fell below Time integration/Minimum "
+                                "increment (" +
+                                std::to_string(dt_min) + " s): " + why.str());
+            time_control.set_wanted_increment(new_dt);
+            continue;
+          }
+        record.energies = integrator.energies();
+        newton_total += result.iterations;
+        max_iterations    = std::max(max_iterations, result.iterations);
+        const bool due    = time_control.advance(dt);
+        record.increments = time_control.n_increments();
+        if (automatic && dt >= time_control.wanted() * (1.0 - 1e-9))
+          {
+            // Aim at 0.7 of the tolerance (the error grows as dt^3): grow by at most 1.25
+            // while Newton is easy, so the increment settles instead of see-sawing.
+            double       wanted = time_control.wanted();
+            const double aim =
+                0.9 * std::cbrt(error_tol / std::max(result.error, 1e-300 * error_tol));
+            if (result.iterations <= 4)
+              wanted = std::min(dt_max, std::min(1.25, aim) * wanted);
+            else if (result.iterations >= 8)
+              wanted = std::max(dt_min, 0.75 * wanted);
+            time_control.set_wanted_increment(wanted);
+          }
+        if (due)
+          {
+            const auto t_out = std::chrono::steady_clock::now();
+            output.write_row(state, record.energies);
+            output.write_frame_if_due(state);
+            record.output_seconds += seconds(t_out);
+            report_progress(state,
+                            dt,
+                            time_control.n_increments(),
+                            "  Newton " + std::to_string(result.iterations),
+                            time_control.is_finished());
+          }
+      }
+    record.numbers = {{"newton_iterations", double(newton_total)},
+                      {"max_newton_iterations_per_increment", double(max_iterations)},
+                      {"cutbacks", double(cutbacks)},
+                      {"factorizations", double(solid->linear_solver().n_factorizations())}};
+    record.summary = std::to_string(newton_total) + " Newton iterations, " +
+                     std::to_string(cutbacks) + " cutbacks, ";
+  }
+
+  void
+  Simulation::run_explicit(IntegrationState &state, ModelOutput &output, RunRecord &record)
+  {
+    const std::string                    file = input.file();
+    const std::string                    ctx  = file + ": Explicit/";
+    InternalForceOperator::BulkViscosity bulk;
+    bulk.linear    = input.get_double("Explicit/Linear bulk viscosity");
+    bulk.quadratic = input.get_double("Explicit/Quadratic bulk viscosity");
+    solid->setup_explicit(bulk);
+    const double target     = input.get_double("Explicit/Mass scaling target increment");
+    double       added_mass = 0.0;
+    if (target > 0.0)
+      {
+        added_mass   = solid->scale_mass_to_increment(target);
+        double total = 0.0;
+        for (const auto &b : solid->bodies())
+          total += solid->mass_of(b.id);
+        out << "  mass scaling to dt = " << target << " s adds " << added_mass << " ("
+            << 100.0 * added_mass / total << " % of the model's mass)\n";
+      }
+
+    ExplicitIntegrator::Parameters ep;
+    ep.safety_factor   = input.get_double("Explicit/Safety factor");
+    ep.global_estimate = input.get("Explicit/Stable increment estimate") == "Global";
+    ep.energy_guard    = input.get_double("Explicit/Energy guard");
+    ExplicitIntegrator integrator(ep, *solid, out);
+    integrator.initialize(state);
+    record.integrator = integrator.describe();
+    out << "  integrator  " << record.integrator << '\n';
+
+    const bool   fixed = input.get("Explicit/Increment") == "Fixed";
+    const double dt0   = input.get_double("Time integration/Time step size");
+    check_input(!fixed || dt0 <= integrator.critical_increment(),
+                file + ": Time integration/Time step size = " + std::to_string(dt0) +
+                    " s exceeds the stable increment dt_crit = " +
+                    std::to_string(integrator.critical_increment()) +
+                    " s of central differences; choose a smaller one or set "
+                    "Explicit/Increment = Automatic");
+    const unsigned int refresh = input.get_integer("Explicit/Refresh interval");
+
+    record.energies = integrator.energies();
+    output.write_row(state, record.energies);
+    output.write_frame_if_due(state);
+    TimeControl  time_control(input.get_double("Time integration/End time"),
+                             fixed ? dt0 : integrator.stable_increment(),
+                             input.get_double("Output/Output interval"));
+    double       refresh_seconds = 0.0, min_critical = integrator.critical_increment();
+    unsigned int refreshes  = 0;
+    const auto   loop_start = std::chrono::steady_clock::now();
+    while (!time_control.is_finished())
+      {
+        const double dt = time_control.next_increment();
+        integrator.step(state, dt);
+        record.energies   = integrator.energies();
+        const bool due    = time_control.advance(dt);
+        record.increments = time_control.n_increments();
+        if (refresh > 0 && record.increments % refresh == 0)
+          {
+            const auto t_refresh = std::chrono::steady_clock::now();
+            integrator.refresh_stable_increment(state);
+            ++refreshes;
+            refresh_seconds += seconds(t_refresh);
+            min_critical = std::min(min_critical, integrator.critical_increment());
+            if (fixed && dt0 > integrator.critical_increment())
+              throw SolverError(file + ": at t = " + std::to_string(state.time) +
+                                " s the stable increment fell to " +
+                                std::to_string(integrator.critical_increment()) +
+                                " s, below the fixed Time integration/Time step size " +
+                                std::to_string(dt0) + " s");
+            if (!fixed)
+              time_control.set_wanted_increment(integrator.stable_increment());
+          }
+        if (due)
+          {
+            const auto t_out = std::chrono::steady_clock::now();
+            output.write_row(state, record.energies);
+            output.write_frame_if_due(state);
+            record.output_seconds += seconds(t_out);
+            report_progress(state, dt, record.increments, "", time_control.is_finished());
+          }
+      }
+    const double stepping = seconds(loop_start) - record.output_seconds - refresh_seconds;
+    const double per_dof_step =
+        1e9 * stepping / (double(std::max(record.increments, 1u)) * solid->n_dofs());
+    record.numbers = {{"critical_increment_initial", integrator.critical_increment()},
+                      {"critical_increment_min", min_critical},
+                      {"stable_increment_refreshes", double(refreshes)},
+                      {"refresh_seconds", refresh_seconds},
+                      {"added_mass", added_mass},
+                      {"ns_per_dof_per_step", per_dof_step}};
+    out << "  explicit: " << per_dof_step << " ns per DoF per increment, smallest dt_crit "
+        << min_critical << " s, " << refreshes << " refreshes (" << refresh_seconds << " s)\n";
+    record.summary = "";
   }
 } // namespace flexmbd

@@ -6,6 +6,9 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q_eulerian.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/lac/utilities.h>
+#include <deal.II/lac/vector_memory.h>
 
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/body/solid_model.h>
@@ -197,6 +200,8 @@ namespace flexmbd
     const unsigned int n_local = fe.n_dofs_per_cell();
     FullMatrix<double> cell_mass(n_local, n_local);
     std::vector<types::global_dof_index> indices(n_local);
+    cell_lumped.resize(triangulation.n_active_cells());
+    cell_mass_scale.resize(triangulation.n_active_cells(), 1.0);
     for (const auto &cell : dofs.active_cell_iterators())
       {
         fe_values.reinit(cell);
@@ -213,6 +218,41 @@ namespace flexmbd
             }
         cell->get_dof_indices(indices);
         mass_matrix.add(indices, cell_mass);
+
+        // HRZ lumping (theory Eq. 25): the diagonal, scaled per component so that each
+        // component carries the element's mass. Positive for Q2 (for an affine Q2 cell it
+        // equals nodal Gauss-Lobatto quadrature), exact in total.
+        Vector<double> &diagonal = cell_lumped[cell->active_cell_index()];
+        diagonal.reinit(n_local);
+        for (unsigned int c = 0; c < 3; ++c)
+          {
+            double element_mass = 0.0, diagonal_sum = 0.0;
+            for (unsigned int i = 0; i < n_local; ++i)
+              if (fe.system_to_component_index(i).first == c)
+                {
+                  diagonal_sum += cell_mass(i, i);
+                  for (unsigned int j = 0; j < n_local; ++j)
+                    element_mass += cell_mass(i, j);
+                }
+            for (unsigned int i = 0; i < n_local; ++i)
+              if (fe.system_to_component_index(i).first == c)
+                diagonal[i] = cell_mass(i, i) * element_mass / diagonal_sum;
+          }
+      }
+    assemble_lumped_mass();
+  }
+
+  void
+  SolidModel::assemble_lumped_mass()
+  {
+    lumped.reinit(dofs.n_dofs());
+    std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        const unsigned int k = cell->active_cell_index();
+        cell->get_dof_indices(indices);
+        for (unsigned int i = 0; i < indices.size(); ++i)
+          lumped[indices[i]] += cell_mass_scale[k] * cell_lumped[k][i];
       }
   }
 
@@ -530,28 +570,7 @@ namespace flexmbd
         mass_matrix.vmult(Mv, v);
         forces.damping.add(damping.mass_coefficient, Mv);
       }
-    for (const auto &load : loads)
-      forces.external.add(load.amplitude->value(t), load.unit_vector);
-    forces.joint_energy = 0.0;
-    for (const auto &joint : joints)
-      {
-        joint->add_force(u, forces.internal);
-        forces.joint_energy += joint->energy(u);
-        if (assemble_matrix && c_geometric != 0.0)
-          joint->add_tangent(u, c_geometric, tangent_matrix);
-      }
-    for (const auto &moment : face_moments)
-      {
-        moment->add_force(t, u, forces.external);
-        if (assemble_matrix && c_geometric != 0.0)
-          moment->add_tangent(t, u, c_geometric, tangent_matrix);
-      }
-    for (const auto &driver : drivers)
-      {
-        driver->add_force(t, u, forces.external);
-        if (assemble_matrix && c_geometric != 0.0)
-          driver->add_tangent(t, u, c_geometric, tangent_matrix);
-      }
+    add_loads_and_couplings(t, u, forces, assemble_matrix ? c_geometric : 0.0);
 
     if (assemble_matrix)
       {
@@ -574,6 +593,200 @@ namespace flexmbd
         tangent_assembled       = true;
         factorized_coefficients = *tangent;
       }
+    assembly_seconds += seconds_since(start);
+  }
+
+  void
+  SolidModel::add_loads_and_couplings(const double          t,
+                                      const Vector<double> &u,
+                                      SystemForces         &forces,
+                                      const double          tangent_factor)
+  {
+    for (const auto &load : loads)
+      forces.external.add(load.amplitude->value(t), load.unit_vector);
+    forces.joint_energy = 0.0;
+    for (const auto &joint : joints)
+      {
+        joint->add_force(u, forces.internal);
+        forces.joint_energy += joint->energy(u);
+        if (tangent_factor != 0.0)
+          joint->add_tangent(u, tangent_factor, tangent_matrix);
+      }
+    for (const auto &moment : face_moments)
+      {
+        moment->add_force(t, u, forces.external);
+        if (tangent_factor != 0.0)
+          moment->add_tangent(t, u, tangent_factor, tangent_matrix);
+      }
+    for (const auto &driver : drivers)
+      {
+        driver->add_force(t, u, forces.external);
+        if (tangent_factor != 0.0)
+          driver->add_tangent(t, u, tangent_factor, tangent_matrix);
+      }
+  }
+
+  void
+  SolidModel::setup_explicit(const InternalForceOperator::BulkViscosity &bulk_viscosity)
+  {
+    for (const auto &joint : joints)
+      check_input(!joint->is_nitsche(),
+                  "joint " + joint->name() +
+                      ": Nitsche enforcement is for the implicit schemes; the explicit scheme "
+                      "needs Enforcement = Penalty");
+    explicit_forces = std::make_unique<InternalForceOperator>(mapping,
+                                                              dofs,
+                                                              fe.degree,
+                                                              formulation,
+                                                              materials,
+                                                              damping.stiffness_coefficient,
+                                                              bulk_viscosity);
+    bulk_linear     = bulk_viscosity.linear;
+
+    // Each element's own omega_e^2: the largest eigenvalue of M_e^-1/2 K_e M_e^-1/2 with its
+    // lumped mass and small-strain stiffness at the reference configuration. Rigid motions
+    // leave it unchanged; what the deformation adds is in the global estimate.
+    FEValues<3>        fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
+    const unsigned int n_local = fe.n_dofs_per_cell();
+    LAPACKFullMatrix<double>           scaled(n_local, n_local);
+    std::vector<SymmetricTensor<2, 3>> B(n_local);
+    cell_frequency_squared.assign(triangulation.n_active_cells(), 0.0);
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        const SymmetricTensor<4, 3> C = material(cell->material_id()).linear_elasticity_tensor();
+        FullMatrix<double>          K(n_local, n_local);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            for (unsigned int i = 0; i < n_local; ++i)
+              {
+                Tensor<2, 3> G;
+                G[fe.system_to_component_index(i).first] = fe_values.shape_grad(i, q);
+                B[i]                                     = symmetrize(G);
+              }
+            for (unsigned int i = 0; i < n_local; ++i)
+              {
+                const SymmetricTensor<2, 3> CB = C * B[i];
+                for (unsigned int j = 0; j < n_local; ++j)
+                  K(i, j) += (CB * B[j]) * fe_values.JxW(q);
+              }
+          }
+        const Vector<double> &m = cell_lumped[cell->active_cell_index()];
+        for (unsigned int i = 0; i < n_local; ++i)
+          for (unsigned int j = 0; j < n_local; ++j)
+            scaled(i, j) = K(i, j) / std::sqrt(m[i] * m[j]);
+        Vector<double>     eigenvalues;
+        FullMatrix<double> eigenvectors;
+        scaled.compute_eigenvalues_symmetric(
+            -1.0, std::numeric_limits<double>::max(), 0.0, eigenvalues, eigenvectors);
+        cell_frequency_squared[cell->active_cell_index()] =
+            *std::max_element(eigenvalues.begin(), eigenvalues.end());
+      }
+  }
+
+  double
+  SolidModel::scale_mass_to_increment(const double target_increment)
+  {
+    Assert(explicit_forces, ExcMessage("setup_explicit() first"));
+    double added = 0.0;
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        const unsigned int k      = cell->active_cell_index();
+        const double       dt_e   = 2.0 / std::sqrt(cell_frequency_squared[k]);
+        cell_mass_scale[k]        = std::max(1.0, std::pow(target_increment / dt_e, 2));
+        const double element_mass = cell_lumped[k].l1_norm() / 3.0;
+        added += (cell_mass_scale[k] - 1.0) * element_mass;
+      }
+    assemble_lumped_mass();
+    return added;
+  }
+
+  double
+  SolidModel::largest_eigenvalue(const SparseMatrix<double> &A) const
+  {
+    const unsigned int lanczos_steps = 40;
+    // The operator D^-1/2 A D^-1/2 over the free DoFs: similar to M_L^-1 A, and symmetric.
+    struct ScaledOperator
+    {
+      const SparseMatrix<double> &A;
+      Vector<double>              inverse_sqrt_mass;
+      mutable Vector<double>      scaled;
+      void
+      vmult(Vector<double> &dst, const Vector<double> &src) const
+      {
+        scaled = src;
+        scaled.scale(inverse_sqrt_mass);
+        A.vmult(dst, scaled);
+        dst.scale(inverse_sqrt_mass);
+      }
+    };
+    const unsigned int n = dofs.n_dofs();
+    ScaledOperator     op{A, Vector<double>(n), Vector<double>(n)};
+    Vector<double>     start(n);
+    for (unsigned int i = 0; i < n; ++i)
+      if (!prescribed[i])
+        {
+          op.inverse_sqrt_mass[i] = 1.0 / std::sqrt(lumped[i]);
+          // A fixed pseudo-random start, so runs repeat exactly.
+          start[i] = 1.0 + 0.5 * std::sin(12.9898 * i + 78.233);
+        }
+    GrowingVectorMemory<Vector<double>> memory;
+    std::vector<double>                 ritz_values;
+    const double bound = Utilities::LinearAlgebra::lanczos_largest_eigenvalue(
+        op, start, lanczos_steps, memory, &ritz_values);
+    // The largest Ritz value: it converges from below, to 1e-6 in 40 steps on these models
+    // (tests/unit/explicit_operator.cc), while the bound above it is 10-25 % loose. The
+    // safety factor covers the gap.
+    (void)bound;
+    return ritz_values.back();
+  }
+
+  FrequencyEstimate
+  SolidModel::estimate_frequencies(const double t, const Vector<double> &u, const bool global)
+  {
+    Assert(explicit_forces, ExcMessage("setup_explicit() first"));
+    FrequencyEstimate estimate;
+    estimate.damping_ratio = bulk_linear;
+    for (unsigned int k = 0; k < cell_frequency_squared.size(); ++k)
+      estimate.element = std::max(estimate.element, cell_frequency_squared[k] / cell_mass_scale[k]);
+    if (!joints.empty() || !drivers.empty())
+      {
+        // The couplings on their own: their penalty Hessians against the lumped mass.
+        tangent_matrix = 0.0;
+        for (const auto &joint : joints)
+          joint->add_tangent(u, 1.0, tangent_matrix);
+        for (const auto &driver : drivers)
+          driver->add_tangent(t, u, 1.0, tangent_matrix);
+        estimate.couplings = largest_eigenvalue(tangent_matrix);
+        estimate.element   = std::max(estimate.element, estimate.couplings);
+      }
+    if (global)
+      {
+        // The whole linearized operator at u: elements (with the geometric stiffness of the
+        // current stress) and couplings together.
+        SystemForces        scratch;
+        TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
+        evaluate(t, u, Vector<double>(), scratch, &stiffness_only);
+        estimate.global = largest_eigenvalue(tangent_matrix);
+      }
+    return estimate;
+  }
+
+  void
+  SolidModel::evaluate_explicit(const double          t,
+                                const Vector<double> &u,
+                                const Vector<double> &v,
+                                SystemForces         &forces)
+  {
+    Assert(explicit_forces, ExcMessage("setup_explicit() first"));
+    const auto start = std::chrono::steady_clock::now();
+    forces.external.reinit(dofs.n_dofs()); // the others are overwritten by the sweep
+    forces.strain_energy =
+        explicit_forces->apply(u, v, forces.internal, forces.damping, forces.bulk_viscosity);
+    if (damping.mass_coefficient != 0.0)
+      for (unsigned int i = 0; i < v.size(); ++i)
+        forces.damping[i] += damping.mass_coefficient * lumped[i] * v[i];
+    add_loads_and_couplings(t, u, forces, 0.0);
     assembly_seconds += seconds_since(start);
   }
 

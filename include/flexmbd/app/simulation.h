@@ -3,15 +3,19 @@
 #include <deal.II/grid/tria.h>
 
 #include <flexmbd/app/model_input.h>
+#include <flexmbd/app/model_output.h>
 #include <flexmbd/body/solid_model.h>
 #include <flexmbd/loads/amplitude.h>
 #include <flexmbd/mesh/physical_names.h>
 #include <flexmbd/time_integration/implicit_integrator.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace flexmbd
 {
@@ -41,6 +45,31 @@ namespace flexmbd
     }
 
   private:
+    /** What a run reports in run_info.json and its last line. */
+    struct RunRecord
+    {
+      std::string                                 integrator;
+      unsigned int                                increments = 0;
+      EnergyAccount                               energies; ///< of the last accepted state
+      double                                      output_seconds = 0.0;
+      std::vector<std::pair<std::string, double>> numbers; ///< integrator-specific
+      std::string                                 summary;
+    };
+
+    IntegrationState
+    initial_state() const;
+    void
+    run_implicit(IntegrationState &state, ModelOutput &output, RunRecord &record);
+    void
+    run_explicit(IntegrationState &state, ModelOutput &output, RunRecord &record);
+    /** One progress line, at most every Output/Progress interval wall seconds. */
+    void
+    report_progress(const IntegrationState &state,
+                    double                  dt,
+                    unsigned int            increments,
+                    const std::string      &extra,
+                    bool                    force);
+
     void
     build_mesh();
     void
@@ -62,5 +91,7 @@ namespace flexmbd
     std::unique_ptr<SolidModel>                             solid;
     std::vector<std::shared_ptr<const RevoluteJoint>>       joints;
     std::vector<std::shared_ptr<const RotationDriver>>      drivers;
+    std::chrono::steady_clock::time_point                   wall_start;
+    double                                                  last_progress = 0.0;
   };
 } // namespace flexmbd

@@ -9,6 +9,7 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 
+#include <flexmbd/body/internal_force_operator.h>
 #include <flexmbd/joints/revolute_joint.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
 #include <flexmbd/loads/amplitude.h>
@@ -114,6 +115,22 @@ namespace flexmbd
     double
     mass_of(material_id body) const;
 
+    /**
+     * Prepare explicit integration (after the joints and loads): the matrix-free force
+     * sweep with @p bulk_viscosity, and each element's own largest frequency for the
+     * element-by-element stable increment.
+     */
+    void
+    setup_explicit(const InternalForceOperator::BulkViscosity &bulk_viscosity);
+
+    /**
+     * Fixed mass scaling (Abaqus' "target time increment"): the lumped mass of every element
+     * whose own stable increment 2/omega_e is below @p target_increment is scaled by
+     * (target / dt_e)^2, so its increment becomes the target. Returns the added mass.
+     */
+    double
+    scale_mass_to_increment(double target_increment);
+
     // SecondOrderSystem
     unsigned int
     n_dofs() const override;
@@ -133,6 +150,18 @@ namespace flexmbd
              const TangentCoefficients *tangent) override;
     void
     solve_tangent(Vector<double> &x, const Vector<double> &b) override;
+    const Vector<double> &
+    lumped_mass() const override
+    {
+      return lumped;
+    }
+    void
+    evaluate_explicit(double                t,
+                      const Vector<double> &u,
+                      const Vector<double> &v,
+                      SystemForces         &forces) override;
+    FrequencyEstimate
+    estimate_frequencies(double t, const Vector<double> &u, bool global) override;
     bool
     has_constant_tangent() const override
     {
@@ -171,6 +200,12 @@ namespace flexmbd
     {
       return formulation;
     }
+    /** The tangent of the last evaluate() that assembled one, over all DoFs. */
+    const dealii::SparseMatrix<double> &
+    last_tangent() const
+    {
+      return tangent_matrix;
+    }
     const LinearSolver &
     linear_solver() const
     {
@@ -206,6 +241,17 @@ namespace flexmbd
 
     void
     assemble_mass();
+    /** Add the dead loads, joints, face moments and drivers at (t, u); with
+     *  @p tangent_factor != 0 their tangents too, times that factor. */
+    void
+    add_loads_and_couplings(double                t,
+                            const Vector<double> &u,
+                            SystemForces         &forces,
+                            double                tangent_factor);
+    /** Largest eigenvalue of M_L^-1 A over the free DoFs (A symmetric), by 40 Lanczos
+     *  steps. */
+    double
+    largest_eigenvalue(const dealii::SparseMatrix<double> &A) const;
     void
     assemble_loads();
 
@@ -237,7 +283,16 @@ namespace flexmbd
     std::vector<std::shared_ptr<const FaceMoment>>     face_moments;
     std::vector<std::shared_ptr<const RotationDriver>> drivers;
     std::vector<std::vector<unsigned int>>             coupled_dofs; ///< extra sparsity blocks
-    Vector<double> current_displacement; ///< for the Eulerian mapping (UL)
+    Vector<double>              current_displacement; ///< for the Eulerian mapping (UL)
+    Vector<double>              lumped;      ///< HRZ lumped mass (theory Eq. 25), mass scaling in
+    std::vector<Vector<double>> cell_lumped; ///< per cell, unscaled
+    std::vector<double>         cell_frequency_squared; ///< omega_e^2, unscaled
+    std::vector<double>         cell_mass_scale;        ///< mass-scaling factors
+    std::unique_ptr<InternalForceOperator> explicit_forces;
+    double                                 bulk_linear = 0.0;
+    /** Rebuild the lumped vector from the cells' lumped masses and scale factors. */
+    void
+    assemble_lumped_mass();
 
     void
     build_sparsity();

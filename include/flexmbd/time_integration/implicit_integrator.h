@@ -1,6 +1,7 @@
 #pragma once
 
 #include <flexmbd/solvers/newton_solver.h>
+#include <flexmbd/time_integration/integration_state.h>
 #include <flexmbd/time_integration/second_order_system.h>
 
 #include <ostream>
@@ -32,22 +33,8 @@ namespace flexmbd
       double      gamma           = 0.5;   ///< Newmark only
     };
 
-    /** The state of the system at one time. */
-    struct State
-    {
-      double         time = 0.0;
-      Vector<double> u, v, a;
-    };
-
-    /** Energy account since t = 0 (model units, mJ in the examples). */
-    struct Energies
-    {
-      double external_work       = 0.0;
-      double kinetic             = 0.0;
-      double internal            = 0.0;
-      double joint               = 0.0;
-      double damping_dissipation = 0.0;
-    };
+    using State    = IntegrationState;
+    using Energies = EnergyAccount;
 
     struct StepResult
     {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/lac/vector.h>
 
 namespace flexmbd
@@ -12,6 +13,7 @@ namespace flexmbd
     Vector<double> internal;            ///< f_int(u), elastic
     Vector<double> damping;             ///< f_d(u, v), Rayleigh (mass and stiffness parts)
     Vector<double> external;            ///< f_ext(t, u)
+    Vector<double> bulk_viscosity;      ///< f_bv(u, v), explicit only (empty otherwise)
     double         strain_energy = 0.0; ///< E_int
     double         joint_energy  = 0.0; ///< E_joint, stored in joint penalties
 
@@ -22,6 +24,19 @@ namespace flexmbd
       damping.reinit(n);
       external.reinit(n);
     }
+  };
+
+  /**
+   * What bounds an explicit increment: estimates of omega_max^2, the largest eigenvalue of
+   * M_L^-1 K (1/s^2), and the damping ratio xi of the highest mode, so that
+   * dt_crit = (2 / omega_max) (sqrt(1 + xi^2) - xi) (doc/theory.md, Eq. 27).
+   */
+  struct FrequencyEstimate
+  {
+    double element       = 0.0; ///< the largest over the elements (and couplings) on their own
+    double global        = 0.0; ///< the assembled operator's (Lanczos, largest Ritz value)
+    double couplings     = 0.0; ///< joint and driver penalties on their own
+    double damping_ratio = 0.0;
   };
 
   /** Coefficients of the tangent c_M M + c_C C + c_K K an integrator asks for. */
@@ -82,6 +97,33 @@ namespace flexmbd
      */
     virtual void
     solve_tangent(Vector<double> &x, const Vector<double> &b) = 0;
+
+    /** The diagonal (lumped) mass, for explicit integration. */
+    virtual const Vector<double> &
+    lumped_mass() const
+    {
+      AssertThrow(false, dealii::ExcMessage("this system has no lumped mass"));
+      static const Vector<double> none;
+      return none;
+    }
+
+    /** The forces of an explicit step at (t, u, v), bulk viscosity included; no tangent. */
+    virtual void
+    evaluate_explicit(double                t,
+                      const Vector<double> &u,
+                      const Vector<double> &v,
+                      SystemForces         &forces)
+    {
+      evaluate(t, u, v, forces, nullptr);
+    }
+
+    /** The largest frequency at (t, u); @p global false: the element estimate only (cheap). */
+    virtual FrequencyEstimate
+    estimate_frequencies(double /*t*/, const Vector<double> & /*u*/, bool /*global*/)
+    {
+      AssertThrow(false, dealii::ExcMessage("this system has no frequency estimate"));
+      return {};
+    }
 
     /** True when the tangent depends on the coefficients only (a linear model). */
     virtual bool

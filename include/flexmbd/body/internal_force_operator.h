@@ -1,0 +1,104 @@
+#pragma once
+
+#include <deal.II/base/vectorization.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/matrix_free/matrix_free.h>
+
+#include <flexmbd/kinematics/kinematics_kernel.h>
+#include <flexmbd/materials/material.h>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace flexmbd
+{
+  using dealii::Vector;
+
+  /**
+   * The internal forces of the explicit solver, matrix-free (deal.II's MatrixFree and
+   * FEEvaluation: sum factorization, cells in parallel, no matrix): one sweep gives
+   *  - the elastic force f_int = ∫ P : Grad N dV and the strain energy ∫ W dV,
+   *  - the Rayleigh stiffness-damping force ∫ P_v : Grad N dV,
+   *  - the bulk-viscosity force ∫ J q F^-T : Grad N dV (doc/theory.md, Eq. 26).
+   *
+   * Everything is evaluated over the reference configuration with the total Lagrangian
+   * kernel: ∫ sigma : grad_x N dv equals ∫ P : Grad_X N dV exactly, so an updated Lagrangian
+   * model gets the same forces (its implicit path checks this to 1e-12).
+   */
+  class InternalForceOperator
+  {
+  public:
+    /** Abaqus/Explicit's bulk viscosity: q = rho L_e eps_vol_dot (b1 c_d - b2^2 L_e min(0,
+     *  eps_vol_dot)), a pressure against the volumetric strain rate. */
+    struct BulkViscosity
+    {
+      double linear    = 0.06; ///< b1
+      double quadratic = 1.2;  ///< b2
+    };
+
+    InternalForceOperator(const dealii::Mapping<3>                                     &mapping,
+                          const dealii::DoFHandler<3>                                  &dofs,
+                          unsigned int                                                  degree,
+                          Formulation                                                   formulation,
+                          const std::map<dealii::types::material_id, const Material *> &materials,
+                          double        stiffness_damping,
+                          BulkViscosity bulk_viscosity);
+
+    /**
+     * One sweep at displacement @p u and velocity @p v (the half-step velocity in the
+     * central-difference scheme): the elastic force, the Rayleigh stiffness-damping force
+     * (zero without beta_R) and the bulk-viscosity force, overwritten; returns the strain
+     * energy. Throws SolverError where an element inverts.
+     */
+    double
+    apply(const Vector<double> &u,
+          const Vector<double> &v,
+          Vector<double>       &elastic,
+          Vector<double>       &damping,
+          Vector<double>       &bulk_viscosity) const;
+
+    /** L_e of each active cell (shortest edge over the degree: the node spacing), in
+     *  the DoFHandler's cell order. */
+    const std::vector<double> &
+    characteristic_lengths() const
+    {
+      return cell_length;
+    }
+
+  private:
+    template <int degree>
+    double
+    apply_degree(const Vector<double> &u,
+                 const Vector<double> &v,
+                 Vector<double>       &elastic,
+                 Vector<double>       &damping,
+                 Vector<double>       &bulk_viscosity) const;
+
+    dealii::MatrixFree<3, double>     matrix_free;
+    unsigned int                      degree;
+    std::unique_ptr<KinematicsKernel> kernel;
+    double                            beta_R;
+    BulkViscosity                     bulk;
+    std::vector<double>               cell_length; ///< per active cell
+    /** Per cell batch, one lane each: what the St. Venant-Kirchhoff fast path needs. */
+    struct LaneParameters
+    {
+      dealii::VectorizedArray<double> lambda = 0.0, mu = 0.0, density = 0.0, wave_speed = 0.0,
+                                      length = 1.0;
+    };
+    std::vector<LaneParameters> batch_parameters;
+    /** Private force vectors of the threads other than the caller's. */
+    struct ThreadForces
+    {
+      Vector<double> elastic, damping, bulk_viscosity;
+    };
+    mutable std::vector<ThreadForces> thread_forces;
+    bool                              all_st_venant_kirchhoff = false; ///< and not linear
+    /** Per cell batch and lane: material, L_e. */
+    std::vector<std::vector<const Material *>> batch_material;
+    std::vector<std::vector<double>>           batch_length;
+  };
+} // namespace flexmbd

@@ -1,0 +1,308 @@
+#include <deal.II/base/multithread_info.h>
+#include <deal.II/base/thread_management.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/matrix_free/fe_evaluation.h>
+
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/body/internal_force_operator.h>
+#include <flexmbd/materials/st_venant_kirchhoff.h>
+
+#include <algorithm>
+#include <atomic>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <string>
+
+namespace flexmbd
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** S = lambda tr(E) I + 2 mu E and W from H = Grad u, E = (H + H^T + H^T H)/2, free of
+     *  cancellation at small strain. */
+    template <typename Number, typename Parameters>
+    std::pair<Tensor<2, 3, Number>, Number>
+    svk_stress(const Tensor<2, 3, Number> &H, const Parameters &m)
+    {
+      Tensor<2, 3, Number> E;
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = 0; j < 3; ++j)
+          {
+            Number hh = H[0][i] * H[0][j] + H[1][i] * H[1][j] + H[2][i] * H[2][j];
+            E[i][j]   = 0.5 * (H[i][j] + H[j][i] + hh);
+          }
+      const Number         tr = E[0][0] + E[1][1] + E[2][2];
+      Tensor<2, 3, Number> S  = (2.0 * m.mu) * E;
+      for (unsigned int d = 0; d < 3; ++d)
+        S[d][d] += m.lambda * tr;
+      const Number W = 0.5 * m.lambda * tr * tr + m.mu * scalar_product(E, E);
+      return {S, W};
+    }
+  } // namespace
+
+  InternalForceOperator::InternalForceOperator(
+      const Mapping<3>                                     &mapping,
+      const DoFHandler<3>                                  &dofs,
+      const unsigned int                                    degree,
+      const Formulation                                     formulation,
+      const std::map<types::material_id, const Material *> &materials,
+      const double                                          stiffness_damping,
+      const BulkViscosity                                   bulk_viscosity)
+      : degree(degree)
+      // The reference-configuration kernel: TL for TL and UL (same forces), linear for linear.
+      , kernel(KinematicsKernel::create(formulation == Formulation::geometrically_linear
+                                            ? Formulation::geometrically_linear
+                                            : Formulation::total_lagrangian))
+      , beta_R(stiffness_damping)
+      , bulk(bulk_viscosity)
+  {
+    AffineConstraints<double> no_constraints;
+    no_constraints.close();
+    typename MatrixFree<3, double>::AdditionalData data;
+    data.tasks_parallel_scheme = MatrixFree<3, double>::AdditionalData::none; // see apply()
+    data.mapping_update_flags  = update_gradients | update_JxW_values;
+    matrix_free.reinit(mapping, dofs, no_constraints, QGauss<1>(degree + 1), data);
+
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        double shortest = std::numeric_limits<double>::max();
+        for (unsigned int l = 0; l < cell->n_lines(); ++l)
+          shortest = std::min(shortest, cell->line(l)->diameter());
+        cell_length.push_back(shortest / degree);
+      }
+    const unsigned int n_batches = matrix_free.n_cell_batches();
+    // One range of cells per thread, at least 8 batches each.
+    const unsigned int n_threads =
+        std::max(1u, std::min(MultithreadInfo::n_threads(), n_batches / 8));
+    thread_forces.resize(n_threads - 1);
+    batch_material.resize(n_batches);
+    batch_length.resize(n_batches);
+    batch_parameters.resize(n_batches);
+    all_st_venant_kirchhoff = formulation != Formulation::geometrically_linear;
+    for (unsigned int b = 0; b < n_batches; ++b)
+      for (unsigned int lane = 0; lane < matrix_free.n_active_entries_per_cell_batch(b); ++lane)
+        {
+          const auto      cell = matrix_free.get_cell_iterator(b, lane);
+          const Material *mat  = materials.at(cell->material_id());
+          batch_material[b].push_back(mat);
+          batch_length[b].push_back(cell_length[cell->active_cell_index()]);
+          if (dynamic_cast<const StVenantKirchhoff *>(mat) == nullptr)
+            all_st_venant_kirchhoff = false;
+          auto &p            = batch_parameters[b];
+          p.lambda[lane]     = mat->lambda();
+          p.mu[lane]         = mat->mu();
+          p.density[lane]    = mat->density();
+          p.wave_speed[lane] = mat->dilatational_wave_speed();
+          p.length[lane]     = cell_length[cell->active_cell_index()];
+        }
+  }
+
+  double
+  InternalForceOperator::apply(const Vector<double> &u,
+                               const Vector<double> &v,
+                               Vector<double>       &elastic,
+                               Vector<double>       &damping,
+                               Vector<double>       &bulk_viscosity) const
+  {
+    return degree == 1 ? apply_degree<1>(u, v, elastic, damping, bulk_viscosity)
+                       : apply_degree<2>(u, v, elastic, damping, bulk_viscosity);
+  }
+
+  template <int fe_degree>
+  double
+  InternalForceOperator::apply_degree(const Vector<double> &u,
+                                      const Vector<double> &v,
+                                      Vector<double>       &elastic,
+                                      Vector<double>       &damping,
+                                      Vector<double>       &bulk_viscosity) const
+  {
+    using VA             = VectorizedArray<double>;
+    using Gradient       = Tensor<2, 3, VA>;
+    using Eval           = FEEvaluation<3, fe_degree, fe_degree + 1, 3, double>;
+    const unsigned int n = u.size();
+    for (Vector<double> *f : {&elastic, &damping, &bulk_viscosity})
+      f->reinit(n);
+    const bool with_damping = beta_R != 0.0;
+    const bool with_bulk    = bulk.linear != 0.0 || bulk.quadratic != 0.0;
+    const bool linear       = !kernel->uses_current_configuration() &&
+                        dynamic_cast<const GeometricallyLinearKernel *>(kernel.get()) != nullptr;
+    std::vector<double> batch_energy(matrix_free.n_cell_batches(), 0.0);
+    std::atomic<bool>   inverted{false};
+
+    // Each thread sweeps a contiguous range of cell batches into its own force vectors, which
+    // are summed afterwards. (MatrixFree's own task parallelism is off in Debian's deal.II 9.4,
+    // built with oneTBB; private vectors need no coloring and cost one sum per step.)
+    const auto worker = [&](const MatrixFree<3, double>                 &data,
+                            const std::pair<unsigned int, unsigned int> &range,
+                            Vector<double>                              &f_elastic,
+                            Vector<double>                              &damping,
+                            Vector<double>                              &bulk_viscosity) {
+      const Vector<double> &displacement = u;
+      Eval                  phi_u(data), phi_v(data), phi_d(data), phi_b(data);
+      for (unsigned int batch = range.first; batch < range.second; ++batch)
+        {
+          phi_u.reinit(batch);
+          phi_u.read_dof_values(displacement);
+          phi_u.evaluate(EvaluationFlags::gradients);
+          const bool need_v = with_damping || with_bulk;
+          if (need_v)
+            {
+              phi_v.reinit(batch);
+              phi_v.read_dof_values(v);
+              phi_v.evaluate(EvaluationFlags::gradients);
+            }
+          if (with_damping)
+            phi_d.reinit(batch);
+          if (with_bulk)
+            phi_b.reinit(batch);
+          const unsigned int lanes  = data.n_active_entries_per_cell_batch(batch);
+          double             energy = 0.0;
+          for (const unsigned int q : phi_u.quadrature_point_indices())
+            {
+              const Gradient grad_u = phi_u.get_gradient(q);
+              const Gradient grad_v = need_v ? phi_v.get_gradient(q) : Gradient();
+              const VA       JxW    = phi_u.JxW(q);
+              Gradient       P, P_d, P_b;
+              if (all_st_venant_kirchhoff)
+                {
+                  // St. Venant-Kirchhoff in TL, all lanes at once (theory Eqs. 8, 26).
+                  const auto &m = batch_parameters[batch];
+                  Gradient    F = grad_u;
+                  for (unsigned int d = 0; d < 3; ++d)
+                    F[d][d] += 1.0;
+                  const auto S = svk_stress(grad_u, m);
+                  P            = F * Tensor<2, 3, VA>(S.first);
+                  const VA W   = S.second * JxW;
+                  for (unsigned int lane = 0; lane < lanes; ++lane)
+                    energy += W[lane];
+                  if (with_damping)
+                    {
+                      // S_v = beta_R C : sym(F^T grad v) (theory Eq. 15).
+                      const Tensor<2, 3, VA> E_dot_full = transpose(F) * grad_v;
+                      Tensor<2, 3, VA>       E_dot;
+                      for (unsigned int i = 0; i < 3; ++i)
+                        for (unsigned int j = 0; j < 3; ++j)
+                          E_dot[i][j] = 0.5 * (E_dot_full[i][j] + E_dot_full[j][i]);
+                      VA               tr  = E_dot[0][0] + E_dot[1][1] + E_dot[2][2];
+                      Tensor<2, 3, VA> S_v = (2.0 * beta_R) * m.mu * E_dot;
+                      for (unsigned int d = 0; d < 3; ++d)
+                        S_v[d][d] += beta_R * m.lambda * tr;
+                      P_d = F * S_v;
+                    }
+                  if (with_bulk)
+                    {
+                      const VA J = determinant(F);
+                      for (unsigned int lane = 0; lane < lanes; ++lane)
+                        if (!(J[lane] > 0.0))
+                          inverted = true;
+                      // cof F = J F^-T: P_bv = q cof F, rate = cof F : F_dot / J.
+                      const Tensor<2, 3, VA> cof  = cofactor(F);
+                      const VA               rate = scalar_product(cof, grad_v) / J;
+                      const VA               q_bv =
+                          m.density * m.length * rate *
+                          (bulk.linear * m.wave_speed -
+                           (bulk.quadratic * bulk.quadratic) * m.length * std::min(VA(0.0), rate));
+                      P_b = q_bv * cof;
+                    }
+                }
+              else
+                for (unsigned int lane = 0; lane < lanes; ++lane)
+                  {
+                    Tensor<2, 3> H, H_dot;
+                    for (unsigned int i = 0; i < 3; ++i)
+                      for (unsigned int j = 0; j < 3; ++j)
+                        {
+                          H[i][j]     = grad_u[i][j][lane];
+                          H_dot[i][j] = need_v ? grad_v[i][j][lane] : 0.0;
+                        }
+                    const Material      &mat = *batch_material[batch][lane];
+                    const KernelResponse r   = kernel->evaluate(mat, H, H_dot, beta_R, false);
+                    energy += r.energy_density * JxW[lane];
+                    Tensor<2, 3> P_bulk;
+                    if (with_bulk)
+                      {
+                        // q from the volumetric strain rate tr(F_dot F^-1) (theory Eq. 26).
+                        const Tensor<2, 3> F = linear
+                                                   ? Tensor<2, 3>(unit_symmetric_tensor<3>())
+                                                   : Tensor<2, 3>(unit_symmetric_tensor<3>()) + H;
+                        const double       J = determinant(F);
+                        if (!(J > 0.0))
+                          {
+                            inverted = true;
+                            continue;
+                          }
+                        const Tensor<2, 3> F_inv_T = transpose(invert(F));
+                        const double       rate    = scalar_product(F_inv_T, H_dot);
+                        const double       L_e     = batch_length[batch][lane];
+                        const double       q_bv =
+                            mat.density() * L_e * rate *
+                            (bulk.linear * mat.dilatational_wave_speed() -
+                             bulk.quadratic * bulk.quadratic * L_e * std::min(0.0, rate));
+                        P_bulk = (J * q_bv) * F_inv_T;
+                      }
+                    for (unsigned int i = 0; i < 3; ++i)
+                      for (unsigned int j = 0; j < 3; ++j)
+                        {
+                          P[i][j][lane]   = r.stress[i][j];
+                          P_d[i][j][lane] = r.viscous_stress[i][j];
+                          P_b[i][j][lane] = P_bulk[i][j];
+                        }
+                  }
+              phi_u.submit_gradient(P, q);
+              if (with_damping)
+                phi_d.submit_gradient(P_d, q);
+              if (with_bulk)
+                phi_b.submit_gradient(P_b, q);
+            }
+          batch_energy[batch] = energy;
+          phi_u.integrate(EvaluationFlags::gradients);
+          phi_u.distribute_local_to_global(f_elastic);
+          if (with_damping)
+            {
+              phi_d.integrate(EvaluationFlags::gradients);
+              phi_d.distribute_local_to_global(damping);
+            }
+          if (with_bulk)
+            {
+              phi_b.integrate(EvaluationFlags::gradients);
+              phi_b.distribute_local_to_global(bulk_viscosity);
+            }
+        }
+    };
+    const unsigned int       n_batches = matrix_free.n_cell_batches();
+    const unsigned int       n_parts   = thread_forces.size() + 1;
+    Threads::TaskGroup<void> tasks;
+    for (unsigned int k = 1; k < n_parts; ++k)
+      {
+        ThreadForces &f = thread_forces[k - 1];
+        for (Vector<double> *v : {&f.elastic, &f.damping, &f.bulk_viscosity})
+          v->reinit(n);
+        tasks += Threads::new_task([&, k]() {
+          worker(matrix_free,
+                 {k * n_batches / n_parts, (k + 1) * n_batches / n_parts},
+                 f.elastic,
+                 f.damping,
+                 f.bulk_viscosity);
+        });
+      }
+    worker(matrix_free, {0, n_batches / n_parts}, elastic, damping, bulk_viscosity);
+    tasks.join_all();
+    for (const ThreadForces &f : thread_forces)
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          // Plain loops: threaded vector operations cost more than they save at this size.
+          elastic[i] += f.elastic[i];
+          damping[i] += f.damping[i];
+          bulk_viscosity[i] += f.bulk_viscosity[i];
+        }
+    if (inverted)
+      throw SolverError("explicit sweep: an element inverted (det F <= 0)");
+    double strain_energy = 0.0;
+    for (const double e : batch_energy)
+      strain_energy += e;
+    return strain_energy;
+  }
+
+} // namespace flexmbd

@@ -1,0 +1,195 @@
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/time_integration/explicit_integrator.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace flexmbd
+{
+  namespace
+  {
+    /** Increments before the energy guard looks: the very first ones carry the start-up
+     *  mismatch of the trapezoidal work against energies that are still near zero. */
+    constexpr unsigned int guard_warm_up = 100;
+  } // namespace
+
+  ExplicitIntegrator::ExplicitIntegrator(const Parameters  &p,
+                                         SecondOrderSystem &system,
+                                         std::ostream      &out)
+      : system(system)
+      , out(out)
+      , safety(p.safety_factor)
+      , use_global(p.global_estimate)
+      , guard(p.energy_guard)
+  {
+    check_input(safety > 0.0,
+                "Explicit/Safety factor must be > 0 (got " + std::to_string(safety) + ")");
+    check_input(guard > 0.0,
+                "Explicit/Energy guard must be > 0 (got " + std::to_string(guard) + ")");
+    if (safety > 1.0)
+      out << "  warning: Explicit/Safety factor = " << safety
+          << " > 1: increments above the stable one; expect the energy guard to stop the run\n";
+  }
+
+  std::string
+  ExplicitIntegrator::describe() const
+  {
+    std::ostringstream s;
+    s << "central differences, lumped mass: dt_crit = " << dt_critical << " s ("
+      << (use_global ? "global" : "element-by-element") << " estimate; element "
+      << 2.0 / std::sqrt(estimate.element) << " s";
+    if (estimate.global > 0.0)
+      s << ", global " << 2.0 / std::sqrt(estimate.global) << " s";
+    if (estimate.couplings > 0.0)
+      s << ", couplings alone " << 2.0 / std::sqrt(estimate.couplings) << " s";
+    s << ", xi = " << estimate.damping_ratio << "), safety factor " << safety;
+    return s.str();
+  }
+
+  double
+  ExplicitIntegrator::kinetic_energy(const Vector<double> &v) const
+  {
+    const Vector<double> &m = system.lumped_mass();
+    double                e = 0.0;
+    for (unsigned int i = 0; i < v.size(); ++i)
+      e += m[i] * v[i] * v[i];
+    return 0.5 * e;
+  }
+
+  void
+  ExplicitIntegrator::net_force(const SystemForces &f, Vector<double> &r) const
+  {
+    r = f.external;
+    r -= f.internal;
+    r -= f.damping;
+    r -= f.bulk_viscosity;
+  }
+
+  void
+  ExplicitIntegrator::refresh_stable_increment(const State &state)
+  {
+    estimate            = system.estimate_frequencies(state.time, state.u, use_global);
+    const double omega2 = use_global ? estimate.global : estimate.element;
+    AssertThrow(omega2 > 0.0, dealii::ExcMessage("no positive frequency estimate"));
+    const double xi = estimate.damping_ratio;
+    // Central differences with damping ratio xi in the highest mode (theory Eq. 27).
+    dt_critical = 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + xi * xi) - xi);
+  }
+
+  void
+  ExplicitIntegrator::initialize(State &state)
+  {
+    const unsigned int n = system.n_dofs();
+    state.u.reinit(n, true);
+    if (state.v.size() != n)
+      state.v.reinit(n);
+    state.a.reinit(n);
+    system.set_prescribed_values(state.time, state.u);
+    const Vector<double> &m = system.lumped_mass();
+    inverse_mass.reinit(n);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        AssertThrow(m[i] > 0.0, dealii::ExcMessage("lumped mass entry <= 0"));
+        inverse_mass[i] = system.is_prescribed(i) ? 0.0 : 1.0 / m[i];
+      }
+    system.evaluate_explicit(state.time, state.u, state.v, forces_old);
+    net_force(forces_old, net);
+    state.a = net;
+    state.a.scale(inverse_mass);
+    reactions_old.reinit(n);
+    for (Vector<double> *w : {&reactions_new, &v_half, &u_new, &v_new, &a_new})
+      w->reinit(n);
+    prescribed.clear();
+    for (unsigned int i = 0; i < n; ++i)
+      if (system.is_prescribed(i))
+        {
+          prescribed.push_back(i);
+          reactions_old[i] = -net[i];
+        }
+    energy          = Energies();
+    energy.kinetic  = kinetic_energy(state.v);
+    energy.internal = forces_old.strain_energy;
+    energy.joint    = forces_old.joint_energy;
+    largest_energy  = energy.kinetic + energy.internal + energy.joint;
+    refresh_stable_increment(state);
+  }
+
+  void
+  ExplicitIntegrator::step(State &state, const double dt)
+  {
+    // Plain fused loops over the entries: a few thousand DoFs per step do not pay for the
+    // threaded vector operations' task overhead.
+    const unsigned int n     = system.n_dofs();
+    const double       t_new = state.time + dt;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        v_half[i] = state.v[i] + 0.5 * dt * state.a[i];
+        u_new[i]  = state.u[i] + dt * v_half[i];
+      }
+    system.set_prescribed_values(t_new, u_new);
+    for (const unsigned int i : prescribed)
+      v_half[i] = (u_new[i] - state.u[i]) / dt;
+
+    // Forces at t_{n+1}: displacement-dependent terms at u_{n+1}, rate terms at v_{n+1/2}.
+    system.evaluate_explicit(t_new, u_new, v_half, forces_new);
+    const Vector<double> &m  = system.lumped_mass();
+    const SystemForces   &f0 = forces_old, &f1 = forces_new;
+    // Energy account: trapezoidal work of each force over du (theory Eq. 28).
+    double external = 0.0, damping = 0.0, viscous = 0.0, kinetic = 0.0;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const double net_i = f1.external[i] - f1.internal[i] - f1.damping[i] - f1.bulk_viscosity[i];
+        a_new[i]           = net_i * inverse_mass[i];
+        v_new[i]           = v_half[i] + 0.5 * dt * a_new[i];
+        const double du    = u_new[i] - state.u[i];
+        external += (f0.external[i] + f1.external[i]) * du;
+        damping += (f0.damping[i] + f1.damping[i]) * du;
+        viscous += (f0.bulk_viscosity[i] + f1.bulk_viscosity[i]) * du;
+        kinetic += m[i] * v_new[i] * v_new[i];
+        reactions_new[i] = 0.0;
+      }
+    for (const unsigned int i : prescribed)
+      {
+        // Prescribed accelerations are not resolved: the reaction is -net force.
+        reactions_new[i] =
+            -(f1.external[i] - f1.internal[i] - f1.damping[i] - f1.bulk_viscosity[i]);
+        external += (reactions_old[i] + reactions_new[i]) * (u_new[i] - state.u[i]);
+      }
+    Energies e = energy;
+    e.external_work += 0.5 * external;
+    e.damping_dissipation += 0.5 * damping;
+    e.viscous_dissipation += 0.5 * viscous;
+    e.kinetic  = 0.5 * kinetic;
+    e.internal = f1.strain_energy;
+    e.joint    = f1.joint_energy;
+
+    // The guard: an unstable increment makes the highest mode grow without any work put in.
+    const double scale = std::max(largest_energy, std::abs(e.external_work));
+    const double error = std::abs(e.total());
+    if (!std::isfinite(e.kinetic) || !std::isfinite(e.internal) || !std::isfinite(error))
+      throw SolverError("at t = " + std::to_string(state.time) +
+                        " s the explicit solution is not finite (NaN or overflow); the "
+                        "increment " +
+                        std::to_string(dt) + " s may exceed the stable increment " +
+                        std::to_string(dt_critical) + " s");
+    if (++n_steps > guard_warm_up && error > guard * scale)
+      {
+        std::ostringstream why;
+        why << "at t = " << t_new << " s the energy balance is lost: |E_total| = " << error
+            << " is " << error / scale << " of the largest energy " << scale
+            << " (Explicit/Energy guard = " << guard << "). The increment " << dt
+            << " s against the stable increment " << dt_critical
+            << " s: the run is unstable; lower Explicit/Safety factor or the time step size";
+        throw SolverError(why.str());
+      }
+
+    energy         = e;
+    largest_energy = std::max(largest_energy, std::abs(e.external_work));
+    state.time     = t_new;
+    state.u.swap(u_new);
+    state.v.swap(v_new);
+    state.a.swap(a_new);
+    std::swap(forces_old, forces_new);
+    reactions_old.swap(reactions_new);
+  }
+} // namespace flexmbd
