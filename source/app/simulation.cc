@@ -660,7 +660,14 @@ namespace flexmbd
     InternalForceOperator::BulkViscosity bulk;
     bulk.linear    = input.get_double("Explicit/Linear bulk viscosity");
     bulk.quadratic = input.get_double("Explicit/Quadratic bulk viscosity");
-    solid->setup_explicit(bulk);
+    try
+      {
+        solid->setup_explicit(bulk);
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(file + ": " + e.what());
+      }
     const double target     = input.get_double("Explicit/Mass scaling target increment");
     double       added_mass = 0.0;
     if (target > 0.0)
@@ -684,12 +691,15 @@ namespace flexmbd
 
     const bool   fixed = input.get("Explicit/Increment") == "Fixed";
     const double dt0   = input.get_double("Time integration/Time step size");
-    check_input(!fixed || dt0 <= integrator.critical_increment(),
-                file + ": Time integration/Time step size = " + std::to_string(dt0) +
-                    " s exceeds the stable increment dt_crit = " +
-                    std::to_string(integrator.critical_increment()) +
-                    " s of central differences; choose a smaller one or set "
-                    "Explicit/Increment = Automatic");
+    if (fixed && dt0 > integrator.critical_increment())
+      {
+        std::ostringstream why;
+        why << file << ": Time integration/Time step size = " << dt0
+            << " s exceeds the stable increment dt_crit = " << integrator.critical_increment()
+            << " s of central differences; choose a smaller one or set Explicit/Increment = "
+               "Automatic";
+        throw InputError(why.str());
+      }
     const unsigned int refresh = input.get_integer("Explicit/Refresh interval");
 
     record.energies = integrator.energies();
@@ -704,7 +714,14 @@ namespace flexmbd
     while (!time_control.is_finished())
       {
         const double dt = time_control.next_increment();
-        integrator.step(state, dt);
+        try
+          {
+            integrator.step(state, dt);
+          }
+        catch (const SolverError &e)
+          {
+            throw SolverError(file + ": " + e.what());
+          }
         record.energies   = integrator.energies();
         const bool due    = time_control.advance(dt);
         record.increments = time_control.n_increments();
@@ -716,11 +733,13 @@ namespace flexmbd
             refresh_seconds += seconds(t_refresh);
             min_critical = std::min(min_critical, integrator.critical_increment());
             if (fixed && dt0 > integrator.critical_increment())
-              throw SolverError(file + ": at t = " + std::to_string(state.time) +
-                                " s the stable increment fell to " +
-                                std::to_string(integrator.critical_increment()) +
-                                " s, below the fixed Time integration/Time step size " +
-                                std::to_string(dt0) + " s");
+              {
+                std::ostringstream why;
+                why << file << ": at t = " << state.time << " s the stable increment fell to "
+                    << integrator.critical_increment()
+                    << " s, below the fixed Time integration/Time step size " << dt0 << " s";
+                throw SolverError(why.str());
+              }
             if (!fixed)
               time_control.set_wanted_increment(integrator.stable_increment());
           }

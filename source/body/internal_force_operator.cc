@@ -106,8 +106,21 @@ namespace flexmbd
                                Vector<double>       &damping,
                                Vector<double>       &bulk_viscosity) const
   {
-    return degree == 1 ? apply_degree<1>(u, v, elastic, damping, bulk_viscosity)
-                       : apply_degree<2>(u, v, elastic, damping, bulk_viscosity);
+    return degree == 1 ? apply_degree<1>(u, v, elastic, damping, bulk_viscosity, bulk.quadratic)
+                       : apply_degree<2>(u, v, elastic, damping, bulk_viscosity, bulk.quadratic);
+  }
+
+  void
+  InternalForceOperator::apply_linear_damping(const Vector<double> &u,
+                                              const Vector<double> &v,
+                                              Vector<double>       &out) const
+  {
+    Vector<double> elastic, bulk_viscosity;
+    if (degree == 1)
+      apply_degree<1>(u, v, elastic, out, bulk_viscosity, 0.0);
+    else
+      apply_degree<2>(u, v, elastic, out, bulk_viscosity, 0.0);
+    out += bulk_viscosity;
   }
 
   template <int fe_degree>
@@ -116,7 +129,8 @@ namespace flexmbd
                                       const Vector<double> &v,
                                       Vector<double>       &elastic,
                                       Vector<double>       &damping,
-                                      Vector<double>       &bulk_viscosity) const
+                                      Vector<double>       &bulk_viscosity,
+                                      const double          b2) const
   {
     using VA             = VectorizedArray<double>;
     using Gradient       = Tensor<2, 3, VA>;
@@ -125,7 +139,7 @@ namespace flexmbd
     for (Vector<double> *f : {&elastic, &damping, &bulk_viscosity})
       f->reinit(n);
     const bool with_damping = beta_R != 0.0;
-    const bool with_bulk    = bulk.linear != 0.0 || bulk.quadratic != 0.0;
+    const bool with_bulk    = bulk.linear != 0.0 || b2 != 0.0;
     const bool linear       = !kernel->uses_current_configuration() &&
                         dynamic_cast<const GeometricallyLinearKernel *>(kernel.get()) != nullptr;
     std::vector<double> batch_energy(matrix_free.n_cell_batches(), 0.0);
@@ -200,10 +214,9 @@ namespace flexmbd
                       // cof F = J F^-T: P_bv = q cof F, rate = cof F : F_dot / J.
                       const Tensor<2, 3, VA> cof  = cofactor(F);
                       const VA               rate = scalar_product(cof, grad_v) / J;
-                      const VA               q_bv =
-                          m.density * m.length * rate *
-                          (bulk.linear * m.wave_speed -
-                           (bulk.quadratic * bulk.quadratic) * m.length * std::min(VA(0.0), rate));
+                      const VA               q_bv = m.density * m.length * rate *
+                                      (bulk.linear * m.wave_speed -
+                                       (b2 * b2) * m.length * std::min(VA(0.0), rate));
                       P_b = q_bv * cof;
                     }
                 }
@@ -236,10 +249,9 @@ namespace flexmbd
                         const Tensor<2, 3> F_inv_T = transpose(invert(F));
                         const double       rate    = scalar_product(F_inv_T, H_dot);
                         const double       L_e     = batch_length[batch][lane];
-                        const double       q_bv =
-                            mat.density() * L_e * rate *
-                            (bulk.linear * mat.dilatational_wave_speed() -
-                             bulk.quadratic * bulk.quadratic * L_e * std::min(0.0, rate));
+                        const double       q_bv    = mat.density() * L_e * rate *
+                                            (bulk.linear * mat.dilatational_wave_speed() -
+                                             b2 * b2 * L_e * std::min(0.0, rate));
                         P_bulk = (J * q_bv) * F_inv_T;
                       }
                     for (unsigned int i = 0; i < 3; ++i)

@@ -14,6 +14,7 @@
 #include <flexmbd/body/solid_model.h>
 
 #include <chrono>
+#include <functional>
 #include <mutex>
 
 namespace flexmbd
@@ -631,9 +632,10 @@ namespace flexmbd
   {
     for (const auto &joint : joints)
       check_input(!joint->is_nitsche(),
-                  "joint " + joint->name() +
-                      ": Nitsche enforcement is for the implicit schemes; the explicit scheme "
-                      "needs Enforcement = Penalty");
+                  "Joint " + joint->name() +
+                      "/Enforcement: Nitsche is for the implicit schemes (its multiplier comes "
+                      "from the face stress, not from a stable penalty); with Central "
+                      "difference use Enforcement = Penalty");
     explicit_forces = std::make_unique<InternalForceOperator>(mapping,
                                                               dofs,
                                                               fe.degree,
@@ -641,7 +643,6 @@ namespace flexmbd
                                                               materials,
                                                               damping.stiffness_coefficient,
                                                               bulk_viscosity);
-    bulk_linear     = bulk_viscosity.linear;
 
     // Each element's own omega_e^2: the largest eigenvalue of M_e^-1/2 K_e M_e^-1/2 with its
     // lumped mass and small-strain stiffness at the reference configuration. Rigid motions
@@ -702,21 +703,22 @@ namespace flexmbd
   }
 
   double
-  SolidModel::largest_eigenvalue(const SparseMatrix<double> &A) const
+  SolidModel::largest_eigenvalue(
+      const std::function<void(Vector<double> &, const Vector<double> &)> &A) const
   {
     const unsigned int lanczos_steps = 40;
     // The operator D^-1/2 A D^-1/2 over the free DoFs: similar to M_L^-1 A, and symmetric.
     struct ScaledOperator
     {
-      const SparseMatrix<double> &A;
-      Vector<double>              inverse_sqrt_mass;
-      mutable Vector<double>      scaled;
+      const std::function<void(Vector<double> &, const Vector<double> &)> &A;
+      Vector<double>                                                       inverse_sqrt_mass;
+      mutable Vector<double>                                               scaled;
       void
       vmult(Vector<double> &dst, const Vector<double> &src) const
       {
         scaled = src;
         scaled.scale(inverse_sqrt_mass);
-        A.vmult(dst, scaled);
+        A(dst, scaled);
         dst.scale(inverse_sqrt_mass);
       }
     };
@@ -746,7 +748,9 @@ namespace flexmbd
   {
     Assert(explicit_forces, ExcMessage("setup_explicit() first"));
     FrequencyEstimate estimate;
-    estimate.damping_ratio = bulk_linear;
+    const auto        matrix = [this](Vector<double> &dst, const Vector<double> &src) {
+      tangent_matrix.vmult(dst, src);
+    };
     for (unsigned int k = 0; k < cell_frequency_squared.size(); ++k)
       estimate.element = std::max(estimate.element, cell_frequency_squared[k] / cell_mass_scale[k]);
     if (!joints.empty() || !drivers.empty())
@@ -757,7 +761,7 @@ namespace flexmbd
           joint->add_tangent(u, 1.0, tangent_matrix);
         for (const auto &driver : drivers)
           driver->add_tangent(t, u, 1.0, tangent_matrix);
-        estimate.couplings = largest_eigenvalue(tangent_matrix);
+        estimate.couplings = largest_eigenvalue(matrix);
         estimate.element   = std::max(estimate.element, estimate.couplings);
       }
     if (global)
@@ -767,7 +771,18 @@ namespace flexmbd
         SystemForces        scratch;
         TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
         evaluate(t, u, Vector<double>(), scratch, &stiffness_only);
-        estimate.global = largest_eigenvalue(tangent_matrix);
+        estimate.global = largest_eigenvalue(matrix);
+      }
+    if (explicit_forces->has_damping() || damping.mass_coefficient != 0.0)
+      {
+        // The damping operator C(u) v: Rayleigh plus the linear bulk viscosity, whose
+        // highest mode sets xi (with Q2's 27 points it damps more than b1 alone).
+        const auto damping_operator = [&](Vector<double> &dst, const Vector<double> &src) {
+          explicit_forces->apply_linear_damping(u, src, dst);
+          for (unsigned int i = 0; i < src.size(); ++i)
+            dst[i] += damping.mass_coefficient * lumped[i] * src[i];
+        };
+        estimate.damping = largest_eigenvalue(damping_operator);
       }
     return estimate;
   }

@@ -10,7 +10,7 @@ namespace flexmbd
   {
     /** Increments before the energy guard looks: the very first ones carry the start-up
      *  mismatch of the trapezoidal work against energies that are still near zero. */
-    constexpr unsigned int guard_warm_up = 100;
+    constexpr unsigned int guard_warm_up = 10;
   } // namespace
 
   ExplicitIntegrator::ExplicitIntegrator(const Parameters  &p,
@@ -42,7 +42,7 @@ namespace flexmbd
       s << ", global " << 2.0 / std::sqrt(estimate.global) << " s";
     if (estimate.couplings > 0.0)
       s << ", couplings alone " << 2.0 / std::sqrt(estimate.couplings) << " s";
-    s << ", xi = " << estimate.damping_ratio << "), safety factor " << safety;
+    s << ", xi = " << damping_ratio << "), safety factor " << safety;
     return s.str();
   }
 
@@ -71,9 +71,11 @@ namespace flexmbd
     estimate            = system.estimate_frequencies(state.time, state.u, use_global);
     const double omega2 = use_global ? estimate.global : estimate.element;
     AssertThrow(omega2 > 0.0, dealii::ExcMessage("no positive frequency estimate"));
-    const double xi = estimate.damping_ratio;
-    // Central differences with damping ratio xi in the highest mode (theory Eq. 27).
-    dt_critical = 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + xi * xi) - xi);
+    // Central differences with the damping ratio xi of the highest mode, conservatively the
+    // largest damping rate paired with the largest frequency (theory Eq. 27).
+    const double xi = estimate.damping / (2.0 * std::sqrt(omega2));
+    damping_ratio   = xi;
+    dt_critical     = 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + xi * xi) - xi);
   }
 
   void
@@ -131,7 +133,19 @@ namespace flexmbd
       v_half[i] = (u_new[i] - state.u[i]) / dt;
 
     // Forces at t_{n+1}: displacement-dependent terms at u_{n+1}, rate terms at v_{n+1/2}.
-    system.evaluate_explicit(t_new, u_new, v_half, forces_new);
+    try
+      {
+        system.evaluate_explicit(t_new, u_new, v_half, forces_new);
+      }
+    catch (const SolverError &e)
+      {
+        std::ostringstream why;
+        why << "at t = " << t_new << " s: " << e.what() << ". The increment " << dt
+            << " s against the stable increment " << dt_critical
+            << " s: an unstable run inverts elements within a few dozen increments; lower "
+               "Explicit/Safety factor or the time step size";
+        throw SolverError(why.str());
+      }
     const Vector<double> &m  = system.lumped_mass();
     const SystemForces   &f0 = forces_old, &f1 = forces_new;
     // Energy account: trapezoidal work of each force over du (theory Eq. 28).

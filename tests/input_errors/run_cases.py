@@ -70,6 +70,7 @@ cases = [
 # Joint inputs: the three-bar model with one mistake each.
 three_bar = os.path.join(SOURCE, 'prm', 'three_bar.prm')
 coarse = ['--set', 'Mesh/Elements along=4']
+wave = os.path.join(SOURCE, 'prm', 'three_bar_wave.prm')
 cases += [
     ('joint naming a missing face', three_bar, coarse + ['--set', 'Joint B/Other face=Q_X'], 2,
      ['Joint B/Other face', "'Q_X'", 'Q_B']),
@@ -88,6 +89,17 @@ cases += [
      ['Load DRIVE/Vector', 'nonzero']),
     ('chord naming an unknown probe', three_bar, coarse + ['--set', 'Probe P1/Chord=A, X'], 2,
      ['Probe P1/Chord', "'X'"]),
+    # Explicit central differences.
+    ('explicit fixed increment above dt_crit', wave, coarse + ['--set', 'Explicit/Increment=Fixed',
+                                                             '--set', 'Time integration/Time step size=1e-6'], 2,
+     ['three_bar_wave.prm', 'Time integration/Time step size', 'exceeds the stable increment']),
+    ('explicit at 1.5 dt_crit', wave, coarse + ['--set', 'Explicit/Safety factor=1.5', '--set', 'Output/Output interval=1e-5',
+                                              '--set', 'Time integration/End time=2e-4'], 3,
+     ['three_bar_wave.prm', 'energy balance is lost', 'unstable']),
+    ('explicit with a Nitsche joint', wave, coarse + ['--set', 'Joint B/Enforcement=Nitsche'], 2,
+     ['three_bar_wave.prm', 'Joint B', 'Nitsche', 'Penalty']),
+    ('negative safety factor', wave, coarse + ['--set', 'Explicit/Safety factor=-0.9'], 2,
+     ['Safety factor', '-0.9']),
 ]
 
 failures = 0
@@ -104,10 +116,12 @@ for name, prm, extra, code, needles in cases:
         print('        expected to contain:', needles)
 
 # A run that fails in the middle keeps what it wrote: history rows up to the failure.
-hist = os.path.join(work, 'out_diverging_Newton', 'history.csv')
-rows = [l for l in open(hist) if not l.startswith('#')] if os.path.exists(hist) else []
-ok = len(rows) >= 2 and rows[0].startswith('time,')
-print(('  ok    ' if ok else '  FAIL  ') + f'failed run kept history.csv with {len(rows) - 1} rows')
-failures += 0 if ok else 1
+for failed in ['diverging_Newton', 'explicit_at_1.5_dt_crit']:
+    hist = os.path.join(work, 'out_' + failed, 'history.csv')
+    rows = [l for l in open(hist) if not l.startswith('#')] if os.path.exists(hist) else []
+    ok = len(rows) >= 2 and rows[0].startswith('time,') and all(
+        len(r.split(',')) == len(rows[0].split(',')) for r in rows)
+    print(('  ok    ' if ok else '  FAIL  ') + f'failed run ({failed}) kept history.csv with {len(rows) - 1} complete rows')
+    failures += 0 if ok else 1
 print('all checks passed' if failures == 0 else f'{failures} checks FAILED')
 sys.exit(1 if failures else 0)

@@ -60,6 +60,23 @@ namespace flexmbd
           Vector<double>       &damping,
           Vector<double>       &bulk_viscosity) const;
 
+    /**
+     * The linear damping operator at @p u applied to @p v: the Rayleigh stiffness-damping
+     * force plus the linear (b1) bulk-viscosity force, overwritten into @p out. For the
+     * stable increment's damping estimate.
+     */
+    void
+    apply_linear_damping(const Vector<double> &u,
+                         const Vector<double> &v,
+                         Vector<double>       &out) const;
+
+    /** Whether any damping (Rayleigh stiffness or bulk viscosity) is on. */
+    bool
+    has_damping() const
+    {
+      return beta_R != 0.0 || bulk.linear != 0.0 || bulk.quadratic != 0.0;
+    }
+
     /** L_e of each active cell (shortest edge over the degree: the node spacing), in
      *  the DoFHandler's cell order. */
     const std::vector<double> &
@@ -75,7 +92,8 @@ namespace flexmbd
                  const Vector<double> &v,
                  Vector<double>       &elastic,
                  Vector<double>       &damping,
-                 Vector<double>       &bulk_viscosity) const;
+                 Vector<double>       &bulk_viscosity,
+                 double                quadratic_bulk_viscosity) const;
 
     dealii::MatrixFree<3, double>     matrix_free;
     unsigned int                      degree;

@@ -20,6 +20,7 @@
 #include <flexmbd/time_integration/second_order_system.h>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -251,7 +252,8 @@ namespace flexmbd
     /** Largest eigenvalue of M_L^-1 A over the free DoFs (A symmetric), by 40 Lanczos
      *  steps. */
     double
-    largest_eigenvalue(const dealii::SparseMatrix<double> &A) const;
+    largest_eigenvalue(
+        const std::function<void(Vector<double> &, const Vector<double> &)> &A) const;
     void
     assemble_loads();
 
@@ -289,7 +291,6 @@ namespace flexmbd
     std::vector<double>         cell_frequency_squared; ///< omega_e^2, unscaled
     std::vector<double>         cell_mass_scale;        ///< mass-scaling factors
     std::unique_ptr<InternalForceOperator> explicit_forces;
-    double                                 bulk_linear = 0.0;
     /** Rebuild the lumped vector from the cells' lumped masses and scale factors. */
     void
     assemble_lumped_mass();

@@ -91,7 +91,8 @@ namespace flexmbd
     bool                      use_global;
     double                    guard;
     FrequencyEstimate         estimate;
-    double                    dt_critical = 0.0;
+    double                    dt_critical   = 0.0;
+    double                    damping_ratio = 0.0; ///< xi of the last estimate
     Vector<double>            inverse_mass;
     SystemForces              forces_old, forces_new;
     Vector<double>            reactions_old, reactions_new;

@@ -28,15 +28,16 @@ namespace flexmbd
 
   /**
    * What bounds an explicit increment: estimates of omega_max^2, the largest eigenvalue of
-   * M_L^-1 K (1/s^2), and the damping ratio xi of the highest mode, so that
+   * M_L^-1 K (1/s^2), and of c_max, the largest of M_L^-1 C (1/s) for the damping operator
+   * C, so that with xi = c_max / (2 omega_max)
    * dt_crit = (2 / omega_max) (sqrt(1 + xi^2) - xi) (doc/theory.md, Eq. 27).
    */
   struct FrequencyEstimate
   {
-    double element       = 0.0; ///< the largest over the elements (and couplings) on their own
-    double global        = 0.0; ///< the assembled operator's (Lanczos, largest Ritz value)
-    double couplings     = 0.0; ///< joint and driver penalties on their own
-    double damping_ratio = 0.0;
+    double element   = 0.0; ///< the largest over the elements (and couplings) on their own
+    double global    = 0.0; ///< the assembled operator's (Lanczos, largest Ritz value)
+    double couplings = 0.0; ///< joint and driver penalties on their own
+    double damping   = 0.0; ///< c_max (1/s)
   };
 
   /** Coefficients of the tangent c_M M + c_C C + c_K K an integrator asks for. */
