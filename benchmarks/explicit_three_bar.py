@@ -5,8 +5,10 @@ L1, midpoint deflections, the B and C displacement histories (largest difference
 motion amplitude), increments, dt_crit, ns per DoF per step and wall time. Then dt_crit
 against the joint penalty factor. Prints Markdown tables for doc/benchmarks.md.
 
-usage: /usr/bin/python3 benchmarks/explicit_three_bar.py build/flexmbd [output_root]"""
+usage: /usr/bin/python3 benchmarks/explicit_three_bar.py build/flexmbd [output_root] [gamma]
+(with 'gamma': the dt_crit table only)"""
 import json
+import re
 import os
 import subprocess
 import sys
@@ -33,7 +35,25 @@ def run(prm, out, sets=()):
             json.load(open(os.path.join(out, 'run_info.json'))), p.stdout)
 
 
-runs = {'Central difference': run('three_bar_explicit.prm', os.path.join(root, 'explicit_full'),
+def compare(runs):
+    (he, ie, log), (hi, ii, _) = runs['Central difference'], runs['HHT']
+    print()
+    print('| history | motion amplitude (mm) | max abs(explicit - HHT) (mm) | relative |')
+    print('|---|---|---|---|')
+    for p in ('B', 'C'):
+        for c in ('ux', 'uy'):
+            e, i = he[f'{p}_{c}'], hi[f'{p}_{c}']
+            amplitude = i.max() - i.min()
+            d = np.abs(e - i).max()
+            print(f'| {p}_{c} | {amplitude:.1f} | {d:.3f} | {d / amplitude:.2e} |')
+    print()
+    print('  ' + [line for line in log.splitlines() if 'integrator' in line][0].strip())
+    print(f'  dt_crit initial {ie["critical_increment_initial"]:.4g} s, smallest {ie["critical_increment_min"]:.4g} s, '
+          f'{ie["stable_increment_refreshes"]:.0f} refreshes ({ie["refresh_seconds"]:.2f} s)')
+
+
+only_gamma = len(sys.argv) > 3 and sys.argv[3] == 'gamma'
+runs = {} if only_gamma else {'Central difference': run('three_bar_explicit.prm', os.path.join(root, 'explicit_full'),
                                   ['Output/VTU interval=0']),
         'HHT': run('three_bar.prm', os.path.join(root, 'hht_full'), ['Output/VTU interval=0'])}
 print('| scheme | increments | mean dt (s) | max abs(E_total) / max W_ext | E_visc end (mJ) | crank 0.10 / 0.15 / 0.25 s (deg) '
@@ -49,28 +69,17 @@ for name, (h, info, _) in runs.items():
     print(f'| {name} | {info["increments"]} | {0.25 / info["increments"]:.3g} | '
           f'{np.abs(h["E_total"]).max() / h["W_ext"].max():.2e} | {h["E_visc"][-1]:.3g} | {at} | {vm} | {defl} | '
           f'{ns:.1f} | {info["wall_seconds"]:.1f} |', flush=True)
-(he, ie, log), (hi, ii, _) = runs['Central difference'], runs['HHT']
+if not only_gamma:
+    compare(runs)
 print()
-print('| history | motion amplitude (mm) | max abs(explicit - HHT) (mm) | relative |')
-print('|---|---|---|---|')
-for p in ('B', 'C'):
-    for c in ('ux', 'uy'):
-        e, i = he[f'{p}_{c}'], hi[f'{p}_{c}']
-        amplitude = i.max() - i.min()
-        d = np.abs(e - i).max()
-        print(f'| {p}_{c} | {amplitude:.1f} | {d:.3f} | {d / amplitude:.2e} |')
-print()
-print('  ' + [line for line in log.splitlines() if 'integrator' in line][0].strip())
-print(f'  dt_crit initial {ie["critical_increment_initial"]:.4g} s, smallest {ie["critical_increment_min"]:.4g} s, '
-      f'{ie["stable_increment_refreshes"]:.0f} refreshes ({ie["refresh_seconds"]:.2f} s)')
 print()
 print('| joint penalty factor | dt_crit (s) | element (s) | global (s) | couplings alone (s) | xi |')
 print('|---|---|---|---|---|---|')
-for gamma in (0.3, 1, 3, 10, 30, 100):
+for gamma in (0.3, 1, 3, 10, 30, 100):  # noqa: E501
     _, _, out = run('three_bar_explicit.prm', os.path.join(root, f'explicit_gamma_{gamma}'),
                     ['Time integration/End time=1e-6', 'Output/VTU interval=0']
                     + [f'Joint {j}/Penalty factor={gamma}' for j in 'ABCD'])
     line = [x for x in out.splitlines() if 'integrator' in x][0]
-    num = lambda key: line.split(key)[1].split()[0].rstrip(',)')  # noqa: E731
+    num = lambda key: re.search(key + r'([0-9.e+-]+)', line).group(1)  # noqa: E731
     print(f'| {gamma} | {num("dt_crit = ")} | {num("element ")} | {num("global ")} | '
           f'{num("couplings alone ")} | {num("xi = ")} |', flush=True)

@@ -356,10 +356,12 @@ namespace flexmbd
     prm.enter_subsection("Time integration");
     prm.declare_entry("Scheme",
                       "HHT",
-                      Patterns::Selection("HHT|Newmark|Static|Central difference"),
+                      Patterns::Selection("HHT|Newmark|Static|Central difference|Frequency"),
                       "HHT-alpha (Abaqus' convention), Newmark (beta, gamma), static load "
-                      "stepping over the same time axis, or explicit central differences with a "
-                      "lumped mass (settings in subsection Explicit).");
+                      "stepping over the same time axis, explicit central differences with a "
+                      "lumped mass (settings in subsection Explicit), or Frequency: the "
+                      "eigenfrequencies and mode shapes of the model linearized at t = 0, "
+                      "joints and supports included (subsection Frequency; no time stepping).");
     prm.declare_entry("End time", "1", Patterns::Double(0), "Simulated end time (s), > 0.");
     prm.declare_entry(
         "Time step size", "1e-3", Patterns::Double(0), "The (initial) increment (s), > 0.");
@@ -393,6 +395,26 @@ namespace flexmbd
                       "dt^2 |beta - 1/6| |a_{n+1} - a_n| (max norm, length).");
     prm.leave_subsection();
 
+    prm.enter_subsection("Frequency");
+    prm.declare_entry("Number of modes",
+                      "10",
+                      Patterns::Integer(1),
+                      "Scheme = Frequency: how many modes, the nearest to the shift (rigid-body "
+                      "and mechanism modes included, at about 0 Hz).");
+    prm.declare_entry("Shift frequency",
+                      "1",
+                      Patterns::Double(0),
+                      "f_s (Hz) of the shift sigma = -(2 pi f_s)^2 of the shift-invert "
+                      "eigensolver: the modes nearest 0 Hz are found; a negative sigma keeps "
+                      "K - sigma M definite for free bodies.");
+    prm.declare_entry("Mode shape VTU",
+                      "true",
+                      Patterns::Bool(),
+                      "Write each mode shape (scaled to a largest displacement of 1 length unit) "
+                      "to modes/modes_NNNNN.vtu, listed in modes.pvd with the mode number as "
+                      "time.");
+    prm.leave_subsection();
+
     prm.enter_subsection("Explicit");
     prm.declare_entry("Increment",
                       "Automatic",
@@ -413,7 +435,7 @@ namespace flexmbd
                       "included); Element, the largest of the elements' own and the "
                       "couplings' own (more conservative).");
     prm.declare_entry("Refresh interval",
-                      "2000",
+                      "5000",
                       Patterns::Integer(0),
                       "Increments between estimates of dt_crit as the configuration changes; "
                       "0: estimate once at the start.");

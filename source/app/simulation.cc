@@ -11,6 +11,7 @@
 #include <flexmbd/materials/neo_hooke.h>
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 #include <flexmbd/mesh/gmsh_mesher.h>
+#include <flexmbd/rom/modal_analysis.h>
 #include <flexmbd/time_integration/explicit_integrator.h>
 
 #include <algorithm>
@@ -499,6 +500,11 @@ namespace flexmbd
     ModelOutput      output(input, *solid, *names, joints, drivers, dir, mesh_file);
     RunRecord        record;
     const bool       explicit_scheme = input.get("Time integration/Scheme") == "Central difference";
+    if (input.get("Time integration/Scheme") == "Frequency")
+      {
+        run_frequency(dir);
+        return;
+      }
     try
       {
         if (explicit_scheme)
@@ -541,6 +547,81 @@ namespace flexmbd
          << "}\n";
     out << "  done: " << record.increments << " increments, " << record.summary
         << std::setprecision(4) << wall << " s wall\n";
+  }
+
+  void
+  Simulation::run_frequency(const std::string &dir)
+  {
+    const std::string file  = input.file();
+    const auto        start = std::chrono::steady_clock::now();
+    check_input(!solid->has_nitsche_joints(),
+                file + ": Scheme = Frequency needs penalty joints (Nitsche's tangent is not "
+                       "symmetric); set Enforcement = Penalty");
+    // The model linearized at the reference state: K (joints and geometric stiffness of a
+    // zero stress) and the consistent mass.
+    IntegrationState    state = initial_state();
+    SystemForces        forces;
+    TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
+    solid->set_prescribed_values(0.0, state.u);
+    solid->evaluate(0.0, state.u, state.v, forces, &stiffness_only);
+    ModalAnalysis::Parameters mp;
+    mp.n_modes         = input.get_integer("Frequency/Number of modes");
+    mp.shift_frequency = input.get_double("Frequency/Shift frequency");
+    std::unique_ptr<ModalAnalysis> modes;
+    try
+      {
+        modes = std::make_unique<ModalAnalysis>(
+            solid->last_tangent(), solid->mass(), solid->prescribed_dofs(), mp);
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(file + ": " + e.what());
+      }
+
+    // The table: frequencies and effective masses (phi^T M r_d)^2 for rigid translations r_d.
+    std::array<Vector<double>, 3> translation;
+    for (unsigned int d = 0; d < 3; ++d)
+      {
+        Tensor<1, 3> unit;
+        unit[d] = 1.0;
+        Vector<double> r;
+        solid->interpolate_rigid_velocity(unit, Tensor<1, 3>(), Tensor<1, 3>(), r);
+        translation[d].reinit(r.size());
+        solid->mass().vmult(translation[d], r);
+      }
+    std::ofstream table(dir + "/frequencies.csv");
+    table << "# flexmbd " << FLEXMBD_VERSION << "\n# input: " << file << "\n# mesh: " << mesh_file
+          << "\n# modes of K phi = omega^2 M phi at t = 0, mass-normalized; effective masses in "
+             "the model's mass unit\n";
+    table << "mode,frequency_Hz,omega_squared,effective_mass_x,effective_mass_y,effective_mass_z\n";
+    table << std::setprecision(10);
+    std::unique_ptr<VtuWriter> vtu;
+    if (input.get_bool("Frequency/Mode shape VTU"))
+      vtu = std::make_unique<VtuWriter>(*solid, dir, "modes");
+    out << "  mode   frequency (Hz)\n";
+    for (unsigned int k = 0; k < modes->n_modes(); ++k)
+      {
+        const Vector<double> &phi = modes->mode(k);
+        table << k + 1 << ',' << modes->frequency(k) << ',' << modes->eigenvalue(k);
+        for (unsigned int d = 0; d < 3; ++d)
+          table << ',' << std::pow(phi * translation[d], 2);
+        table << '\n';
+        out << "  " << std::setw(4) << k + 1 << "   " << std::setprecision(8) << modes->frequency(k)
+            << '\n';
+        if (vtu)
+          {
+            Vector<double> shape(phi);
+            shape /= shape.linfty_norm();
+            vtu->write(k + 1, shape, Vector<double>());
+          }
+      }
+    std::ofstream info(dir + "/run_info.json");
+    info << std::setprecision(10) << "{\n  \"status\": \"completed\",\n  \"model\": \"" << file
+         << "\",\n  \"analysis\": \"frequency\",\n  \"dofs\": " << solid->n_dofs()
+         << ",\n  \"modes\": " << modes->n_modes() << ",\n  \"wall_seconds\": " << seconds(start)
+         << "\n}\n";
+    out << "  done: " << modes->n_modes() << " modes, " << std::setprecision(4) << seconds(start)
+        << " s wall\n";
   }
 
   void

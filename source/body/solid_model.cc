@@ -13,6 +13,7 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/body/solid_model.h>
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <mutex>
@@ -625,6 +626,12 @@ namespace flexmbd
         if (tangent_factor != 0.0)
           driver->add_tangent(t, u, tangent_factor, tangent_matrix);
       }
+  }
+
+  bool
+  SolidModel::has_nitsche_joints() const
+  {
+    return std::any_of(joints.begin(), joints.end(), [](const auto &j) { return j->is_nitsche(); });
   }
 
   void

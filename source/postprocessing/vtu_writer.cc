@@ -70,11 +70,14 @@ namespace flexmbd
     };
   } // namespace
 
-  VtuWriter::VtuWriter(const SolidModel &model, const std::string &output_directory)
+  VtuWriter::VtuWriter(const SolidModel  &model,
+                       const std::string &output_directory,
+                       const std::string &base_name)
       : model(model)
       , directory(output_directory)
+      , base(base_name)
   {
-    std::filesystem::create_directories(directory + "/solution");
+    std::filesystem::create_directories(directory + "/" + base);
   }
 
   void
@@ -98,11 +101,12 @@ namespace flexmbd
     data_out.build_patches(model.reference_mapping(), model.degree());
 
     std::ostringstream name;
-    name << "solution/solution_" << std::setw(5) << std::setfill('0') << record.size() << ".vtu";
+    name << base << "/" << base << "_" << std::setw(5) << std::setfill('0') << record.size()
+         << ".vtu";
     std::ofstream vtu(directory + "/" + name.str());
     data_out.write_vtu(vtu);
     record.emplace_back(time, name.str());
-    std::ofstream pvd(directory + "/solution.pvd");
+    std::ofstream pvd(directory + "/" + base + ".pvd");
     DataOutBase::write_pvd_record(pvd, record);
   }
 } // namespace flexmbd

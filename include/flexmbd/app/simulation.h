@@ -62,6 +62,9 @@ namespace flexmbd
     run_implicit(IntegrationState &state, ModelOutput &output, RunRecord &record);
     void
     run_explicit(IntegrationState &state, ModelOutput &output, RunRecord &record);
+    /** Scheme = Frequency: modes of the model linearized at t = 0 (frequencies.csv, VTU). */
+    void
+    run_frequency(const std::string &directory);
     /** One progress line, at most every Output/Progress interval wall seconds. */
     void
     report_progress(const IntegrationState &state,

@@ -201,6 +201,21 @@ namespace flexmbd
     {
       return formulation;
     }
+    /** The consistent mass matrix, over all DoFs. */
+    const dealii::SparseMatrix<double> &
+    mass() const
+    {
+      return mass_matrix;
+    }
+    /** Which DoFs are prescribed (Dirichlet). */
+    const std::vector<bool> &
+    prescribed_dofs() const
+    {
+      return prescribed;
+    }
+    /** Whether any joint is enforced by Nitsche's method. */
+    bool
+    has_nitsche_joints() const;
     /** The tangent of the last evaluate() that assembled one, over all DoFs. */
     const dealii::SparseMatrix<double> &
     last_tangent() const

@@ -19,7 +19,10 @@ namespace flexmbd
   class VtuWriter
   {
   public:
-    VtuWriter(const SolidModel &model, const std::string &output_directory);
+    /** Frames go to OUTPUT_DIRECTORY/BASE/BASE_NNNNN.vtu, listed in OUTPUT_DIRECTORY/BASE.pvd. */
+    VtuWriter(const SolidModel  &model,
+              const std::string &output_directory,
+              const std::string &base_name = "solution");
 
     void
     write(double time, const dealii::Vector<double> &u, const dealii::Vector<double> &v);
@@ -33,6 +36,7 @@ namespace flexmbd
   private:
     const SolidModel                           &model;
     std::string                                 directory;
+    std::string                                 base;
     std::vector<std::pair<double, std::string>> record;
   };
 } // namespace flexmbd
