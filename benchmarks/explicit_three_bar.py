@@ -80,6 +80,6 @@ for gamma in (0.3, 1, 3, 10, 30, 100):  # noqa: E501
                     ['Time integration/End time=1e-6', 'Output/VTU interval=0']
                     + [f'Joint {j}/Penalty factor={gamma}' for j in 'ABCD'])
     line = [x for x in out.splitlines() if 'integrator' in x][0]
-    num = lambda key: re.search(key + r'([0-9.e+-]+)', line).group(1)  # noqa: E731
+    num = lambda key: re.search(key + r'(\d[0-9.e+-]*)', line).group(1)  # noqa: E731
     print(f'| {gamma} | {num("dt_crit = ")} | {num("element ")} | {num("global ")} | '
           f'{num("couplings alone ")} | {num("xi = ")} |', flush=True)

@@ -1,9 +1,9 @@
 #include <deal.II/lac/arpack_solver.h>
 #include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/sparse_direct.h>
 
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/rom/modal_analysis.h>
+#include <flexmbd/rom/saddle_point_solver.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,13 +14,15 @@ namespace flexmbd
 {
   using namespace dealii;
 
-  ModalAnalysis::ModalAnalysis(const SparseMatrix<double> &stiffness,
-                               const SparseMatrix<double> &mass,
-                               const std::vector<bool>    &constrained,
-                               const Parameters           &p)
+  ModalAnalysis::ModalAnalysis(const SparseMatrix<double>   &stiffness,
+                               const SparseMatrix<double>   &mass,
+                               const std::vector<bool>      &constrained,
+                               const Parameters             &p,
+                               const std::vector<SparseRow> &constraints)
   {
-    const unsigned int n      = stiffness.m();
-    const unsigned int n_free = std::count(constrained.begin(), constrained.end(), false);
+    const unsigned int n = stiffness.m();
+    const unsigned int n_free =
+        std::count(constrained.begin(), constrained.end(), false) - constraints.size();
     check_input(p.n_modes >= 1 && p.n_modes < n_free / 2,
                 "Frequency/Number of modes must be at least 1 and below half the free DoFs (" +
                     std::to_string(n_free / 2) + ") (got " + std::to_string(p.n_modes) + ")");
@@ -28,30 +30,20 @@ namespace flexmbd
                 "Frequency/Shift frequency must be > 0 (got " + std::to_string(p.shift_frequency) +
                     ")");
 
-    // Constrained DoFs removed: identity rows/columns in K (scaled like its diagonal), zero in M.
-    SparseMatrix<double> K(stiffness.get_sparsity_pattern()), M(mass.get_sparsity_pattern());
-    K.copy_from(stiffness);
+    // Excluded DoFs removed: zero rows and columns in M (infinite eigenvalues), a scaled
+    // identity in K - sigma M (SaddlePointSolver), which also carries the constraints C phi = 0.
+    SparseMatrix<double> M(mass.get_sparsity_pattern());
     M.copy_from(mass);
-    double scale = 0.0;
     for (unsigned int i = 0; i < n; ++i)
-      scale = std::max(scale, std::abs(K.diag_element(i)));
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        for (auto e = K.begin(i); e != K.end(i); ++e)
-          if (constrained[i] || constrained[e->column()])
-            e->value() = (e->column() == i) ? scale : 0.0;
-        for (auto e = M.begin(i); e != M.end(i); ++e)
-          if (constrained[i] || constrained[e->column()])
-            e->value() = 0.0;
-      }
-
+      for (auto e = M.begin(i); e != M.end(i); ++e)
+        if (constrained[i] || constrained[e->column()])
+          e->value() = 0.0;
     // (K - sigma M)^-1 with sigma < 0: definite, also for free bodies.
     const double         sigma = -std::pow(2.0 * M_PI * p.shift_frequency, 2);
-    SparseMatrix<double> shifted(K.get_sparsity_pattern());
-    shifted.copy_from(K);
+    SparseMatrix<double> shifted(stiffness.get_sparsity_pattern());
+    shifted.copy_from(stiffness);
     shifted.add(-sigma, M);
-    SparseDirectUMFPACK inverse;
-    inverse.initialize(shifted);
+    const SaddlePointSolver inverse(shifted, constraints, constrained);
 
     const unsigned int n_arnoldi = std::min(n_free - 1, std::max(2 * p.n_modes + 1, 20u));
     SolverControl      control(std::max(1000u, 50 * p.n_modes), p.tolerance, false, false);
@@ -69,7 +61,7 @@ namespace flexmbd
     std::vector<Vector<double>>       vectors(p.n_modes + 1, Vector<double>(n));
     try
       {
-        solver.solve(K, M, inverse, eigenvalues, vectors, p.n_modes);
+        solver.solve(M, M, inverse, eigenvalues, vectors, p.n_modes);
       }
     catch (const std::exception &e)
       {

@@ -3,6 +3,8 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <flexmbd/rom/interface_coordinates.h>
+
 #include <vector>
 
 namespace flexmbd
@@ -12,10 +14,10 @@ namespace flexmbd
   /**
    * Eigenfrequencies and mode shapes of K phi = omega^2 M phi (doc/theory.md, Sec. 8): the
    * modes nearest a shift sigma by ARPACK's implicitly restarted Lanczos in shift-invert mode,
-   * (K - sigma M)^-1 factorized once by UMFPACK. Constrained DoFs are removed (their rows and
-   * columns of K replaced by a scaled identity, of M by zero: their eigenvalues go to infinity).
-   * With sigma < 0, K - sigma M is definite even for free bodies and mechanisms, whose rigid
-   * modes come out at omega^2 ~ 0.
+   * (K - sigma M)^-1 factorized once by UMFPACK (with constraints: the saddle-point inverse).
+   * Constrained DoFs are removed (their rows and columns of K replaced by a scaled identity, of M
+   * by zero: their eigenvalues go to infinity). With sigma < 0, K - sigma M is definite even for
+   * free bodies and mechanisms, whose rigid modes come out at omega^2 ~ 0.
    */
   class ModalAnalysis
   {
@@ -27,11 +29,15 @@ namespace flexmbd
       double       tolerance       = 1e-10; ///< ARPACK's relative tolerance
     };
 
-    /** Solve for the modes of (@p stiffness, @p mass) with @p constrained DoFs removed. */
+    /**
+     * Solve for the modes of (@p stiffness, @p mass) with @p constrained DoFs removed and, if
+     * given, the linear @p constraints C phi = 0 (fixed interfaces of a Craig–Bampton body).
+     */
     ModalAnalysis(const dealii::SparseMatrix<double> &stiffness,
                   const dealii::SparseMatrix<double> &mass,
                   const std::vector<bool>            &constrained,
-                  const Parameters                   &parameters);
+                  const Parameters                   &parameters,
+                  const std::vector<SparseRow>       &constraints = {});
 
     unsigned int
     n_modes() const

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <deal.II/base/point.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <string>
+#include <vector>
+
+namespace flexmbd
+{
+  /**
+   * A Craig–Bampton body as the multibody solver reads it (doc/formats.md): reduced once from
+   * the FE mesh, written to an HDF5 file, read back in later runs (the analog of an MNF).
+   * Holds the reduced matrices over T = [Psi Phi], their orthonormalization (Q, lambda), the
+   * interfaces (name, reference point, axes), the basis vectors themselves over the body's DoFs
+   * of the same mesh (for recovering displacements and stresses), and provenance.
+   */
+  struct ReducedModel
+  {
+    std::string                         body; ///< the body's name in the .prm
+    std::string                         mesh; ///< mesh file it was reduced from
+    double                              youngs_modulus = 0, poissons_ratio = 0, density = 0;
+    unsigned int                        degree   = 2;
+    unsigned int                        n_dofs   = 0; ///< of the FE model the basis lives on
+    unsigned int                        n_normal = 0; ///< fixed-interface modes
+    std::vector<std::string>            interface_names;
+    std::vector<dealii::Point<3>>       reference_points;
+    std::vector<dealii::Point<3>>       axes, inplane_axes;
+    dealii::FullMatrix<double>          reduced_mass, reduced_stiffness; ///< (b + N)^2, over T
+    dealii::FullMatrix<double>          modal_transformation;            ///< Q, columns: modes
+    std::vector<double>                 modal_eigenvalues;               ///< lambda_k (1/s^2)
+    std::vector<double>                 fixed_interface_frequencies;     ///< Hz
+    std::vector<dealii::Vector<double>> basis;                           ///< T's columns
+
+    unsigned int
+    n_boundary() const
+    {
+      return 6 * interface_names.size();
+    }
+    unsigned int
+    size() const
+    {
+      return reduced_mass.m();
+    }
+
+    /** Write to @p file (HDF5), replacing it atomically (temporary file + rename). */
+    void
+    save(const std::string &file) const;
+
+    /** Read @p file; a missing, unreadable or inconsistent file is an InputError naming it. */
+    static ReducedModel
+    load(const std::string &file);
+  };
+} // namespace flexmbd

@@ -1,0 +1,193 @@
+#include <deal.II/base/hdf5.h>
+
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
+#include <flexmbd/rom/reduced_model.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include <hdf5.h>
+
+namespace flexmbd
+{
+  using namespace dealii;
+
+  namespace
+  {
+    constexpr int format_version = 1;
+
+    FullMatrix<double>
+    points_to_matrix(const std::vector<Point<3>> &points)
+    {
+      FullMatrix<double> m(points.size(), 3);
+      for (unsigned int i = 0; i < points.size(); ++i)
+        for (unsigned int d = 0; d < 3; ++d)
+          m(i, d) = points[i][d];
+      return m;
+    }
+
+    std::vector<Point<3>>
+    matrix_to_points(const FullMatrix<double> &m)
+    {
+      std::vector<Point<3>> points(m.m());
+      for (unsigned int i = 0; i < m.m(); ++i)
+        for (unsigned int d = 0; d < 3; ++d)
+          points[i][d] = m(i, d);
+      return points;
+    }
+
+    const std::vector<std::string> required_attributes = {"format",
+                                                          "format_version",
+                                                          "body",
+                                                          "mesh",
+                                                          "youngs_modulus",
+                                                          "poissons_ratio",
+                                                          "density",
+                                                          "degree",
+                                                          "n_dofs",
+                                                          "n_normal_modes",
+                                                          "interfaces"};
+    const std::vector<std::string> required_datasets   = {"interface_reference_points",
+                                                          "interface_axes",
+                                                          "interface_inplane_axes",
+                                                          "reduced_mass",
+                                                          "reduced_stiffness",
+                                                          "modal_transformation",
+                                                          "modal_eigenvalues",
+                                                          "basis"};
+
+    /**
+     * Check with the HDF5 C library that @p file is HDF5 and has every attribute and dataset
+     * (deal.II's wrapper aborts instead of throwing when one is missing). Empty: fine.
+     */
+    std::string
+    what_is_missing(const std::string &file)
+    {
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // no HDF5 diagnostics on the screen
+      if (H5Fis_hdf5(file.c_str()) <= 0)
+        return "not an HDF5 file";
+      const hid_t id = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      if (id < 0)
+        return "cannot be opened";
+      std::string missing;
+      for (const auto &a : required_attributes)
+        if (H5Aexists(id, a.c_str()) <= 0)
+          missing += " attribute '" + a + "'";
+      for (const auto &d : required_datasets)
+        if (H5Lexists(id, d.c_str(), H5P_DEFAULT) <= 0)
+          missing += " dataset '" + d + "'";
+      H5Fclose(id);
+      return missing.empty() ? "" : "missing" + missing;
+    }
+
+    std::string
+    join(const std::vector<std::string> &names)
+    {
+      std::string s;
+      for (const auto &n : names)
+        s += (s.empty() ? "" : ",") + n;
+      return s;
+    }
+  } // namespace
+
+  void
+  ReducedModel::save(const std::string &file) const
+  {
+    const std::string partial = file + ".partial";
+    {
+      HDF5::File h5(partial, HDF5::File::FileAccessMode::create);
+      h5.set_attribute("format", std::string("flexmbd reduced model"));
+      h5.set_attribute("format_version", format_version);
+      h5.set_attribute("body", body);
+      h5.set_attribute("mesh", mesh);
+      h5.set_attribute("youngs_modulus", youngs_modulus);
+      h5.set_attribute("poissons_ratio", poissons_ratio);
+      h5.set_attribute("density", density);
+      h5.set_attribute("degree", int(degree));
+      h5.set_attribute("n_dofs", int(n_dofs));
+      h5.set_attribute("n_normal_modes", int(n_normal));
+      h5.set_attribute("interfaces", join(interface_names));
+      h5.write_dataset("interface_reference_points", points_to_matrix(reference_points));
+      h5.write_dataset("interface_axes", points_to_matrix(axes));
+      h5.write_dataset("interface_inplane_axes", points_to_matrix(inplane_axes));
+      h5.write_dataset("reduced_mass", reduced_mass);
+      h5.write_dataset("reduced_stiffness", reduced_stiffness);
+      h5.write_dataset("modal_transformation", modal_transformation);
+      h5.write_dataset("modal_eigenvalues", modal_eigenvalues);
+      if (!fixed_interface_frequencies.empty())
+        h5.write_dataset("fixed_interface_frequencies", fixed_interface_frequencies);
+      FullMatrix<double> T(basis.size(), n_dofs);
+      for (unsigned int k = 0; k < basis.size(); ++k)
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          T(k, i) = basis[k][i];
+      h5.write_dataset("basis", T);
+    }
+    std::filesystem::rename(partial, file);
+  }
+
+  ReducedModel
+  ReducedModel::load(const std::string &file)
+  {
+    check_input(std::filesystem::exists(file), "reduced model '" + file + "' does not exist");
+    const std::string missing = what_is_missing(file);
+    check_input(missing.empty(), "reduced model '" + file + "' is corrupt: " + missing);
+    ReducedModel r;
+    // The file object outlives the try block: deal.II aborts when one is destroyed while an
+    // exception is in flight.
+    HDF5::File  h5(file, HDF5::File::FileAccessMode::open);
+    std::string failure;
+    try
+      {
+        if (h5.get_attribute<std::string>("format") != "flexmbd reduced model" ||
+            h5.get_attribute<int>("format_version") != format_version)
+          throw std::runtime_error("not a flexmbd reduced model of format " +
+                                   std::to_string(format_version));
+        r.body             = h5.get_attribute<std::string>("body");
+        r.mesh             = h5.get_attribute<std::string>("mesh");
+        r.youngs_modulus   = h5.get_attribute<double>("youngs_modulus");
+        r.poissons_ratio   = h5.get_attribute<double>("poissons_ratio");
+        r.density          = h5.get_attribute<double>("density");
+        r.degree           = h5.get_attribute<int>("degree");
+        r.n_dofs           = h5.get_attribute<int>("n_dofs");
+        r.n_normal         = h5.get_attribute<int>("n_normal_modes");
+        r.interface_names  = text::split(h5.get_attribute<std::string>("interfaces"), ',');
+        r.reference_points = matrix_to_points(
+            h5.open_dataset("interface_reference_points").read<FullMatrix<double>>());
+        r.axes = matrix_to_points(h5.open_dataset("interface_axes").read<FullMatrix<double>>());
+        r.inplane_axes =
+            matrix_to_points(h5.open_dataset("interface_inplane_axes").read<FullMatrix<double>>());
+        r.reduced_mass         = h5.open_dataset("reduced_mass").read<FullMatrix<double>>();
+        r.reduced_stiffness    = h5.open_dataset("reduced_stiffness").read<FullMatrix<double>>();
+        r.modal_transformation = h5.open_dataset("modal_transformation").read<FullMatrix<double>>();
+        r.modal_eigenvalues    = h5.open_dataset("modal_eigenvalues").read<std::vector<double>>();
+        if (r.n_normal > 0)
+          r.fixed_interface_frequencies =
+              h5.open_dataset("fixed_interface_frequencies").read<std::vector<double>>();
+        const auto T = h5.open_dataset("basis").read<FullMatrix<double>>();
+        for (unsigned int k = 0; k < T.m(); ++k)
+          {
+            Vector<double> column(T.n());
+            for (unsigned int i = 0; i < T.n(); ++i)
+              column[i] = T(k, i);
+            r.basis.push_back(std::move(column));
+          }
+      }
+    catch (const std::exception &e)
+      {
+        failure = text::trim(std::string(e.what()).substr(0, 300));
+      }
+    check_input(failure.empty(), "reduced model '" + file + "' cannot be read: " + failure);
+    const unsigned int m  = r.reduced_mass.m();
+    const bool consistent = m == r.n_boundary() + r.n_normal && r.reduced_stiffness.m() == m &&
+                            r.modal_transformation.m() == m && r.modal_eigenvalues.size() == m &&
+                            r.basis.size() == m &&
+                            r.reference_points.size() * 6 == r.n_boundary() &&
+                            (m == 0 || r.basis[0].size() == r.n_dofs);
+    check_input(consistent,
+                "reduced model '" + file +
+                    "' is inconsistent: sizes of its matrices, basis and "
+                    "interfaces do not match (corrupt or truncated file)");
+    return r;
+  }
+} // namespace flexmbd

@@ -1,0 +1,190 @@
+// Craig–Bampton reduction of a free 10 x 10 x 400 mm bar (16 Q2, 1 x 1) with its two end faces
+// as interfaces (the six face coordinates each) and 10 fixed-interface modes:
+//  - the reduced free-interface frequencies against the full FE free-free bar, every mode below
+//    0.6 of the cut-off (the highest fixed-interface frequency kept) within 1 %; six rigid
+//    modes (near the cut-off the reduced model misses modes, as any truncated basis does);
+//  - statics are exact: a moment on face B with face A held (in the mean) gives the full FE
+//    displacement field to round-off, and beam theory's tip rotation and deflection to 1 %;
+//  - the orthonormalized modes are M^-orthonormal.
+
+#include <deal.II/base/hdf5.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/body/solid_model.h>
+#include <flexmbd/materials/st_venant_kirchhoff.h>
+#include <flexmbd/rom/craig_bampton.h>
+#include <flexmbd/rom/modal_analysis.h>
+#include <flexmbd/rom/reduced_model.h>
+#include <flexmbd/rom/saddle_point_solver.h>
+
+#include <fstream>
+
+#include "check.h"
+
+using namespace dealii;
+using namespace flexmbd;
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const double                     E = 70000, nu = 0.29, rho = 7.8e-9, a = 10, L = 400;
+  Triangulation<3>                 tria;
+  GridGenerator::subdivided_hyper_rectangle(
+      tria, {16, 1, 1}, Point<3>(0, -a / 2, -a / 2), Point<3>(L, a / 2, a / 2), true);
+  for (const auto &cell : tria.active_cell_iterators())
+    cell->set_material_id(1);
+  auto       material = std::make_shared<StVenantKirchhoff>(E, nu, rho);
+  SolidModel model(tria, {{"BAR", 1, material}}, 2, Formulation::total_lagrangian, {}, {});
+  model.setup();
+  const Tensor<1, 3>  z({0, 0, 1});
+  const auto          face_A = model.make_attachment("A", 0, z); // x = 0
+  const auto          face_B = model.make_attachment("B", 1, z); // x = L
+  const unsigned int  n      = model.n_dofs();
+  Vector<double>      u(n), v(n);
+  SystemForces        forces;
+  TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
+  model.evaluate(0.0, u, v, forces, &stiffness_only);
+  const SparseMatrix<double> &K = model.last_tangent();
+  const SparseMatrix<double> &M = model.mass();
+  const std::vector<bool>     none(n, false);
+
+  const std::vector<InterfaceCoordinates> interfaces = {InterfaceCoordinates(*face_A),
+                                                        InterfaceCoordinates(*face_B)};
+  CraigBampton::Parameters                cp;
+  cp.n_normal_modes = 10;
+  const CraigBampton rom(K, M, none, interfaces, cp);
+  const double       cut_off = rom.fixed_interface_frequencies().back();
+  std::cout << "reduced size " << rom.size() << " (12 boundary + " << rom.n_normal()
+            << " fixed-interface modes up to " << cut_off << " Hz)\n";
+
+  ModalAnalysis::Parameters mp;
+  mp.n_modes = 20;
+  const ModalAnalysis full(K, M, none, mp);
+  double              first_elastic = full.frequency(6);
+  for (unsigned int k = 0; k < 6; ++k)
+    test::check_below("reduced rigid mode " + std::to_string(k + 1) + ": f / first elastic",
+                      rom.modal_frequency(k) / first_elastic,
+                      1e-4);
+  unsigned int compared = 0;
+  for (unsigned int k = 6; k < rom.size() && k < full.n_modes(); ++k)
+    if (full.frequency(k) < 0.6 * cut_off)
+      {
+        test::check_close("mode " + std::to_string(k + 1) + " reduced vs full (Hz)",
+                          rom.modal_frequency(k),
+                          full.frequency(k),
+                          0.01);
+        ++compared;
+      }
+  test::check_below("modes compared below 0.6 cut-off (at least 6): -count", -double(compared), -6);
+
+  // Orthonormality Q^T M^ Q = I.
+  const auto        &Q = rom.modal_transformation();
+  FullMatrix<double> MQ(rom.size(), rom.size()), QMQ(rom.size(), rom.size());
+  rom.reduced_mass().mmult(MQ, Q);
+  Q.Tmmult(QMQ, MQ);
+  double worst = 0.0;
+  for (unsigned int i = 0; i < rom.size(); ++i)
+    for (unsigned int j = 0; j < rom.size(); ++j)
+      worst = std::max(worst, std::abs(QMQ(i, j) - (i == j ? 1.0 : 0.0)));
+  test::check_below("max |Q^T M^ Q - I|", worst, 1e-9);
+
+  // Statics: face A held in the mean (its six coordinates zero), moment M0 about z on face B.
+  const double           M0 = 1000.0;
+  std::vector<SparseRow> hold;
+  for (unsigned int k = 0; k < 6; ++k)
+    hold.push_back(interfaces[0].row(k));
+  Vector<double> f(n), u_full;
+  for (const auto &[dof, w] : interfaces[1].row(3))
+    f[dof] += M0 * w; // virtual work M0 delta(theta_e)
+  SaddlePointSolver(K, hold, none).solve(f, Vector<double>(6), u_full);
+  // Reduced: only the B coordinates are free; their generalized force is M0 on theta_e.
+  FullMatrix<double> K_BB(6, 6);
+  for (unsigned int i = 0; i < 6; ++i)
+    for (unsigned int j = 0; j < 6; ++j)
+      K_BB(i, j) = rom.reduced_stiffness()(6 + i, 6 + j);
+  K_BB.gauss_jordan();
+  Vector<double> load(6), q(6);
+  load[3] = M0;
+  K_BB.vmult(q, load);
+  Vector<double> u_reduced(n);
+  for (unsigned int j = 0; j < 6; ++j)
+    u_reduced.add(q[j], rom.basis_vector(6 + j));
+  Vector<double> diff(u_reduced);
+  diff -= u_full;
+  test::check_below("static field: max |reduced - full| / max |full|",
+                    diff.linfty_norm() / u_full.linfty_norm(),
+                    1e-8);
+  const double EI = E * std::pow(a, 4) / 12;
+  test::check_close(
+      "tip rotation theta_e(B) vs M L / EI", interfaces[1].value(3, u_full), M0 * L / EI, 0.01);
+  test::check_close("tip deflection t_y(B) vs M L^2 / (2 EI)",
+                    interfaces[1].value(1, u_full),
+                    M0 * L * L / (2 * EI),
+                    0.01);
+
+  // The reduced-model file: written once, read back bit for bit; bad files are input errors.
+  ReducedModel file_model;
+  file_model.body             = "BAR";
+  file_model.mesh             = "generated 16 x 1 x 1";
+  file_model.youngs_modulus   = E;
+  file_model.poissons_ratio   = nu;
+  file_model.density          = rho;
+  file_model.n_dofs           = n;
+  file_model.n_normal         = rom.n_normal();
+  file_model.interface_names  = {"A", "B"};
+  file_model.reference_points = {face_A->reference_point(), face_B->reference_point()};
+  file_model.axes             = {Point<3>(face_A->axis()), Point<3>(face_B->axis())};
+  file_model.inplane_axes = {Point<3>(face_A->inplane_axis()), Point<3>(face_B->inplane_axis())};
+  file_model.reduced_mass = rom.reduced_mass();
+  file_model.reduced_stiffness           = rom.reduced_stiffness();
+  file_model.modal_transformation        = rom.modal_transformation();
+  file_model.modal_eigenvalues           = rom.modal_eigenvalues();
+  file_model.fixed_interface_frequencies = rom.fixed_interface_frequencies();
+  for (unsigned int k = 0; k < rom.size(); ++k)
+    file_model.basis.push_back(rom.basis_vector(k));
+  file_model.save("bar.rom.h5");
+  const ReducedModel back    = ReducedModel::load("bar.rom.h5");
+  double             largest = 0.0;
+  for (unsigned int i = 0; i < rom.size(); ++i)
+    for (unsigned int j = 0; j < rom.size(); ++j)
+      largest = std::max({largest,
+                          std::abs(back.reduced_mass(i, j) - rom.reduced_mass()(i, j)),
+                          std::abs(back.modal_transformation(i, j) - Q(i, j))});
+  for (unsigned int k = 0; k < rom.size(); ++k)
+    {
+      Vector<double> d(back.basis[k]);
+      d -= rom.basis_vector(k);
+      largest = std::max(largest, d.linfty_norm());
+    }
+  test::check_below("file round trip: largest difference", largest, 0.0);
+  test::check_below("file round trip: interfaces -count", -double(back.interface_names.size()), -2);
+  const auto expect_input_error = [](const std::string &what, const std::string &file) {
+    bool caught = false;
+    try
+      {
+        ReducedModel::load(file);
+      }
+    catch (const InputError &e)
+      {
+        caught = std::string(e.what()).find(file) != std::string::npos;
+        std::cout << "  " << what << ": " << e.what() << '\n';
+      }
+    test::check_below(what + " is an input error naming the file (0 = yes)", caught ? 0 : 1, 0);
+  };
+  expect_input_error("missing file", "no_such.rom.h5");
+  {
+    std::ofstream corrupt("corrupt.rom.h5");
+    corrupt << "this is not HDF5\n";
+  }
+  expect_input_error("corrupt file", "corrupt.rom.h5");
+  {
+    HDF5::File partial("truncated.rom.h5", HDF5::File::FileAccessMode::create);
+    partial.set_attribute("format", std::string("flexmbd reduced model"));
+    partial.set_attribute("format_version", 1);
+  }
+  expect_input_error("HDF5 file without the data", "truncated.rom.h5");
+  return test::result();
+}
