@@ -354,14 +354,17 @@ namespace flexmbd
     prm.leave_subsection();
 
     prm.enter_subsection("Time integration");
-    prm.declare_entry("Scheme",
-                      "HHT",
-                      Patterns::Selection("HHT|Newmark|Static|Central difference|Frequency"),
-                      "HHT-alpha (Abaqus' convention), Newmark (beta, gamma), static load "
-                      "stepping over the same time axis, explicit central differences with a "
-                      "lumped mass (settings in subsection Explicit), or Frequency: the "
-                      "eigenfrequencies and mode shapes of the model linearized at t = 0, "
-                      "joints and supports included (subsection Frequency; no time stepping).");
+    prm.declare_entry(
+        "Scheme",
+        "HHT",
+        Patterns::Selection("HHT|Newmark|Static|Central difference|Frequency|Reduction"),
+        "HHT-alpha (Abaqus' convention), Newmark (beta, gamma), static load "
+        "stepping over the same time axis, explicit central differences with a "
+        "lumped mass (settings in subsection Explicit), or Frequency: the "
+        "eigenfrequencies and mode shapes of the model linearized at t = 0, "
+        "joints and supports included (subsection Frequency; no time stepping), "
+        "or Reduction: the Craig-Bampton reduction of one body to a reduced-model "
+        "file (subsection Reduction).");
     prm.declare_entry("End time", "1", Patterns::Double(0), "Simulated end time (s), > 0.");
     prm.declare_entry(
         "Time step size", "1e-3", Patterns::Double(0), "The (initial) increment (s), > 0.");
@@ -402,17 +405,51 @@ namespace flexmbd
                       "Scheme = Frequency: how many modes, the nearest to the shift (rigid-body "
                       "and mechanism modes included, at about 0 Hz).");
     prm.declare_entry("Shift frequency",
-                      "1",
+                      "0",
                       Patterns::Double(0),
                       "f_s (Hz) of the shift sigma = -(2 pi f_s)^2 of the shift-invert "
                       "eigensolver: the modes nearest 0 Hz are found; a negative sigma keeps "
-                      "K - sigma M definite for free bodies.");
+                      "K - sigma M definite for free bodies. 0: automatic (a first solve at 1 Hz, "
+                      "then one at a tenth of the highest frequency found).");
     prm.declare_entry("Mode shape VTU",
                       "true",
                       Patterns::Bool(),
                       "Write each mode shape (scaled to a largest displacement of 1 length unit) "
                       "to modes/modes_NNNNN.vtu, listed in modes.pvd with the mode number as "
                       "time.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Reduction");
+    prm.declare_entry("Body", "", Patterns::Anything(), "Scheme = Reduction: the body to reduce.");
+    prm.declare_entry("Interfaces",
+                      "",
+                      Patterns::Anything(),
+                      "Its interface faces (surface physical groups of that body), comma "
+                      "separated: six boundary coordinates each (mean translation and rotation).");
+    prm.declare_entry("Interface axis",
+                      "0, 0, 1",
+                      Patterns::Anything(),
+                      "The axis e of the interfaces' frames (the joint axis the body will be "
+                      "hinged about).");
+    prm.declare_entry("Number of normal modes",
+                      "10",
+                      Patterns::Integer(0),
+                      "N fixed-interface normal modes kept besides the 6 x interfaces "
+                      "constraint modes.");
+    prm.declare_entry("Shift frequency",
+                      "0",
+                      Patterns::Double(0),
+                      "f_s (Hz) of the fixed-interface eigensolver's shift -(2 pi f_s)^2; 0: "
+                      "automatic, as in Frequency.");
+    prm.declare_entry("Output file",
+                      "",
+                      Patterns::Anything(),
+                      "The reduced-model file (HDF5, doc/formats.md); empty: BODY.rom.h5 in the "
+                      "output directory.");
+    prm.declare_entry("Mode shape VTU",
+                      "true",
+                      Patterns::Bool(),
+                      "Write the orthonormalized modes' shapes to reduced_modes.pvd.");
     prm.leave_subsection();
 
     prm.enter_subsection("Explicit");
@@ -456,12 +493,13 @@ namespace flexmbd
                       "If > 0: fixed mass scaling; every element whose own stable increment is "
                       "below this (s) gets its lumped mass scaled so that it reaches it. The "
                       "added mass is printed and written to run_info.json. 0: off.");
-    prm.declare_entry("Energy guard",
-                      "0.1",
-                      Patterns::Double(0),
-                      "Stop the run (exit 3, outputs kept) when |E_total| exceeds this fraction "
-                      "of the largest energy put in (initial energy, max |W_ext|): the signature "
-                      "of an unstable increment.");
+    prm.declare_entry(
+        "Energy guard",
+        "0.1",
+        Patterns::Double(0),
+        "Stop the run (exit 3, outputs kept) when |E_total - E_total(0)| exceeds this fraction "
+        "of the largest energy put in (initial energy, max |W_ext|): the signature "
+        "of an unstable increment.");
     prm.leave_subsection();
 
     prm.enter_subsection("Newton");

@@ -11,7 +11,9 @@
 #include <flexmbd/materials/neo_hooke.h>
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 #include <flexmbd/mesh/gmsh_mesher.h>
+#include <flexmbd/rom/craig_bampton.h>
 #include <flexmbd/rom/modal_analysis.h>
+#include <flexmbd/rom/reduced_model.h>
 #include <flexmbd/time_integration/explicit_integrator.h>
 
 #include <algorithm>
@@ -496,15 +498,21 @@ namespace flexmbd
     std::filesystem::create_directories(dir);
     input.write_effective(dir + "/parameters.prm");
 
-    IntegrationState state = initial_state();
-    ModelOutput      output(input, *solid, *names, joints, drivers, dir, mesh_file);
-    RunRecord        record;
-    const bool       explicit_scheme = input.get("Time integration/Scheme") == "Central difference";
+    // Analyses without time stepping write their own files.
     if (input.get("Time integration/Scheme") == "Frequency")
       {
         run_frequency(dir);
         return;
       }
+    if (input.get("Time integration/Scheme") == "Reduction")
+      {
+        run_reduction(dir);
+        return;
+      }
+    IntegrationState state = initial_state();
+    ModelOutput      output(input, *solid, *names, joints, drivers, dir, mesh_file);
+    RunRecord        record;
+    const bool       explicit_scheme = input.get("Time integration/Scheme") == "Central difference";
     try
       {
         if (explicit_scheme)
@@ -549,6 +557,19 @@ namespace flexmbd
         << std::setprecision(4) << wall << " s wall\n";
   }
 
+  const SparseMatrix<double> &
+  Simulation::reference_stiffness()
+  {
+    // The tangent at the initial prescribed values (zero stress): elements with the joints'
+    // and drivers' penalty Hessians.
+    Vector<double> u(solid->n_dofs());
+    solid->set_prescribed_values(0.0, u);
+    SystemForces        forces;
+    TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
+    solid->evaluate(0.0, u, Vector<double>(), forces, &stiffness_only);
+    return solid->last_tangent();
+  }
+
   void
   Simulation::run_frequency(const std::string &dir)
   {
@@ -557,21 +578,14 @@ namespace flexmbd
     check_input(!solid->has_nitsche_joints(),
                 file + ": Scheme = Frequency needs penalty joints (Nitsche's tangent is not "
                        "symmetric); set Enforcement = Penalty");
-    // The model linearized at the reference state: K (joints and geometric stiffness of a
-    // zero stress) and the consistent mass.
-    IntegrationState    state = initial_state();
-    SystemForces        forces;
-    TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
-    solid->set_prescribed_values(0.0, state.u);
-    solid->evaluate(0.0, state.u, state.v, forces, &stiffness_only);
-    ModalAnalysis::Parameters mp;
+    const SparseMatrix<double> &K = reference_stiffness();
+    ModalAnalysis::Parameters   mp;
     mp.n_modes         = input.get_integer("Frequency/Number of modes");
     mp.shift_frequency = input.get_double("Frequency/Shift frequency");
     std::unique_ptr<ModalAnalysis> modes;
     try
       {
-        modes = std::make_unique<ModalAnalysis>(
-            solid->last_tangent(), solid->mass(), solid->prescribed_dofs(), mp);
+        modes = std::make_unique<ModalAnalysis>(K, solid->mass(), solid->prescribed_dofs(), mp);
       }
     catch (const InputError &e)
       {
@@ -592,13 +606,15 @@ namespace flexmbd
     std::ofstream table(dir + "/frequencies.csv");
     table << "# flexmbd " << FLEXMBD_VERSION << "\n# input: " << file << "\n# mesh: " << mesh_file
           << "\n# modes of K phi = omega^2 M phi at t = 0, mass-normalized; effective masses in "
-             "the model's mass unit\n";
+             "the model's mass unit; largest relative residual "
+          << modes->residual() << "\n";
     table << "mode,frequency_Hz,omega_squared,effective_mass_x,effective_mass_y,effective_mass_z\n";
     table << std::setprecision(10);
     std::unique_ptr<VtuWriter> vtu;
     if (input.get_bool("Frequency/Mode shape VTU"))
       vtu = std::make_unique<VtuWriter>(*solid, dir, "modes");
-    out << "  mode   frequency (Hz)\n";
+    out << "  largest relative eigen-residual " << modes->residual()
+        << "\n  mode   frequency (Hz)\n";
     for (unsigned int k = 0; k < modes->n_modes(); ++k)
       {
         const Vector<double> &phi = modes->mode(k);
@@ -622,6 +638,117 @@ namespace flexmbd
          << "\n}\n";
     out << "  done: " << modes->n_modes() << " modes, " << std::setprecision(4) << seconds(start)
         << " s wall\n";
+  }
+
+  void
+  Simulation::run_reduction(const std::string &dir)
+  {
+    const std::string file  = input.file();
+    const auto        start = std::chrono::steady_clock::now();
+    const std::string body  = input.get("Reduction/Body");
+    check_input(body_ids.count(body) > 0,
+                file + ": Reduction/Body: '" + body + "' is not one of the Bodies");
+    const material_id  id   = body_ids.at(body);
+    const Tensor<1, 3> axis = text::parse_point(input.get("Reduction/Interface axis"),
+                                                file + ": Reduction/Interface axis");
+    check_input(axis.norm() > 0.0, file + ": Reduction/Interface axis has zero length");
+    std::vector<std::shared_ptr<Attachment>> faces;
+    std::vector<InterfaceCoordinates>        interfaces;
+    const auto                               names_list = input.get_list("Reduction/Interfaces");
+    check_input(!names_list.empty(), file + ": Reduction/Interfaces: name at least one face");
+    for (const auto &face : names_list)
+      {
+        const std::string ctx = file + ": Reduction/Interfaces";
+        faces.push_back(solid->make_attachment(face, names->tag(face, 2, ctx), axis));
+        check_input(faces.back()->body() == id,
+                    ctx + ": face '" + face + "' is not on body " + body);
+        interfaces.emplace_back(*faces.back());
+      }
+
+    // The body alone at its reference state: other bodies' and prescribed DoFs excluded.
+    const SparseMatrix<double> &K        = reference_stiffness();
+    std::vector<bool>           excluded = solid->dofs_outside(id);
+    for (unsigned int i = 0; i < excluded.size(); ++i)
+      excluded[i] = excluded[i] || solid->is_prescribed(i);
+    CraigBampton::Parameters cp;
+    cp.n_normal_modes  = input.get_integer("Reduction/Number of normal modes");
+    cp.shift_frequency = input.get_double("Reduction/Shift frequency");
+    std::unique_ptr<CraigBampton> rom;
+    try
+      {
+        rom = std::make_unique<CraigBampton>(K, solid->mass(), excluded, interfaces, cp);
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(file + ": " + e.what());
+      }
+
+    ReducedModel r;
+    const auto  &mat = solid->material(id);
+    r.body           = body;
+    r.mesh           = mesh_file;
+    r.youngs_modulus = mat.youngs_modulus();
+    r.poissons_ratio = mat.poissons_ratio();
+    r.density        = mat.density();
+    r.degree         = solid->degree();
+    r.n_dofs         = solid->n_dofs();
+    r.n_normal       = rom->n_normal();
+    for (const auto &f : faces)
+      {
+        r.interface_names.push_back(f->name());
+        r.reference_points.push_back(f->reference_point());
+        r.axes.emplace_back(f->axis());
+        r.inplane_axes.emplace_back(f->inplane_axis());
+      }
+    r.reduced_mass                = rom->reduced_mass();
+    r.reduced_stiffness           = rom->reduced_stiffness();
+    r.modal_transformation        = rom->modal_transformation();
+    r.modal_eigenvalues           = rom->modal_eigenvalues();
+    r.fixed_interface_frequencies = rom->fixed_interface_frequencies();
+    for (unsigned int k = 0; k < rom->size(); ++k)
+      r.basis.push_back(rom->basis_vector(k));
+    std::string rom_file = input.get_path("Reduction/Output file");
+    if (rom_file.empty())
+      rom_file = dir + "/" + body + ".rom.h5";
+    r.save(rom_file);
+
+    std::ofstream table(dir + "/reduced_frequencies.csv");
+    table << "# flexmbd " << FLEXMBD_VERSION << "\n# input: " << file << "\n# body " << body << ": "
+          << rom->n_boundary() << " constraint modes + " << rom->n_normal()
+          << " fixed-interface modes, orthonormalized (free interfaces)\n";
+    table << "mode,frequency_Hz,omega_squared,fixed_interface_frequency_Hz\n"
+          << std::setprecision(10);
+    for (unsigned int k = 0; k < rom->size(); ++k)
+      {
+        table << k + 1 << ',' << rom->modal_frequency(k) << ',' << rom->modal_eigenvalues()[k]
+              << ',';
+        if (k < rom->n_normal())
+          table << rom->fixed_interface_frequencies()[k];
+        table << '\n';
+      }
+    if (input.get_bool("Reduction/Mode shape VTU"))
+      {
+        VtuWriter vtu(*solid, dir, "reduced_modes");
+        for (unsigned int k = 0; k < rom->size(); ++k)
+          {
+            Vector<double> shape = rom->modal_shape(k);
+            shape /= shape.linfty_norm();
+            vtu.write(k + 1, shape, Vector<double>());
+          }
+      }
+    out << "  reduced " << body << ": " << rom->n_boundary() << " constraint + " << rom->n_normal()
+        << " fixed-interface modes (up to "
+        << (rom->n_normal() ? rom->fixed_interface_frequencies().back() : 0.0) << " Hz) -> "
+        << rom_file << '\n';
+    for (unsigned int k = 6; k < std::min(rom->size(), 12u); ++k)
+      out << "  mode " << std::setw(3) << k + 1 << "  " << std::setprecision(8)
+          << rom->modal_frequency(k) << " Hz\n";
+    std::ofstream info(dir + "/run_info.json");
+    info << std::setprecision(10) << "{\n  \"status\": \"completed\",\n  \"model\": \"" << file
+         << "\",\n  \"analysis\": \"reduction\",\n  \"body\": \"" << body
+         << "\",\n  \"reduced_size\": " << rom->size()
+         << ",\n  \"wall_seconds\": " << seconds(start) << "\n}\n";
+    out << "  done: " << std::setprecision(4) << seconds(start) << " s wall\n";
   }
 
   void

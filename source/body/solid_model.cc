@@ -628,6 +628,21 @@ namespace flexmbd
       }
   }
 
+  std::vector<bool>
+  SolidModel::dofs_outside(const material_id body) const
+  {
+    std::vector<bool>                    outside(dofs.n_dofs(), true);
+    std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->material_id() == body)
+        {
+          cell->get_dof_indices(indices);
+          for (const auto i : indices)
+            outside[i] = false;
+        }
+    return outside;
+  }
+
   bool
   SolidModel::has_nitsche_joints() const
   {

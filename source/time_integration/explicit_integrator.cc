@@ -113,6 +113,7 @@ namespace flexmbd
     energy.internal = forces_old.strain_energy;
     energy.joint    = forces_old.joint_energy;
     largest_energy  = energy.kinetic + energy.internal + energy.joint;
+    initial_total   = energy.total();
     refresh_stable_increment(state);
   }
 
@@ -179,7 +180,7 @@ namespace flexmbd
 
     // The guard: an unstable increment makes the highest mode grow without any work put in.
     const double scale = std::max(largest_energy, std::abs(e.external_work));
-    const double error = std::abs(e.total());
+    const double error = std::abs(e.total() - initial_total); // E_total is conserved, not 0
     if (!std::isfinite(e.kinetic) || !std::isfinite(e.internal) || !std::isfinite(error))
       throw SolverError("at t = " + std::to_string(state.time) +
                         " s the explicit solution is not finite (NaN or overflow); the "
@@ -189,8 +190,9 @@ namespace flexmbd
     if (++n_steps > guard_warm_up && error > guard * scale)
       {
         std::ostringstream why;
-        why << "at t = " << t_new << " s the energy balance is lost: |E_total| = " << error
-            << " is " << error / scale << " of the largest energy " << scale
+        why << "at t = " << t_new
+            << " s the energy balance is lost: |E_total - E_total(0)| = " << error << " is "
+            << error / scale << " of the largest energy " << scale
             << " (Explicit/Energy guard = " << guard << "). The increment " << dt
             << " s against the stable increment " << dt_critical
             << " s: the run is unstable; lower Explicit/Safety factor or the time step size";

@@ -71,6 +71,7 @@ cases = [
 three_bar = os.path.join(SOURCE, 'prm', 'three_bar.prm')
 coarse = ['--set', 'Mesh/Elements along=4']
 wave = os.path.join(SOURCE, 'prm', 'three_bar_wave.prm')
+reduction = os.path.join(SOURCE, 'prm', 'bar_reduction.prm')
 cases += [
     ('joint naming a missing face', three_bar, coarse + ['--set', 'Joint B/Other face=Q_X'], 2,
      ['Joint B/Other face', "'Q_X'", 'Q_B']),
@@ -98,6 +99,17 @@ cases += [
      ['three_bar_wave.prm', 'energy balance is lost', 'unstable']),
     ('explicit with a Nitsche joint', wave, coarse + ['--set', 'Joint B/Enforcement=Nitsche'], 2,
      ['three_bar_wave.prm', 'Joint B', 'Nitsche', 'Penalty']),
+    # Craig-Bampton reduction.
+    ('reduction with more modes than DoFs', reduction, ['--set', 'Reduction/Number of normal modes=100000'], 2,
+     ['bar_reduction.prm', 'Reduction/Number of normal modes', '100000']),
+    ('reduction interface naming a missing face', reduction, ['--set', 'Reduction/Interfaces=BAR_LEFT, BAR_TOP'], 2,
+     ['bar_reduction.prm', 'Reduction/Interfaces', "'BAR_TOP'"]),
+    ('reduction of an unknown body', reduction, ['--set', 'Reduction/Body=ARM'], 2,
+     ['Reduction/Body', "'ARM'"]),
+    ('reduction interface on another body', three_bar, coarse + [
+        '--set', 'Time integration/Scheme=Reduction', '--set', 'Reduction/Body=P',
+        '--set', 'Reduction/Interfaces=P_A, Q_B'], 2,
+     ['three_bar.prm', 'Reduction/Interfaces', "'Q_B' is not on body P"]),
     ('negative safety factor', wave, coarse + ['--set', 'Explicit/Safety factor=-0.9'], 2,
      ['Safety factor', '-0.9']),
 ]

@@ -28,7 +28,9 @@ def run(input_file, output_dir, sets=(), with_output=False):
     if p.returncode != 0:
         print(p.stdout[-3000:], p.stderr[-3000:])
         raise SystemExit('flexmbd failed: ' + ' '.join(cmd))
-    history = read_history(os.path.join(output_dir, 'history.csv'))
+    path = os.path.join(output_dir, 'history.csv')
+    # Frequency analyses and reductions write no history.
+    history = read_history(path) if os.path.exists(path) else None
     return (history, p.stdout) if with_output else history
 
 

@@ -62,9 +62,15 @@ namespace flexmbd
     run_implicit(IntegrationState &state, ModelOutput &output, RunRecord &record);
     void
     run_explicit(IntegrationState &state, ModelOutput &output, RunRecord &record);
+    /** K of the model linearized at t = 0, over all DoFs. */
+    const dealii::SparseMatrix<double> &
+    reference_stiffness();
     /** Scheme = Frequency: modes of the model linearized at t = 0 (frequencies.csv, VTU). */
     void
     run_frequency(const std::string &directory);
+    /** Scheme = Reduction: Craig–Bampton reduction of one body to its reduced-model file. */
+    void
+    run_reduction(const std::string &directory);
     /** One progress line, at most every Output/Progress interval wall seconds. */
     void
     report_progress(const IntegrationState &state,

@@ -213,6 +213,9 @@ namespace flexmbd
     {
       return prescribed;
     }
+    /** true for every DoF that does not belong to @p body (the bodies are disconnected). */
+    std::vector<bool>
+    dofs_outside(material_id body) const;
     /** Whether any joint is enforced by Nitsche's method. */
     bool
     has_nitsche_joints() const;

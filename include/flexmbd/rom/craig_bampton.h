@@ -30,7 +30,7 @@ namespace flexmbd
     struct Parameters
     {
       unsigned int n_normal_modes  = 10;
-      double       shift_frequency = 1.0; ///< of the fixed-interface eigensolver (Hz)
+      double       shift_frequency = 0.0; ///< of the fixed-interface eigensolver (Hz); 0: auto
     };
 
     CraigBampton(const dealii::SparseMatrix<double>      &stiffness,

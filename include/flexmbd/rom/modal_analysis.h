@@ -5,6 +5,7 @@
 
 #include <flexmbd/rom/interface_coordinates.h>
 
+#include <string>
 #include <vector>
 
 namespace flexmbd
@@ -25,8 +26,11 @@ namespace flexmbd
     struct Parameters
     {
       unsigned int n_modes         = 10;
-      double       shift_frequency = 1.0;   ///< sigma = -(2 pi f_s)^2 (Hz)
+      double       shift_frequency = 0.0;   ///< sigma = -(2 pi f_s)^2 (Hz); 0: automatic
       double       tolerance       = 1e-10; ///< ARPACK's relative tolerance
+      /** Where the .prm sets the two entries, for messages. */
+      std::string modes_entry = "Frequency/Number of modes";
+      std::string shift_entry = "Frequency/Shift frequency";
     };
 
     /**
@@ -60,7 +64,15 @@ namespace flexmbd
       return modes[k];
     }
 
+    /** max_k |K phi_k - omega_k^2 M phi_k| / (omega_max^2 |M phi_k|) (unconstrained only). */
+    double
+    residual() const
+    {
+      return largest_residual;
+    }
+
   private:
+    double                      largest_residual = 0.0;
     std::vector<double>         omega_squared;
     std::vector<Vector<double>> modes;
   };

@@ -100,6 +100,7 @@ namespace flexmbd
     std::vector<unsigned int> prescribed;                       ///< indices of prescribed DoFs
     Energies                  energy;
     double                    largest_energy = 0.0; ///< the guard's scale: E_0 and max |W_ext|
+    double                    initial_total  = 0.0; ///< E_total at t_0 (the initial energy)
     unsigned int              n_steps        = 0;
   };
 } // namespace flexmbd
