@@ -558,14 +558,14 @@ namespace flexmbd
   }
 
   const SparseMatrix<double> &
-  Simulation::reference_stiffness()
+  Simulation::reference_stiffness(const bool with_couplings)
   {
-    // The tangent at the initial prescribed values (zero stress): elements with the joints'
-    // and drivers' penalty Hessians.
+    // The tangent at the initial prescribed values (zero stress): the elements, with or
+    // without the joints' and drivers' penalty Hessians.
     Vector<double> u(solid->n_dofs());
     solid->set_prescribed_values(0.0, u);
     SystemForces        forces;
-    TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
+    TangentCoefficients stiffness_only{0.0, 0.0, 1.0, with_couplings};
     solid->evaluate(0.0, u, Vector<double>(), forces, &stiffness_only);
     return solid->last_tangent();
   }
@@ -578,7 +578,7 @@ namespace flexmbd
     check_input(!solid->has_nitsche_joints(),
                 file + ": Scheme = Frequency needs penalty joints (Nitsche's tangent is not "
                        "symmetric); set Enforcement = Penalty");
-    const SparseMatrix<double> &K = reference_stiffness();
+    const SparseMatrix<double> &K = reference_stiffness(true);
     ModalAnalysis::Parameters   mp;
     mp.n_modes         = input.get_integer("Frequency/Number of modes");
     mp.shift_frequency = input.get_double("Frequency/Shift frequency");
@@ -665,8 +665,9 @@ namespace flexmbd
         interfaces.emplace_back(*faces.back());
       }
 
-    // The body alone at its reference state: other bodies' and prescribed DoFs excluded.
-    const SparseMatrix<double> &K        = reference_stiffness();
+    // The body alone at its reference state, free: other bodies' DoFs, prescribed DoFs and
+    // the joints excluded (joints act on the interface coordinates in the multibody model).
+    const SparseMatrix<double> &K        = reference_stiffness(false);
     std::vector<bool>           excluded = solid->dofs_outside(id);
     for (unsigned int i = 0; i < excluded.size(); ++i)
       excluded[i] = excluded[i] || solid->is_prescribed(i);

@@ -572,7 +572,8 @@ namespace flexmbd
         mass_matrix.vmult(Mv, v);
         forces.damping.add(damping.mass_coefficient, Mv);
       }
-    add_loads_and_couplings(t, u, forces, assemble_matrix ? c_geometric : 0.0);
+    add_loads_and_couplings(
+        t, u, forces, assemble_matrix && tangent->couplings ? c_geometric : 0.0);
 
     if (assemble_matrix)
       {

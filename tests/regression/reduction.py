@@ -2,7 +2,7 @@
 16 Q2, both end faces as interfaces, 10 fixed-interface modes) against the full FE free-free
 bar (Scheme = Frequency on the same mesh): six rigid modes, then every flexible mode below 0.6
 of the cut-off (the highest fixed-interface frequency) within 1 %. The reduced-model file is
-written and is HDF5 with the documented datasets."""
+written and is HDF5. A body of the three-bar assembly is reduced free of its joints."""
 import csv
 import os
 import numpy as np
@@ -31,4 +31,14 @@ for k in range(6, min(len(red['mode']), len(full['mode']))):
 check_below('modes compared (at least 6): -count', -compared, -6)
 rom = os.path.join('regression_output', 'reduction_bar', 'BAR.rom.h5')
 check_below('reduced-model file written (0 = yes)', 0 if open(rom, 'rb').read(8) == b'\x89HDF\r\n\x1a\n' else 1, 0)
+
+# A body of an assembly is reduced free: the three-bar's joints do not enter its basis. Bar Q
+# (480 mm, 32 Q2) against Euler-Bernoulli's free-free first bending frequency.
+run(prm('three_bar.prm'), 'reduction_Q', ['Time integration/Scheme=Reduction', 'Reduction/Body=Q',
+                                          'Reduction/Interfaces=Q_B, Q_C', 'Reduction/Mode shape VTU=false'])
+q = table('reduction_Q', 'reduced_frequencies.csv')
+E, rho, a, L = 70000.0, 7.8e-9, 10.0, 480.0
+f_ff = 4.73004074**2 / (2 * np.pi * L**2) * np.sqrt(E * a**4 / 12 / (rho * a * a))
+check_below('three-bar body Q: six rigid modes / first flexible', q['frequency_Hz'][5] / q['frequency_Hz'][6], 1e-3)
+check_close('three-bar body Q: first flexible mode vs Euler-Bernoulli free-free (Hz)', q['frequency_Hz'][6], f_ff, 0.01)
 finish()

@@ -62,9 +62,9 @@ namespace flexmbd
     run_implicit(IntegrationState &state, ModelOutput &output, RunRecord &record);
     void
     run_explicit(IntegrationState &state, ModelOutput &output, RunRecord &record);
-    /** K of the model linearized at t = 0, over all DoFs. */
+    /** K of the model linearized at t = 0, over all DoFs, with or without the couplings. */
     const dealii::SparseMatrix<double> &
-    reference_stiffness();
+    reference_stiffness(bool with_couplings);
     /** Scheme = Frequency: modes of the model linearized at t = 0 (frequencies.csv, VTU). */
     void
     run_frequency(const std::string &directory);

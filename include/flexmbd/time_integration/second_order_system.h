@@ -46,6 +46,7 @@ namespace flexmbd
     double mass      = 0.0;
     double damping   = 0.0;
     double stiffness = 1.0;
+    bool   couplings = true; ///< false: the bodies' own tangent, without joints and loads
   };
 
   /**
