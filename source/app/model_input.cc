@@ -446,6 +446,12 @@ namespace flexmbd
                       Patterns::Anything(),
                       "The reduced-model file (HDF5, doc/formats.md); empty: BODY.rom.h5 in the "
                       "output directory.");
+    prm.declare_entry("Modal damping",
+                      "Adams",
+                      Patterns::Anything(),
+                      "Damping ratio of the flexible modes: Adams (Adams/Flex's default: 0.01 "
+                      "below 100 Hz, 0.1 up to 1000 Hz, 1 above) or a number in [0, 1] for all; "
+                      "rigid modes get 0.");
     prm.declare_entry("Mode shape VTU",
                       "true",
                       Patterns::Bool(),

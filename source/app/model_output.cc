@@ -51,27 +51,7 @@ namespace flexmbd
                     ctx + "/Chord: name exactly two other probes");
         probes.push_back(std::move(p));
       }
-    for (const auto &name : input.get_list("Stations"))
-      {
-        const std::string s   = "Station " + name + "/";
-        const std::string ctx = file + ": Station " + name;
-        try
-          {
-            stations.emplace_back(
-                solid,
-                name,
-                Point<3>(text::parse_point(input.get(s + "Point"), ctx + "/Point")),
-                text::parse_point(input.get(s + "Axis"), ctx + "/Axis"),
-                text::parse_point(input.get(s + "Up"), ctx + "/Up"),
-                input.get_double(s + "Half width"),
-                input.get_double(s + "Half height"),
-                input.get_integer(s + "Samples per side"));
-          }
-        catch (const InputError &e)
-          {
-            throw InputError(file + ": " + e.what());
-          }
-      }
+    stations                         = build_stations(input, solid);
     std::vector<std::string> columns = {
         "time", "W_ext", "E_kin", "E_int", "E_joint", "E_visc", "E_damp", "E_total"};
     for (const auto &p : probes)
@@ -97,6 +77,35 @@ namespace flexmbd
     vtu_interval = input.get_double("Output/VTU interval");
     if (vtu_interval > 0.0)
       vtu = std::make_unique<VtuWriter>(solid, dir);
+  }
+
+  std::vector<StressStation>
+  ModelOutput::build_stations(const ModelInput &input, const SolidModel &solid)
+  {
+    const std::string          file = input.file();
+    std::vector<StressStation> stations;
+    for (const auto &name : input.get_list("Stations"))
+      {
+        const std::string s   = "Station " + name + "/";
+        const std::string ctx = file + ": Station " + name;
+        try
+          {
+            stations.emplace_back(
+                solid,
+                name,
+                Point<3>(text::parse_point(input.get(s + "Point"), ctx + "/Point")),
+                text::parse_point(input.get(s + "Axis"), ctx + "/Axis"),
+                text::parse_point(input.get(s + "Up"), ctx + "/Up"),
+                input.get_double(s + "Half width"),
+                input.get_double(s + "Half height"),
+                input.get_integer(s + "Samples per side"));
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(file + ": " + e.what());
+          }
+      }
+    return stations;
   }
 
   void

@@ -708,6 +708,49 @@ namespace flexmbd
     r.fixed_interface_frequencies = rom->fixed_interface_frequencies();
     for (unsigned int k = 0; k < rom->size(); ++k)
       r.basis.push_back(rom->basis_vector(k));
+
+    // Modal damping of the orthonormal modes: Adams/Flex's default or one ratio for all.
+    const std::string damping = input.get("Reduction/Modal damping");
+    double            ratio   = -1.0;
+    if (damping != "Adams")
+      {
+        ratio = text::parse_double(damping, file + ": Reduction/Modal damping");
+        check_input(ratio >= 0.0 && ratio <= 1.0,
+                    file + ": Reduction/Modal damping must be Adams or a ratio in [0, 1] (got " +
+                        damping + ")");
+      }
+    for (unsigned int k = 0; k < rom->size(); ++k)
+      {
+        const double f = rom->modal_frequency(k);
+        r.modal_damping.push_back(k < 6          ? 0.0
+                                  : ratio >= 0.0 ? ratio
+                                  : f < 100.0    ? 0.01
+                                  : f < 1000.0   ? 0.1
+                                                 : 1.0);
+      }
+
+    // Small-strain stress shapes of the basis at the stations on this body (modal stress
+    // recovery: the body-frame stress is sum_k q_k sigma_k).
+    const SymmetricTensor<4, 3> C0 = mat.linear_elasticity_tensor();
+    for (const auto &station : ModelOutput::build_stations(input, *solid))
+      {
+        const auto &samples = station.sample_points();
+        if (samples.empty() || samples[0].body() != id)
+          continue;
+        FullMatrix<double> shapes(rom->size(), 6 * samples.size());
+        for (unsigned int k = 0; k < rom->size(); ++k)
+          for (unsigned int p = 0; p < samples.size(); ++p)
+            {
+              const SymmetricTensor<2, 3> sigma =
+                  C0 * symmetrize(samples[p].gradient(rom->basis_vector(k)));
+              const double c[6] = {
+                  sigma[0][0], sigma[1][1], sigma[2][2], sigma[0][1], sigma[0][2], sigma[1][2]};
+              for (unsigned int i = 0; i < 6; ++i)
+                shapes(k, 6 * p + i) = c[i];
+            }
+        r.station_names.push_back(station.name());
+        r.station_stresses.push_back(std::move(shapes));
+      }
     std::string rom_file = input.get_path("Reduction/Output file");
     if (rom_file.empty())
       rom_file = dir + "/" + body + ".rom.h5";
@@ -739,8 +782,9 @@ namespace flexmbd
       }
     out << "  reduced " << body << ": " << rom->n_boundary() << " constraint + " << rom->n_normal()
         << " fixed-interface modes (up to "
-        << (rom->n_normal() ? rom->fixed_interface_frequencies().back() : 0.0) << " Hz) -> "
-        << rom_file << '\n';
+        << (rom->n_normal() ? rom->fixed_interface_frequencies().back() : 0.0) << " Hz), "
+        << r.station_names.size() << " stress stations (" << r.station_stresses.size()
+        << " stress-shape tables) -> " << rom_file << '\n';
     for (unsigned int k = 6; k < std::min(rom->size(), 12u); ++k)
       out << "  mode " << std::setw(3) << k + 1 << "  " << std::setprecision(8)
           << rom->modal_frequency(k) << " Hz\n";
@@ -897,6 +941,10 @@ namespace flexmbd
     integrator.initialize(state);
     record.integrator = integrator.describe();
     out << "  integrator  " << record.integrator << '\n';
+    if (integrator.frequencies().couplings >= 0.99 * integrator.frequencies().element)
+      out << "  note: the joint penalties set the stable increment (their own omega is the "
+             "largest); their penalty factor scales dt_crit as 1/sqrt(gamma) — about 3 keeps "
+             "it at the elements' own on the three-bar (doc/benchmarks.md)\n";
 
     const bool   fixed = input.get("Explicit/Increment") == "Fixed";
     const double dt0   = input.get_double("Time integration/Time step size");

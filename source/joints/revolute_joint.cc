@@ -187,10 +187,13 @@ namespace flexmbd
   double
   RevoluteJoint::tilt(const Vector<double> &u) const
   {
-    double g2 = 0;
-    for (unsigned int k = 3; k < 6; ++k)
-      g2 += std::pow(value(rows[k], u), 2);
-    return std::sqrt(g2);
+    // The axis misalignment proper: the part of g_d normal to the axis. (Its part along e is
+    // the difference of the two faces' through-thickness strain, which the director rows also
+    // hold to zero; it is no rotation.)
+    Tensor<1, 3> g;
+    for (unsigned int k = 0; k < 3; ++k)
+      g[k] = value(rows[3 + k], u);
+    return (g - (g * a->axis()) * a->axis()).norm();
   }
 
   Tensor<1, 3>

@@ -81,6 +81,17 @@ namespace flexmbd
       return missing.empty() ? "" : "missing" + missing;
     }
 
+    bool
+    dataset_exists(const std::string &file, const std::string &name)
+    {
+      const hid_t id = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      if (id < 0)
+        return false;
+      const bool exists = H5Lexists(id, name.c_str(), H5P_DEFAULT) > 0;
+      H5Fclose(id);
+      return exists;
+    }
+
     std::string
     join(const std::vector<std::string> &names)
     {
@@ -122,6 +133,10 @@ namespace flexmbd
         for (unsigned int i = 0; i < n_dofs; ++i)
           T(k, i) = basis[k][i];
       h5.write_dataset("basis", T);
+      h5.write_dataset("modal_damping_ratios", modal_damping);
+      h5.set_attribute("stations", join(station_names));
+      for (unsigned int s = 0; s < station_names.size(); ++s)
+        h5.write_dataset("station_stress_" + station_names[s], station_stresses[s]);
     }
     std::filesystem::rename(partial, file);
   }
@@ -164,6 +179,16 @@ namespace flexmbd
         if (r.n_normal > 0)
           r.fixed_interface_frequencies =
               h5.open_dataset("fixed_interface_frequencies").read<std::vector<double>>();
+        r.modal_damping = h5.open_dataset("modal_damping_ratios").read<std::vector<double>>();
+        const std::string stations = h5.get_attribute<std::string>("stations");
+        if (!stations.empty())
+          r.station_names = text::split(stations, ',');
+        for (const auto &name : r.station_names)
+          if (!dataset_exists(file, "station_stress_" + name))
+            throw std::runtime_error("missing dataset 'station_stress_" + name + "'");
+        for (const auto &name : r.station_names)
+          r.station_stresses.push_back(
+              h5.open_dataset("station_stress_" + name).read<FullMatrix<double>>());
         const auto T = h5.open_dataset("basis").read<FullMatrix<double>>();
         for (unsigned int k = 0; k < T.m(); ++k)
           {

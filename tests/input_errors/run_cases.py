@@ -104,6 +104,8 @@ cases += [
      ['bar_reduction.prm', 'Reduction/Number of normal modes', '100000']),
     ('reduction interface naming a missing face', reduction, ['--set', 'Reduction/Interfaces=BAR_LEFT, BAR_TOP'], 2,
      ['bar_reduction.prm', 'Reduction/Interfaces', "'BAR_TOP'"]),
+    ('reduction with a bad modal damping', reduction, ['--set', 'Reduction/Modal damping=often'], 2,
+     ['bar_reduction.prm', 'Reduction/Modal damping', 'often']),
     ('reduction of an unknown body', reduction, ['--set', 'Reduction/Body=ARM'], 2,
      ['Reduction/Body', "'ARM'"]),
     ('reduction interface on another body', three_bar, coarse + [

@@ -14,6 +14,7 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/body/solid_model.h>
 #include <flexmbd/materials/st_venant_kirchhoff.h>
+#include <flexmbd/postprocessing/stress_station.h>
 #include <flexmbd/rom/craig_bampton.h>
 #include <flexmbd/rom/modal_analysis.h>
 #include <flexmbd/rom/reduced_model.h>
@@ -145,6 +146,52 @@ main(int argc, char **argv)
   file_model.fixed_interface_frequencies = rom.fixed_interface_frequencies();
   for (unsigned int k = 0; k < rom.size(); ++k)
     file_model.basis.push_back(rom.basis_vector(k));
+  file_model.modal_damping.assign(rom.size(), 0.01);
+  // A stress station at mid-span: the small-strain stress shapes of the basis; the static
+  // solution above recovered from them must give beam theory's bending stress 6 M / a^3.
+  const StressStation         mid(model,
+                          "MID",
+                          Point<3>(L / 2, 0, 0),
+                          Tensor<1, 3>({1, 0, 0}),
+                          Tensor<1, 3>({0, 1, 0}),
+                          a / 2,
+                          a / 2,
+                          5);
+  const auto                 &samples = mid.sample_points();
+  FullMatrix<double>          shapes(rom.size(), 6 * samples.size());
+  const SymmetricTensor<4, 3> C0 = material->linear_elasticity_tensor();
+  for (unsigned int k = 0; k < rom.size(); ++k)
+    for (unsigned int p = 0; p < samples.size(); ++p)
+      {
+        const SymmetricTensor<2, 3> sigma =
+            C0 * symmetrize(samples[p].gradient(rom.basis_vector(k)));
+        const double c[6] = {
+            sigma[0][0], sigma[1][1], sigma[2][2], sigma[0][1], sigma[0][2], sigma[1][2]};
+        for (unsigned int i = 0; i < 6; ++i)
+          shapes(k, 6 * p + i) = c[i];
+      }
+  file_model.station_names    = {"MID"};
+  file_model.station_stresses = {shapes};
+  double largest_vm           = 0.0;
+  for (unsigned int p = 0; p < samples.size(); ++p)
+    {
+      SymmetricTensor<2, 3> sigma;
+      for (unsigned int j = 0; j < 6; ++j)
+        {
+          const unsigned int k = 6 + j; // the B coordinates' constraint modes
+          sigma[0][0] += q[j] * shapes(k, 6 * p + 0);
+          sigma[1][1] += q[j] * shapes(k, 6 * p + 1);
+          sigma[2][2] += q[j] * shapes(k, 6 * p + 2);
+          sigma[0][1] += q[j] * shapes(k, 6 * p + 3);
+          sigma[0][2] += q[j] * shapes(k, 6 * p + 4);
+          sigma[1][2] += q[j] * shapes(k, 6 * p + 5);
+        }
+      largest_vm = std::max(largest_vm, von_mises_stress(sigma));
+    }
+  test::check_close("modal stress recovery at mid-span: max von Mises vs 6 M / a^3 (MPa)",
+                    largest_vm,
+                    6 * M0 / std::pow(a, 3),
+                    0.01);
   file_model.save("bar.rom.h5");
   const ReducedModel back    = ReducedModel::load("bar.rom.h5");
   double             largest = 0.0;
@@ -161,6 +208,12 @@ main(int argc, char **argv)
     }
   test::check_below("file round trip: largest difference", largest, 0.0);
   test::check_below("file round trip: interfaces -count", -double(back.interface_names.size()), -2);
+  double stress_difference = 0.0;
+  for (unsigned int i = 0; i < shapes.m(); ++i)
+    for (unsigned int j = 0; j < shapes.n(); ++j)
+      stress_difference =
+          std::max(stress_difference, std::abs(back.station_stresses[0](i, j) - shapes(i, j)));
+  test::check_below("file round trip: station stress shapes", stress_difference, 0.0);
   const auto expect_input_error = [](const std::string &what, const std::string &file) {
     bool caught = false;
     try

@@ -34,6 +34,10 @@ namespace flexmbd
                 const std::string                                        &directory,
                 const std::string                                        &mesh_file);
 
+    /** The stress stations the .prm names (Stations), checked against the mesh. */
+    static std::vector<StressStation>
+    build_stations(const ModelInput &input, const SolidModel &solid);
+
     /** One history row at @p state with the energies @p e. */
     void
     write_row(const IntegrationState &state, const EnergyAccount &e);

@@ -34,6 +34,12 @@ namespace flexmbd
     {
       return station_name;
     }
+    /** The section's sample points (n x n). */
+    const std::vector<FieldSampler> &
+    sample_points() const
+    {
+      return samples;
+    }
 
   private:
     std::string               station_name;

@@ -32,6 +32,13 @@ namespace flexmbd
     std::vector<double>                 modal_eigenvalues;               ///< lambda_k (1/s^2)
     std::vector<double>                 fixed_interface_frequencies;     ///< Hz
     std::vector<dealii::Vector<double>> basis;                           ///< T's columns
+    /** Modal damping ratio of each orthonormal mode (0 for the rigid ones). */
+    std::vector<double> modal_damping;
+    /** Stress stations on the body and, per station, the small-strain stress shapes
+     *  C_0 : sym(grad t_k) of every basis vector t_k at the section's samples: row k holds
+     *  (s_xx, s_yy, s_zz, s_xy, s_xz, s_yz) of sample 0, then of sample 1, ... */
+    std::vector<std::string>                station_names;
+    std::vector<dealii::FullMatrix<double>> station_stresses;
 
     unsigned int
     n_boundary() const
