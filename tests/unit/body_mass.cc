@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "check.h"
+#include "three_bar_mesh.h"
 
 using namespace dealii;
 using namespace flexmbd;
@@ -21,20 +22,14 @@ main(int argc, char **argv)
 {
   // The Trilinos-backed solvers need MPI, even serially.
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const Point<3> A(0, 0, 0), D(250, 0, 0), B(0, 400, 0), C(475.04675423, 468.77922139, 0);
+  using test::A, test::B, test::C, test::D;
   const std::map<std::string, double> length = {
       {"P", A.distance(B)}, {"Q", B.distance(C)}, {"L", D.distance(C)}};
   const double rho = 7.8e-9, a = 10.0;
   for (const auto &[n_across, degree] : std::vector<std::pair<int, unsigned int>>{{1, 2}, {2, 1}})
     {
-      const std::string msh = GmshMesher::mesh(FLEXMBD_SOURCE_DIR "/meshes/three_bar.geo",
-                                               {{"n_along", 8}, {"n_across", double(n_across)}},
-                                               "meshes");
-      Triangulation<3>  tria;
-      GridIn<3>         grid_in;
-      grid_in.attach_triangulation(tria);
-      std::ifstream in(msh);
-      grid_in.read_msh(in);
+      Triangulation<3>    tria;
+      const std::string   msh = test::read_three_bar_mesh(tria, 8, n_across);
       const PhysicalNames names(msh);
       auto                material = std::make_shared<StVenantKirchhoff>(70000, 0.29, rho);
       std::vector<SolidModel::Body> bodies;

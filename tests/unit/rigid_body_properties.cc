@@ -14,6 +14,7 @@
 #include <fstream>
 
 #include "check.h"
+#include "three_bar_mesh.h"
 
 using namespace dealii;
 using namespace flexmbd;
@@ -22,7 +23,7 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const Point<3> A(0, 0, 0), D(250, 0, 0), B(0, 400, 0), C(475.04675423, 468.77922139, 0);
+  using test::A, test::B, test::C, test::D;
   const std::map<std::string, std::pair<Point<3>, Point<3>>> ends = {
       {"P", {A, B}}, {"Q", {B, C}}, {"L", {D, C}}};
   const double      rho = 7.8e-9, a = 10.0;
