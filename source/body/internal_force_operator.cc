@@ -65,29 +65,21 @@ namespace flexmbd
     data.mapping_update_flags  = update_gradients | update_JxW_values;
     matrix_free.reinit(mapping, dofs, no_constraints, QGauss<1>(degree + 1), data);
 
-    for (const auto &cell : dofs.active_cell_iterators())
-      {
-        double shortest = std::numeric_limits<double>::max();
-        for (unsigned int l = 0; l < cell->n_lines(); ++l)
-          shortest = std::min(shortest, cell->line(l)->diameter());
-        cell_length.push_back(shortest / degree);
-      }
     const unsigned int n_batches = matrix_free.n_cell_batches();
     // One range of cells per thread, at least 8 batches each.
     const unsigned int n_threads =
         std::max(1u, std::min(MultithreadInfo::n_threads(), n_batches / 8));
     thread_forces.resize(n_threads - 1);
     batch_material.resize(n_batches);
-    batch_length.resize(n_batches);
     batch_parameters.resize(n_batches);
-    all_st_venant_kirchhoff = formulation != Formulation::geometrically_linear;
+    linear_kinematics       = formulation == Formulation::geometrically_linear;
+    all_st_venant_kirchhoff = !linear_kinematics;
     for (unsigned int b = 0; b < n_batches; ++b)
       for (unsigned int lane = 0; lane < matrix_free.n_active_entries_per_cell_batch(b); ++lane)
         {
           const auto      cell = matrix_free.get_cell_iterator(b, lane);
           const Material *mat  = materials.at(cell->material_id());
           batch_material[b].push_back(mat);
-          batch_length[b].push_back(cell_length[cell->active_cell_index()]);
           if (dynamic_cast<const StVenantKirchhoff *>(mat) == nullptr)
             all_st_venant_kirchhoff = false;
           auto &p            = batch_parameters[b];
@@ -95,7 +87,10 @@ namespace flexmbd
           p.mu[lane]         = mat->mu();
           p.density[lane]    = mat->density();
           p.wave_speed[lane] = mat->dilatational_wave_speed();
-          p.length[lane]     = cell_length[cell->active_cell_index()];
+          double shortest    = std::numeric_limits<double>::max();
+          for (unsigned int l = 0; l < cell->n_lines(); ++l)
+            shortest = std::min(shortest, cell->line(l)->diameter());
+          p.length[lane] = shortest / degree;
         }
   }
 
@@ -138,10 +133,9 @@ namespace flexmbd
     const unsigned int n = u.size();
     for (Vector<double> *f : {&elastic, &damping, &bulk_viscosity})
       f->reinit(n);
-    const bool with_damping = beta_R != 0.0;
-    const bool with_bulk    = bulk.linear != 0.0 || b2 != 0.0;
-    const bool linear       = !kernel->uses_current_configuration() &&
-                        dynamic_cast<const GeometricallyLinearKernel *>(kernel.get()) != nullptr;
+    const bool          with_damping = beta_R != 0.0;
+    const bool          with_bulk    = bulk.linear != 0.0 || b2 != 0.0;
+    const bool          linear       = linear_kinematics;
     std::vector<double> batch_energy(matrix_free.n_cell_batches(), 0.0);
     std::atomic<bool>   inverted{false};
 
@@ -248,7 +242,7 @@ namespace flexmbd
                           }
                         const Tensor<2, 3> F_inv_T = transpose(invert(F));
                         const double       rate    = scalar_product(F_inv_T, H_dot);
-                        const double       L_e     = batch_length[batch][lane];
+                        const double       L_e     = batch_parameters[batch].length[lane];
                         const double       q_bv    = mat.density() * L_e * rate *
                                             (bulk.linear * mat.dilatational_wave_speed() -
                                              b2 * b2 * L_e * std::min(0.0, rate));

@@ -208,10 +208,11 @@ namespace flexmbd
   double
   RevoluteJoint::reaction_moment(const Vector<double> &u) const
   {
-    double m2 = 0;
-    for (unsigned int k = 3; k < 6; ++k)
-      m2 += std::pow(rows[k].kappa * value(rows[k], u), 2);
-    return std::sqrt(m2);
+    // The moment that holds the axes aligned: the penalty on the normal part of g_d (tilt()).
+    Tensor<1, 3> m;
+    for (unsigned int k = 0; k < 3; ++k)
+      m[k] = rows[3 + k].kappa * value(rows[3 + k], u);
+    return (m - (m * a->axis()) * a->axis()).norm();
   }
 
   double

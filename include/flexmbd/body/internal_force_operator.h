@@ -77,14 +77,6 @@ namespace flexmbd
       return beta_R != 0.0 || bulk.linear != 0.0 || bulk.quadratic != 0.0;
     }
 
-    /** L_e of each active cell (shortest edge over the degree: the node spacing), in
-     *  the DoFHandler's cell order. */
-    const std::vector<double> &
-    characteristic_lengths() const
-    {
-      return cell_length;
-    }
-
   private:
     template <int degree>
     double
@@ -100,8 +92,8 @@ namespace flexmbd
     std::unique_ptr<KinematicsKernel> kernel;
     double                            beta_R;
     BulkViscosity                     bulk;
-    std::vector<double>               cell_length; ///< per active cell
-    /** Per cell batch, one lane each: what the St. Venant-Kirchhoff fast path needs. */
+    /** Per cell batch, one lane each: material constants and L_e (shortest edge over the
+     *  degree: the node spacing). */
     struct LaneParameters
     {
       dealii::VectorizedArray<double> lambda = 0.0, mu = 0.0, density = 0.0, wave_speed = 0.0,
@@ -115,8 +107,8 @@ namespace flexmbd
     };
     mutable std::vector<ThreadForces> thread_forces;
     bool                              all_st_venant_kirchhoff = false; ///< and not linear
-    /** Per cell batch and lane: material, L_e. */
+    bool                              linear_kinematics       = false;
+    /** Per cell batch and lane: the material (generic path). */
     std::vector<std::vector<const Material *>> batch_material;
-    std::vector<std::vector<double>>           batch_length;
   };
 } // namespace flexmbd

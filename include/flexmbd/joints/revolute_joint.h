@@ -70,13 +70,14 @@ namespace flexmbd
     /** |g_t|: the translational violation (length). */
     double
     gap(const dealii::Vector<double> &u) const;
-    /** |g_d|: the axis misalignment (rad, for small values). */
+    /** The axis misalignment: the part of g_d normal to the axis (rad, for small values). */
     double
     tilt(const dealii::Vector<double> &u) const;
     /** Force the joint applies to body a: -kappa g_t (force); body b gets the opposite. */
     Tensor<1, 3>
     reaction_force(const dealii::Vector<double> &u) const;
-    /** Magnitude of the moment that holds the axes together, kappa I_zeta |g_d| (force length). */
+    /** Magnitude of the moment that holds the axes aligned: kappa I_zeta times the normal
+     *  part of g_d (force length). */
     double
     reaction_moment(const dealii::Vector<double> &u) const;
     /** Relative rotation angle about the axis, theta_a - theta_b, in (-pi, pi]. */
