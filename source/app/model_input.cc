@@ -92,6 +92,26 @@ namespace flexmbd
                         "7.8e-9",
                         Patterns::Double(),
                         "Mass density (t/mm^3 in the mm-t-s system), > 0.");
+      prm.declare_entry("Multibody model",
+                        "Reduced",
+                        Patterns::Selection("Reduced|Rigid"),
+                        "Multibody schemes: Reduced, a Craig-Bampton body in a floating frame; "
+                        "Rigid, mass, centre and inertia integrated from its mesh.");
+      prm.declare_entry("Reduced model file",
+                        "",
+                        Patterns::Anything(),
+                        "Reduced: the body's reduced-model file (doc/formats.md), relative to "
+                        "the .prm; it must have been reduced from the same mesh and material "
+                        "with every face the joints, moments and face probes use as an "
+                        "interface. Empty: reduce the body at the start of the run (subsection "
+                        "Reduction's shift and modal damping) and write BODY.rom.h5 in the "
+                        "output directory.");
+      prm.declare_entry("Number of normal modes",
+                        "4",
+                        Patterns::Integer(0),
+                        "Reduced, when reduced in the run: N fixed-interface modes besides the "
+                        "6 per interface constraint modes (6 of those become the frame's rigid "
+                        "motion; 6 x interfaces - 6 + N flexible modes).");
     }
 
     void
@@ -357,14 +377,18 @@ namespace flexmbd
     prm.declare_entry(
         "Scheme",
         "HHT",
-        Patterns::Selection("HHT|Newmark|Static|Central difference|Frequency|Reduction"),
+        Patterns::Selection("HHT|Newmark|Static|Central difference|Frequency|Reduction|Multibody "
+                            "HHT|Multibody BDF"),
         "HHT-alpha (Abaqus' convention), Newmark (beta, gamma), static load "
         "stepping over the same time axis, explicit central differences with a "
         "lumped mass (settings in subsection Explicit), or Frequency: the "
         "eigenfrequencies and mode shapes of the model linearized at t = 0, "
         "joints and supports included (subsection Frequency; no time stepping), "
         "or Reduction: the Craig-Bampton reduction of one body to a reduced-model "
-        "file (subsection Reduction).");
+        "file (subsection Reduction), or Multibody HHT / Multibody BDF: the model as "
+        "rigid and reduced (floating-frame) bodies with joints as constraints, by "
+        "HHT-alpha (HHT alpha, Time step size) or by SUNDIALS IDA's variable-order "
+        "BDF (subsection Multibody).");
     prm.declare_entry("End time", "1", Patterns::Double(0), "Simulated end time (s), > 0.");
     prm.declare_entry(
         "Time step size", "1e-3", Patterns::Double(0), "The (initial) increment (s), > 0.");
@@ -456,6 +480,31 @@ namespace flexmbd
                       "true",
                       Patterns::Bool(),
                       "Write the orthonormalized modes' shapes to reduced_modes.pvd.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Multibody");
+    prm.declare_entry("Relative tolerance",
+                      "1e-8",
+                      Patterns::Double(0),
+                      "Multibody BDF: IDA's relative error tolerance.");
+    prm.declare_entry("Absolute tolerance",
+                      "1e-8",
+                      Patterns::Double(0),
+                      "Multibody BDF: IDA's absolute tolerance on positions (length), Euler "
+                      "parameters and modal coordinates; velocities get 1000 x this.");
+    prm.declare_entry(
+        "Maximum order", "5", Patterns::Integer(1, 5), "Multibody BDF: the highest BDF order.");
+    prm.declare_entry("Newton tolerance",
+                      "1e-9",
+                      Patterns::Double(0),
+                      "Multibody HHT: Newton stops when beta h^2 |da| and the constraint "
+                      "violation are below this (length, rad).");
+    prm.declare_entry("Redundancy tolerance",
+                      "1e-9",
+                      Patterns::Double(0),
+                      "A joint equation whose Jacobian row, less its part in the span of the "
+                      "rows before it, is below this x its norm is redundant and dropped "
+                      "(found once, at t = 0).");
     prm.leave_subsection();
 
     prm.enter_subsection("Explicit");

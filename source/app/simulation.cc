@@ -509,6 +509,11 @@ namespace flexmbd
         run_reduction(dir);
         return;
       }
+    if (input.get("Time integration/Scheme").rfind("Multibody", 0) == 0)
+      {
+        run_multibody(dir);
+        return;
+      }
     IntegrationState state = initial_state();
     ModelOutput      output(input, *solid, *names, joints, drivers, dir, mesh_file);
     RunRecord        record;
@@ -640,30 +645,17 @@ namespace flexmbd
         << " s wall\n";
   }
 
-  void
-  Simulation::run_reduction(const std::string &dir)
+  Simulation::Reduction
+  Simulation::reduce_body(const std::string                              &body,
+                          const std::vector<std::shared_ptr<Attachment>> &faces,
+                          const unsigned int                              n_normal_modes,
+                          const std::string                              &context)
   {
-    const std::string file  = input.file();
-    const auto        start = std::chrono::steady_clock::now();
-    const std::string body  = input.get("Reduction/Body");
-    check_input(body_ids.count(body) > 0,
-                file + ": Reduction/Body: '" + body + "' is not one of the Bodies");
-    const material_id  id   = body_ids.at(body);
-    const Tensor<1, 3> axis = text::parse_point(input.get("Reduction/Interface axis"),
-                                                file + ": Reduction/Interface axis");
-    check_input(axis.norm() > 0.0, file + ": Reduction/Interface axis has zero length");
-    std::vector<std::shared_ptr<Attachment>> faces;
-    std::vector<InterfaceCoordinates>        interfaces;
-    const auto                               names_list = input.get_list("Reduction/Interfaces");
-    check_input(!names_list.empty(), file + ": Reduction/Interfaces: name at least one face");
-    for (const auto &face : names_list)
-      {
-        const std::string ctx = file + ": Reduction/Interfaces";
-        faces.push_back(solid->make_attachment(face, names->tag(face, 2, ctx), axis));
-        check_input(faces.back()->body() == id,
-                    ctx + ": face '" + face + "' is not on body " + body);
-        interfaces.emplace_back(*faces.back());
-      }
+    const std::string                 file = input.file();
+    const material_id                 id   = body_ids.at(body);
+    std::vector<InterfaceCoordinates> interfaces;
+    for (const auto &face : faces)
+      interfaces.emplace_back(*face);
 
     // The body alone at its reference state, free: other bodies' DoFs, prescribed DoFs and
     // the joints excluded (joints act on the interface coordinates in the multibody model).
@@ -672,28 +664,28 @@ namespace flexmbd
     for (unsigned int i = 0; i < excluded.size(); ++i)
       excluded[i] = excluded[i] || solid->is_prescribed(i);
     CraigBampton::Parameters cp;
-    cp.n_normal_modes  = input.get_integer("Reduction/Number of normal modes");
+    cp.n_normal_modes  = n_normal_modes;
     cp.shift_frequency = input.get_double("Reduction/Shift frequency");
-    std::unique_ptr<CraigBampton> rom;
+    Reduction result;
     try
       {
-        rom = std::make_unique<CraigBampton>(K, solid->mass(), excluded, interfaces, cp);
+        result.rom = std::make_unique<CraigBampton>(K, solid->mass(), excluded, interfaces, cp);
       }
     catch (const InputError &e)
       {
-        throw InputError(file + ": " + e.what());
+        throw InputError(file + ": " + context + ": " + e.what());
       }
-
-    ReducedModel r;
-    const auto  &mat = solid->material(id);
-    r.body           = body;
-    r.mesh           = mesh_file;
-    r.youngs_modulus = mat.youngs_modulus();
-    r.poissons_ratio = mat.poissons_ratio();
-    r.density        = mat.density();
-    r.degree         = solid->degree();
-    r.n_dofs         = solid->n_dofs();
-    r.n_normal       = rom->n_normal();
+    const auto   &rom = result.rom;
+    ReducedModel &r   = result.model;
+    const auto   &mat = solid->material(id);
+    r.body            = body;
+    r.mesh            = mesh_file;
+    r.youngs_modulus  = mat.youngs_modulus();
+    r.poissons_ratio  = mat.poissons_ratio();
+    r.density         = mat.density();
+    r.degree          = solid->degree();
+    r.n_dofs          = solid->n_dofs();
+    r.n_normal        = rom->n_normal();
     for (const auto &f : faces)
       {
         r.interface_names.push_back(f->name());
@@ -751,7 +743,36 @@ namespace flexmbd
         r.station_names.push_back(station.name());
         r.station_stresses.push_back(std::move(shapes));
       }
-    std::string rom_file = input.get_path("Reduction/Output file");
+    return result;
+  }
+
+  void
+  Simulation::run_reduction(const std::string &dir)
+  {
+    const std::string file  = input.file();
+    const auto        start = std::chrono::steady_clock::now();
+    const std::string body  = input.get("Reduction/Body");
+    check_input(body_ids.count(body) > 0,
+                file + ": Reduction/Body: '" + body + "' is not one of the Bodies");
+    const material_id  id   = body_ids.at(body);
+    const Tensor<1, 3> axis = text::parse_point(input.get("Reduction/Interface axis"),
+                                                file + ": Reduction/Interface axis");
+    check_input(axis.norm() > 0.0, file + ": Reduction/Interface axis has zero length");
+    std::vector<std::shared_ptr<Attachment>> faces;
+    const auto                               names_list = input.get_list("Reduction/Interfaces");
+    check_input(!names_list.empty(), file + ": Reduction/Interfaces: name at least one face");
+    for (const auto &face : names_list)
+      {
+        const std::string ctx = file + ": Reduction/Interfaces";
+        faces.push_back(solid->make_attachment(face, names->tag(face, 2, ctx), axis));
+        check_input(faces.back()->body() == id,
+                    ctx + ": face '" + face + "' is not on body " + body);
+      }
+    Reduction reduction = reduce_body(
+        body, faces, input.get_integer("Reduction/Number of normal modes"), "Reduction");
+    const auto   &rom      = reduction.rom;
+    ReducedModel &r        = reduction.model;
+    std::string   rom_file = input.get_path("Reduction/Output file");
     if (rom_file.empty())
       rom_file = dir + "/" + body + ".rom.h5";
     r.save(rom_file);

@@ -7,6 +7,8 @@
 #include <flexmbd/body/solid_model.h>
 #include <flexmbd/loads/amplitude.h>
 #include <flexmbd/mesh/physical_names.h>
+#include <flexmbd/rom/craig_bampton.h>
+#include <flexmbd/rom/reduced_model.h>
 #include <flexmbd/time_integration/implicit_integrator.h>
 
 #include <chrono>
@@ -71,6 +73,21 @@ namespace flexmbd
     /** Scheme = Reduction: Craig–Bampton reduction of one body to its reduced-model file. */
     void
     run_reduction(const std::string &directory);
+    /** A body reduced free at its reference state, with its stress shapes at the stations. */
+    struct Reduction
+    {
+      ReducedModel                  model;
+      std::unique_ptr<CraigBampton> rom;
+    };
+    Reduction
+    reduce_body(const std::string                              &body,
+                const std::vector<std::shared_ptr<Attachment>> &faces,
+                unsigned int                                    n_normal_modes,
+                const std::string                              &context);
+    /** Schemes Multibody HHT and Multibody BDF: the model as rigid and reduced bodies
+     *  (source/app/multibody_run.cc). */
+    void
+    run_multibody(const std::string &directory);
     /** One progress line, at most every Output/Progress interval wall seconds. */
     void
     report_progress(const IntegrationState &state,

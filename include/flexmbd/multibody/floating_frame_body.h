@@ -1,0 +1,164 @@
+#pragma once
+
+#include <deal.II/base/tensor.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <string>
+#include <vector>
+
+namespace flexmbd
+{
+  using dealii::FullMatrix;
+  using dealii::Tensor;
+  using dealii::Vector;
+
+  /** Where a body is: frame origin R (global), frame rotation A, modal coordinates eta. */
+  struct BodyPose
+  {
+    Tensor<1, 3>   R;
+    Tensor<2, 3>   A;
+    Vector<double> eta;
+  };
+
+  /**
+   * One body of the multibody model in the floating frame of reference (FFRF; Shabana,
+   * "Dynamics of Multibody Systems", Ch. 5; doc/theory.md Sec. 10). A material point at
+   * X moves to r = R + A (u0(X) + Phi(X) eta), u0 = X - X0 its place in the frame (X0, the
+   * frame origin, is the body's centre of mass; the frame starts parallel to the global axes).
+   * Velocities are v = (R', omega, eta') with omega the body-frame angular velocity.
+   *
+   * The mass matrix and the quadratic-velocity forces follow from the inertia invariants
+   * int rho f_i g_j dV of the fields f, g in {u0, Phi_1 .. Phi_n} (component i of f, j of g),
+   * computed exactly from the FE consistent mass of the same mesh: every term of M(eta) and of
+   * the quadratic-velocity vector is a contraction of these with eta and eta'. A rigid body is
+   * the case n = 0, with its mass and inertia from the mesh (RigidBodyProperties).
+   *
+   * The flexible modes are the orthonormalized Craig–Bampton modes without the six rigid ones:
+   * mass-orthonormal (int rho Phi_k . Phi_l = delta_kl) and mass-orthogonal to the rigid motions
+   * (the frame is a linearized mean-axis frame), with stiffness lambda_k = omega_k^2 and modal
+   * damping 2 zeta_k omega_k.
+   */
+  class FloatingFrameBody
+  {
+  public:
+    /** An attachment face: its reference point in the frame and its modal kinematics. */
+    struct Interface
+    {
+      std::string        name;
+      Tensor<1, 3>       offset;            ///< reference point - X0 (frame axes)
+      FullMatrix<double> translation_modes; ///< 3 x n: mean face translation per mode
+      FullMatrix<double> rotation_modes;    ///< 3 x n: small face rotation per mode
+    };
+
+    /** A rigid body: mass @p m, centre @p X0, inertia @p J about it (global axes). */
+    FloatingFrameBody(const std::string  &name,
+                      double              m,
+                      const Tensor<1, 3> &X0,
+                      const Tensor<2, 3> &J);
+
+    /**
+     * A flexible body. @p mass is the FE consistent mass (block-diagonal in the components),
+     * @p component the component of each DoF, @p on_body whether a DoF belongs to the body,
+     * @p position the field X (the DoF values of the identity), @p modes the flexible mode
+     * fields, @p eigenvalues their omega^2 and @p damping their damping ratios.
+     */
+    FloatingFrameBody(const std::string                  &name,
+                      const Tensor<1, 3>                 &X0,
+                      const dealii::SparseMatrix<double> &mass,
+                      const std::vector<unsigned int>    &component,
+                      const std::vector<bool>            &on_body,
+                      const Vector<double>               &position,
+                      const std::vector<Vector<double>>  &modes,
+                      const std::vector<double>          &eigenvalues,
+                      const std::vector<double>          &damping);
+
+    void
+    add_interface(Interface face);
+
+    const std::string &
+    name() const
+    {
+      return body_name;
+    }
+    unsigned int
+    n_modes() const
+    {
+      return n;
+    }
+    /** 6 + n. */
+    unsigned int
+    n_velocities() const
+    {
+      return 6 + n;
+    }
+    double
+    mass() const
+    {
+      return m;
+    }
+    const Tensor<1, 3> &
+    origin() const
+    {
+      return X0;
+    }
+    const std::vector<Interface> &
+    interfaces() const
+    {
+      return faces;
+    }
+    /** Index of the interface @p face, or -1. */
+    int
+    find_interface(const std::string &face) const;
+
+    /** The body's mass matrix at @p pose, written into @p M at (offset, offset). */
+    void
+    add_mass_matrix(const BodyPose &pose, FullMatrix<double> &M, unsigned int offset) const;
+
+    /**
+     * Adds to @p Q at @p offset the body's internal generalized forces at (pose, v): the
+     * quadratic-velocity forces (centrifugal, Coriolis, gyroscopic), the modal elastic forces
+     * -lambda eta and the modal damping -2 zeta omega eta'.
+     */
+    void
+    add_forces(const BodyPose       &pose,
+               const Vector<double> &v,
+               Vector<double>       &Q,
+               unsigned int          offset) const;
+
+    /** 1/2 eta^T Lambda eta. */
+    double
+    strain_energy(const BodyPose &pose) const;
+    /** eta'^T D eta' (the power the modal damping takes out). */
+    double
+    damping_power(const Vector<double> &v, unsigned int offset) const;
+
+  private:
+    /** Gram tensors of the fields (index 0: u0, k = 1..n: Phi_k). */
+    double &
+    gram(unsigned int a, unsigned int i, unsigned int b, unsigned int j)
+    {
+      return G[((a * 3 + i) * (n + 1) + b) * 3 + j];
+    }
+    double
+    gram(unsigned int a, unsigned int i, unsigned int b, unsigned int j) const
+    {
+      return G[((a * 3 + i) * (n + 1) + b) * 3 + j];
+    }
+    /** U_ij = int rho u_i u_j and Y_ijk = int rho u_i Phi_kj at eta (u = u0 + Phi eta). */
+    void
+    deformed_moments(const Vector<double> &eta, Tensor<2, 3> &U, std::vector<double> &Y) const;
+
+    std::string                 body_name;
+    unsigned int                n = 0;
+    double                      m = 0.0;
+    Tensor<1, 3>                X0;
+    std::vector<double>         G; ///< int rho f_a,i f_b,j, (n+1)^2 x 9
+    std::vector<double>         S; ///< int rho f_a,i, (n+1) x 3 (S_0 = 0: X0 is the centre)
+    std::vector<double>         stiffness, damping_coefficient;
+    std::vector<Interface>      faces;
+    mutable Tensor<2, 3>        U_scratch;
+    mutable std::vector<double> Y_scratch;
+  };
+} // namespace flexmbd

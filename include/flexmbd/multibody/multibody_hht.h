@@ -1,0 +1,83 @@
+#pragma once
+
+#include <deal.II/lac/lapack_full_matrix.h>
+
+#include <flexmbd/multibody/multibody_state.h>
+#include <flexmbd/multibody/multibody_system.h>
+
+namespace flexmbd
+{
+  /**
+   * HHT-alpha for the index-3 multibody DAE, as Adams' HHT integrator does it (Negrut et al.,
+   * J. Comput. Nonlinear Dynam. 2 (2007) 73-85), with the rotations updated on SO(3) (Arnold &
+   * Bruls, Multibody Syst. Dyn. 18 (2007) 185-202), doc/theory.md Sec. 10:
+   *
+   *   dz = h v_n + h^2 ((1/2 - beta) a_n + beta a),    q = q_n (+) dz,
+   *   v  = v_n + h ((1 - gamma) a_n + gamma a),
+   *   M(q) a + (1 + alpha) [B^T lambda - Q](q, v, t) - alpha [B^T lambda - Q]_n = 0,
+   *   Phi(q) / (beta h^2) = 0,
+   *
+   * beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha, alpha in [-1/3, 0]. Newton on (a, lambda)
+   * with the iteration matrix [S (1+alpha) B^T; B 0], S by finite differences of the dynamic
+   * residual in a (one residual per column), factorized by LAPACK and kept over iterations
+   * and steps while it converges (modified Newton).
+   */
+  class MultibodyHHT
+  {
+  public:
+    struct Parameters
+    {
+      double       alpha          = -0.05;
+      double       tolerance      = 1e-9; ///< on beta h^2 |da| and |Phi| (length, rad)
+      unsigned int max_iterations = 10;
+    };
+
+    MultibodyHHT(const MultibodySystem &system, const Parameters &parameters);
+
+    /** The state at rest-consistent start: a and lambda from [M B^T; B 0] at (q0, v0). */
+    void
+    initialize(MultibodyState &state) const;
+
+    /** Advance by @p h; throws SolverError (state unchanged) when Newton fails. */
+    void
+    step(MultibodyState &state, double h);
+
+    unsigned int
+    n_factorizations() const
+    {
+      return factorizations;
+    }
+    unsigned int
+    n_iterations() const
+    {
+      return iterations;
+    }
+
+  private:
+    /** The residual at (a, lambda) of a step from @p s; fills the trial q and v. */
+    void
+    residual(const MultibodyState  &s,
+             double                 h,
+             const Vector<double>  &a,
+             const Vector<double>  &lambda,
+             Vector<double>        &r,
+             std::vector<BodyPose> &q,
+             Vector<double>        &v);
+    void
+    build_matrix(const MultibodyState &s,
+                 double                h,
+                 const Vector<double> &a,
+                 const Vector<double> &lambda);
+
+    const MultibodySystem           &system;
+    Parameters                       p;
+    double                           beta, gamma;
+    dealii::LAPACKFullMatrix<double> S;
+    bool                             have_matrix     = false;
+    double                           matrix_h        = 0.0;
+    unsigned int                     last_iterations = 0;
+    unsigned int                     factorizations = 0, iterations = 0;
+    Vector<double>                   F_n; ///< [B^T lambda - Q] at the last accepted state
+    MultibodySystem::Evaluation      eval;
+  };
+} // namespace flexmbd

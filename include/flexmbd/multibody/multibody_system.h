@@ -1,0 +1,134 @@
+#pragma once
+
+#include <flexmbd/loads/amplitude.h>
+#include <flexmbd/multibody/floating_frame_body.h>
+#include <flexmbd/multibody/revolute_constraint.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flexmbd
+{
+  /**
+   * The multibody model: rigid and FFRF bodies, revolute joints as constraints with Lagrange
+   * multipliers, and moment loads on interfaces (doc/theory.md Sec. 10). It gives the
+   * integrators the index-3 DAE
+   *
+   *   M(q) v' + B(q)^T lambda = Q(q, v, t),    Phi(q) = 0,
+   *
+   * with v = (R', omega, eta') per body, B = dPhi/dq over the virtual displacements
+   * (dR, dpi, deta), and the energies. The equations of a closed loop that are redundant
+   * (three for a planar four-bar of rigid bodies) are found once, at the reference
+   * configuration, by Gram–Schmidt on the rows of B in joint order, and dropped: their
+   * multipliers are not determined, the other joints carry those reactions.
+   */
+  class MultibodySystem
+  {
+  public:
+    struct MomentLoad
+    {
+      std::string                      name;
+      unsigned int                     body = 0, face = 0;
+      Tensor<1, 3>                     moment; ///< global axes
+      std::shared_ptr<const Amplitude> amplitude;
+    };
+
+    /** M, Q at (q, v, t); Phi and B on the kept equations. */
+    struct Evaluation
+    {
+      FullMatrix<double> M, B;
+      Vector<double>     Q, phi;
+    };
+
+    unsigned int
+    add_body(FloatingFrameBody body);
+    void
+    add_joint(RevoluteConstraint joint);
+    void
+    add_moment(MomentLoad load);
+
+    /** Lay out the velocities and find the redundant equations (relative tolerance). */
+    void
+    setup(double redundancy_tolerance);
+
+    unsigned int
+    n_velocities() const
+    {
+      return n_v;
+    }
+    /** The kept constraint equations. */
+    unsigned int
+    n_constraints() const
+    {
+      return active.size();
+    }
+    /** Names of the dropped equations, "JOINT/equation". */
+    const std::vector<std::string> &
+    redundant_equations() const
+    {
+      return dropped;
+    }
+    const std::vector<FloatingFrameBody> &
+    bodies() const
+    {
+      return body_list;
+    }
+    const std::vector<RevoluteConstraint> &
+    joints() const
+    {
+      return joint_list;
+    }
+    unsigned int
+    offset(unsigned int body) const
+    {
+      return offsets[body];
+    }
+    /** Row of equation @p r of joint @p j among the kept ones, or -1 where dropped. */
+    int
+    kept_row(unsigned int j, unsigned int r) const
+    {
+      return row_of[RevoluteConstraint::n_equations * j + r];
+    }
+
+    /** Frames at the centres of mass, parallel to the global axes, eta = 0. */
+    std::vector<BodyPose>
+    reference_configuration() const;
+
+    /** q <- q (+) dz: R += dR, A <- A exp(dpi~), eta += deta. */
+    void
+    advance(std::vector<BodyPose> &q, const Vector<double> &dz) const;
+
+    void
+    evaluate(double                       t,
+             const std::vector<BodyPose> &q,
+             const Vector<double>        &v,
+             Evaluation                  &result) const;
+
+    /** All 5 equations of every joint, for the outputs. */
+    void
+    all_constraints(const std::vector<BodyPose> &q,
+                    Vector<double>              &phi,
+                    FullMatrix<double>          &B) const;
+
+    /** Power of the moment loads at (q, v, t). */
+    double
+    external_power(double t, const std::vector<BodyPose> &q, const Vector<double> &v) const;
+    double
+    strain_energy(const std::vector<BodyPose> &q) const;
+    double
+    damping_power(const Vector<double> &v) const;
+
+  private:
+    std::vector<FloatingFrameBody>  body_list;
+    std::vector<RevoluteConstraint> joint_list;
+    std::vector<MomentLoad>         moments;
+    std::vector<unsigned int>       offsets;
+    unsigned int                    n_v = 0;
+    std::vector<unsigned int>       active; ///< kept equations (index 5 j + r)
+    std::vector<int>                row_of;
+    std::vector<std::string>        dropped;
+    mutable FullMatrix<double>      B_all;
+    mutable Vector<double>          phi_all;
+  };
+} // namespace flexmbd
