@@ -137,7 +137,7 @@ namespace flexmbd
 
     // DoF data for the invariants and the recovery: component and reference position.
     const auto               &dh = solid->dof_handler();
-    std::vector<unsigned int> component(solid->n_dofs());
+    std::vector<unsigned int> component(solid->n_dofs()), x_dof(solid->n_dofs());
     std::vector<Point<3>>     support(solid->n_dofs());
     DoFTools::map_dofs_to_support_points(solid->reference_mapping(), dh, support);
     {
@@ -145,8 +145,13 @@ namespace flexmbd
       for (const auto &cell : dh.active_cell_iterators())
         {
           cell->get_dof_indices(dofs);
+          const auto &fe = dh.get_fe();
           for (unsigned int i = 0; i < dofs.size(); ++i)
-            component[dofs[i]] = dh.get_fe().system_to_component_index(i).first;
+            {
+              const auto [c, base] = fe.system_to_component_index(i);
+              component[dofs[i]]   = c;
+              x_dof[dofs[i]]       = dofs[fe.component_to_system_index(0, base)];
+            }
         }
     }
     Vector<double> position(solid->n_dofs());
@@ -264,7 +269,7 @@ namespace flexmbd
             std::vector<bool> on_body = solid->dofs_outside(id);
             on_body.flip();
             FloatingFrameBody body(
-                name, X0, solid->mass(), component, on_body, position, modes, eigenvalues, damping);
+                name, X0, solid->mass(), component, x_dof, on_body, position, modes, eigenvalues, damping);
             // Interface kinematics from Q: the CB boundary coordinates of a field T c are c's
             // first b entries, (t_x, t_y, t_z, theta_e, theta_h, theta_xi) per interface.
             for (unsigned int f = 0; f < rom->interface_names.size(); ++f)

@@ -431,9 +431,13 @@ namespace flexmbd
       out << "  body " << std::setw(6) << std::left << b.name << std::right << " mass "
           << std::setprecision(10) << solid->mass_of(b.id) << " (" << b.material->name()
           << ", E = " << b.material->youngs_modulus() << ")\n";
+    const bool multibody = input.get("Time integration/Scheme").rfind("Multibody", 0) == 0;
     for (const auto &j : joints)
       out << "  joint " << std::setw(5) << std::left << j->name() << std::right
-          << (j->is_nitsche() ? " Nitsche" : " penalty") << '\n';
+          << (multibody       ? " constraint (Lagrange multipliers)"
+              : j->is_nitsche() ? " Nitsche"
+                                : " penalty")
+          << '\n';
   }
 
   IntegrationState
@@ -666,6 +670,7 @@ namespace flexmbd
     CraigBampton::Parameters cp;
     cp.n_normal_modes  = n_normal_modes;
     cp.shift_frequency = input.get_double("Reduction/Shift frequency");
+    cp.modes_entry     = context + "/Number of normal modes";
     Reduction result;
     try
       {
@@ -673,7 +678,7 @@ namespace flexmbd
       }
     catch (const InputError &e)
       {
-        throw InputError(file + ": " + context + ": " + e.what());
+        throw InputError(file + ": " + e.what());
       }
     const auto   &rom = result.rom;
     ReducedModel &r   = result.model;

@@ -32,6 +32,7 @@ namespace flexmbd
                                        const Tensor<1, 3>                 &centre,
                                        const dealii::SparseMatrix<double> &mass_matrix,
                                        const std::vector<unsigned int>    &component,
+                                       const std::vector<unsigned int>    &x_dof,
                                        const std::vector<bool>            &on_body,
                                        const Vector<double>               &position,
                                        const std::vector<Vector<double>>  &modes,
@@ -47,11 +48,11 @@ namespace flexmbd
     AssertDimension(eigenvalues.size(), n);
     AssertDimension(damping.size(), n);
     const unsigned int n_dofs = position.size();
-    // The fields split by component: f[a][i] holds component i of field a on the body.
+    // int rho f_i g_j for fields of the FE space: the scalar mass matrix between component i of
+    // f and component j of g. M is block-diagonal by components with the scalar mass matrix in
+    // each block, so each component's nodal values are placed on the x DoFs of their nodes.
     std::vector<std::array<Vector<double>, 3>> f(n + 1), Mf(n + 1);
-    std::array<Vector<double>, 3>              one;
-    for (unsigned int i = 0; i < 3; ++i)
-      one[i].reinit(n_dofs);
+    Vector<double>                             one(n_dofs);
     for (unsigned int a = 0; a <= n; ++a)
       for (unsigned int i = 0; i < 3; ++i)
         {
@@ -61,11 +62,11 @@ namespace flexmbd
     for (unsigned int d = 0; d < n_dofs; ++d)
       if (on_body[d])
         {
-          const unsigned int i = component[d];
-          one[i][d]            = 1.0;
-          f[0][i][d]           = position[d] - X0[i];
+          const unsigned int i = component[d], x = x_dof[d];
+          one[x]               = 1.0;
+          f[0][i][x]           = position[d] - X0[i];
           for (unsigned int k = 0; k < n; ++k)
-            f[k + 1][i][d] = modes[k][d];
+            f[k + 1][i][x] = modes[k][d];
         }
     for (unsigned int a = 0; a <= n; ++a)
       for (unsigned int i = 0; i < 3; ++i)
@@ -73,14 +74,14 @@ namespace flexmbd
     for (unsigned int a = 0; a <= n; ++a)
       for (unsigned int i = 0; i < 3; ++i)
         {
-          S[3 * a + i] = one[i] * Mf[a][i];
+          S[3 * a + i] = one * Mf[a][i];
           for (unsigned int b = 0; b <= n; ++b)
             for (unsigned int j = 0; j < 3; ++j)
               gram(a, i, b, j) = f[a][i] * Mf[b][j];
         }
     Vector<double> M1(n_dofs);
-    mass_matrix.vmult(M1, one[0]);
-    m = one[0] * M1;
+    mass_matrix.vmult(M1, one);
+    m = one * M1;
     check_input(m > 0.0, "body " + name + ": no mass on the mesh");
     for (unsigned int k = 0; k < n; ++k)
       damping_coefficient.push_back(2.0 * damping[k] * std::sqrt(std::max(eigenvalues[k], 0.0)));

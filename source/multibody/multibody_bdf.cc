@@ -115,7 +115,9 @@ namespace flexmbd
         v[i] = Y[L.v + i];
     };
 
-    const auto residual = [&](const double          t,
+    unsigned int steps  = 0;
+    double       last_t = state.time;
+    const auto   residual = [&](const double          t,
                               const Vector<double> &Y,
                               const Vector<double> &Yp,
                               Vector<double>       &F) -> int {
@@ -196,7 +198,15 @@ namespace flexmbd
 
     dealii::LAPACKFullMatrix<double> J;
     ida.reinit_vector           = [&](Vector<double> &x) { x.reinit(L.size); };
-    ida.residual                = residual;
+    // IDA's own counters are out of the wrapper's reach: a residual at a new time is a new
+    // step (or a retry after a failed one).
+    ida.residual = [&](const double t, const Vector<double> &Y, const Vector<double> &Yp,
+                       Vector<double> &F) {
+      if (t != last_t)
+        ++steps;
+      last_t = t;
+      return residual(t, Y, Yp, F);
+    };
     ida.differential_components = [&]() { return differential; };
     ida.get_local_tolerances    = [&]() -> Vector<double>    &{ return tolerances; };
     ida.setup_jacobian          = [&](const double          t,
@@ -253,6 +263,7 @@ namespace flexmbd
           state.damping_dissipation = Y[L.work + 1];
           output(state);
         };
-    return ida.solve_dae(y, yp);
+    ida.solve_dae(y, yp);
+    return steps;
   }
 } // namespace flexmbd

@@ -42,7 +42,7 @@ namespace flexmbd
         ModalAnalysis::Parameters mp;
         mp.n_modes         = p.n_normal_modes;
         mp.shift_frequency = p.shift_frequency;
-        mp.modes_entry     = "Reduction/Number of normal modes";
+        mp.modes_entry     = p.modes_entry;
         mp.shift_entry     = "Reduction/Shift frequency";
         const ModalAnalysis fixed(K, M, excluded, mp, rows);
         for (unsigned int k = 0; k < fixed.n_modes(); ++k)

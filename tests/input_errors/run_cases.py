@@ -116,6 +116,36 @@ cases += [
      ['Safety factor', '-0.9']),
 ]
 
+# Multibody: the driven pendulum as a reduced body; a reduced-model file of it with only its
+# hinge face as interface (reduced here first), a corrupt one and a missing one.
+pendulum = os.path.join(SOURCE, 'prm', 'pendulum.prm')
+left_rom = os.path.join(work, 'left_only.rom.h5')
+subprocess.run([FLEXMBD, 'run', pendulum, '--set', 'Output directory=' + os.path.join(work, 'reduce_left'),
+                '--set', 'Time integration/Scheme=Reduction', '--set', 'Reduction/Body=BAR',
+                '--set', 'Reduction/Interfaces=BAR_LEFT', '--set', 'Reduction/Number of normal modes=2',
+                '--set', 'Reduction/Output file=' + left_rom], check=True, capture_output=True)
+corrupt_rom = os.path.join(work, 'corrupt.rom.h5')
+open(corrupt_rom, 'w').write('not an HDF5 file\n')
+mb = ['--set', 'Time integration/Scheme=Multibody HHT']
+cases += [
+    ('multibody: missing reduced-model file', pendulum, mb + ['--set', 'Body BAR/Reduced model file=nothing.rom.h5'], 2,
+     ['pendulum.prm', 'Body BAR/Reduced model file', 'nothing.rom.h5']),
+    ('multibody: corrupt reduced-model file', pendulum, mb + ['--set', 'Body BAR/Reduced model file=' + corrupt_rom], 2,
+     ['pendulum.prm', 'Body BAR/Reduced model file', 'corrupt.rom.h5']),
+    ('multibody: joint on a face that is not an interface of the reduced body', pendulum,
+     mb + ['--set', 'Body BAR/Reduced model file=' + left_rom, '--set', 'Joint HINGE/Face=BAR_RIGHT'], 2,
+     ['pendulum.prm', 'Joint HINGE/Face', 'BAR_RIGHT is not an interface of the reduced body BAR', 'BAR_LEFT']),
+    ('multibody: reduced-model file of another mesh', pendulum,
+     mb + ['--set', 'Body BAR/Reduced model file=' + left_rom, '--set', 'Mesh/Elements along=4'], 2,
+     ['pendulum.prm', 'Body BAR/Reduced model file', 'another mesh']),
+    ('multibody: more modes than DoFs', pendulum, mb + ['--set', 'Body BAR/Number of normal modes=100000'], 2,
+     ['pendulum.prm', 'Body BAR/Number of normal modes', '100000']),
+    ('multibody: boundary conditions', base, mb, 2,
+     ['cantilever_dynamic.prm', 'Boundary conditions are not available in the multibody schemes']),
+    ('multibody: a traction load', three_bar, coarse + mb + ['--set', 'Load DRIVE/Type=Traction'], 2,
+     ['three_bar.prm', 'Load DRIVE/Type', 'only Moment loads']),
+]
+
 failures = 0
 for name, prm, extra, code, needles in cases:
     out_dir = os.path.join(work, 'out_' + name.replace(' ', '_'))

@@ -60,7 +60,8 @@ namespace flexmbd
 
     /**
      * A flexible body. @p mass is the FE consistent mass (block-diagonal in the components),
-     * @p component the component of each DoF, @p on_body whether a DoF belongs to the body,
+     * @p component the component of each DoF, @p x_dof the x DoF of the same node (the scalar
+     * mass matrix is M's x block), @p on_body whether a DoF belongs to the body,
      * @p position the field X (the DoF values of the identity), @p modes the flexible mode
      * fields, @p eigenvalues their omega^2 and @p damping their damping ratios.
      */
@@ -68,6 +69,7 @@ namespace flexmbd
                       const Tensor<1, 3>                 &X0,
                       const dealii::SparseMatrix<double> &mass,
                       const std::vector<unsigned int>    &component,
+                      const std::vector<unsigned int>    &x_dof,
                       const std::vector<bool>            &on_body,
                       const Vector<double>               &position,
                       const std::vector<Vector<double>>  &modes,

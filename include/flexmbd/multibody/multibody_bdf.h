@@ -39,7 +39,8 @@ namespace flexmbd
     /**
      * Integrate from @p state (consistent: a and lambda from MultibodyHHT::initialize) to
      * @p end_time; @p output is called at every output interval with the interpolated state.
-     * Returns the number of IDA steps; throws SolverError when IDA fails.
+     * Returns the number of IDA steps (attempted, counted by new residual times); throws
+     * SolverError when IDA fails.
      */
     unsigned int
     run(MultibodyState                                    &state,

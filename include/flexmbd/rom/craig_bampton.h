@@ -6,6 +6,7 @@
 
 #include <flexmbd/rom/interface_coordinates.h>
 
+#include <string>
 #include <vector>
 
 namespace flexmbd
@@ -31,6 +32,7 @@ namespace flexmbd
     {
       unsigned int n_normal_modes  = 10;
       double       shift_frequency = 0.0; ///< of the fixed-interface eigensolver (Hz); 0: auto
+      std::string  modes_entry     = "Reduction/Number of normal modes"; ///< for messages
     };
 
     CraigBampton(const dealii::SparseMatrix<double>      &stiffness,

@@ -1,0 +1,259 @@
+// The floating-frame body against the full FE model it is reduced from (16 Q2 bar, 10 x 10 x
+// 400 mm, both end faces as Craig–Bampton interfaces, 4 normal modes -> 10 flexible modes):
+//  - mass, modal mass = I, and the mean-axis conditions (int rho Phi = 0, int rho u0 x Phi = 0)
+//    of the orthonormalized flexible modes;
+//  - its rigid block against RigidBodyProperties (same mesh, independent quadrature);
+//  - kinetic energy 1/2 v^T M(eta) v against 1/2 rdot^T M_FE rdot of the FE velocity field of
+//    the same motion, at a random pose (large rotation, finite eta) and velocity;
+//  - the quadratic-velocity forces against -dr_j^T M_FE a_v, the FE inertia forces of the same
+//    motion's velocity-dependent acceleration a_v = A [w x (w x u) + 2 w x Phi eta'];
+//  - the joint constraint Jacobian B against central differences of Phi along q (+) eps dz.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <flexmbd/body/solid_model.h>
+#include <flexmbd/materials/st_venant_kirchhoff.h>
+#include <flexmbd/multibody/floating_frame_body.h>
+#include <flexmbd/multibody/multibody_system.h>
+#include <flexmbd/multibody/rigid_body_properties.h>
+#include <flexmbd/multibody/rotation.h>
+#include <flexmbd/rom/craig_bampton.h>
+
+#include <map>
+#include <random>
+
+#include "check.h"
+
+using namespace dealii;
+using namespace flexmbd;
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const double                     E = 70000, nu = 0.29, rho = 7.8e-9, a = 10, L = 400;
+  Triangulation<3>                 tria;
+  GridGenerator::subdivided_hyper_rectangle(
+      tria, {16, 1, 1}, Point<3>(0, -a / 2, -a / 2), Point<3>(L, a / 2, a / 2), true);
+  for (const auto &cell : tria.active_cell_iterators())
+    cell->set_material_id(1);
+  auto       material = std::make_shared<StVenantKirchhoff>(E, nu, rho);
+  SolidModel model(tria, {{"BAR", 1, material}}, 2, Formulation::total_lagrangian, {}, {});
+  model.setup();
+  const Tensor<1, 3>  z({0, 0, 1});
+  const auto          face_A = model.make_attachment("A", 0, z);
+  const auto          face_B = model.make_attachment("B", 1, z);
+  const unsigned int  n      = model.n_dofs();
+  Vector<double>      u(n), v(n);
+  SystemForces        forces;
+  TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
+  model.evaluate(0.0, u, v, forces, &stiffness_only);
+  const SparseMatrix<double> &M = model.mass();
+  CraigBampton::Parameters    cp;
+  cp.n_normal_modes = 4;
+  const CraigBampton rom(model.last_tangent(),
+                         M,
+                         std::vector<bool>(n, false),
+                         {InterfaceCoordinates(*face_A), InterfaceCoordinates(*face_B)},
+                         cp);
+  const unsigned int nf = rom.size() - 6;
+
+  // DoF components and reference positions.
+  std::vector<unsigned int> component(n), x_dof(n);
+  std::vector<Point<3>>     support(n);
+  DoFTools::map_dofs_to_support_points(model.reference_mapping(), model.dof_handler(), support);
+  std::vector<types::global_dof_index> dofs(model.dof_handler().get_fe().n_dofs_per_cell());
+  for (const auto &cell : model.dof_handler().active_cell_iterators())
+    {
+      cell->get_dof_indices(dofs);
+      const auto &fe = model.dof_handler().get_fe();
+      for (unsigned int i = 0; i < dofs.size(); ++i)
+        {
+          component[dofs[i]] = fe.system_to_component_index(i).first;
+          x_dof[dofs[i]] = dofs[fe.component_to_system_index(0, fe.system_to_component_index(i).second)];
+        }
+    }
+  Vector<double> position(n);
+  for (unsigned int d = 0; d < n; ++d)
+    position[d] = support[d][component[d]];
+  std::vector<Vector<double>> modes;
+  std::vector<double>         lambda;
+  for (unsigned int k = 6; k < rom.size(); ++k)
+    {
+      modes.push_back(rom.modal_shape(k));
+      lambda.push_back(rom.modal_eigenvalues()[k]);
+    }
+  const RigidBodyProperties props(tria, 1, *material);
+  const Tensor<1, 3>        X0 = props.center_of_mass();
+  FloatingFrameBody         body(
+      "BAR", X0, M, component, x_dof, std::vector<bool>(n, true), position, modes, lambda, std::vector<double>(nf, 0.0));
+
+  // Mass, modal mass, mean axes, rigid block.
+  BodyPose pose0{X0, Tensor<2, 3>(unit_symmetric_tensor<3>()), Vector<double>(nf)};
+  FullMatrix<double> M0(6 + nf, 6 + nf);
+  body.add_mass_matrix(pose0, M0, 0);
+  test::check_close("mass vs rho a^2 L", body.mass(), rho * a * a * L, 1e-12);
+  double modal_mass = 0, coupling = 0;
+  for (unsigned int k = 0; k < nf; ++k)
+    for (unsigned int l = 0; l < nf; ++l)
+      modal_mass = std::max(modal_mass, std::abs(M0(6 + k, 6 + l) - (k == l ? 1.0 : 0.0)));
+  for (unsigned int i = 0; i < 6; ++i)
+    for (unsigned int k = 0; k < nf; ++k)
+      coupling = std::max(coupling, std::abs(M0(i, 6 + k)));
+  test::check_below("max |M_eta,eta - I|", modal_mass, 1e-9);
+  test::check_below("mean axes: max |M_(R,omega),eta| at eta = 0 / sqrt(m J)",
+                    coupling / std::sqrt(body.mass() * props.inertia()[2][2]),
+                    1e-8);
+  for (unsigned int i = 0; i < 3; ++i)
+    test::check_close("J_" + std::to_string(i) + std::to_string(i) + " vs RigidBodyProperties",
+                      M0(3 + i, 3 + i),
+                      props.inertia()[i][i],
+                      1e-10);
+
+  // A random pose and velocity.
+  std::mt19937                           gen(7);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  BodyPose                               pose = pose0;
+  pose.A = rotation::exp(Tensor<1, 3>({0.7 * r(gen), 0.5 * r(gen), 2.0}));
+  pose.R += Tensor<1, 3>({r(gen), r(gen), r(gen)});
+  for (unsigned int k = 0; k < nf; ++k)
+    pose.eta[k] = 0.02 * r(gen);
+  Vector<double> vel(6 + nf);
+  for (unsigned int i = 0; i < vel.size(); ++i)
+    vel[i] = (i < 3 ? 1e3 : i < 6 ? 30.0 : 2.0) * r(gen);
+  Tensor<1, 3> omega({vel[3], vel[4], vel[5]}), Rdot({vel[0], vel[1], vel[2]});
+
+  // Nodal fields (3 DoFs per support point): u = X - X0 + Phi eta, Phi eta'.
+  std::map<std::vector<double>, std::array<unsigned int, 3>> nodes;
+  for (unsigned int d = 0; d < n; ++d)
+    nodes[{support[d][0], support[d][1], support[d][2]}][component[d]] = d;
+  const auto field_at = [&](const Vector<double> &f, const std::array<unsigned int, 3> &ids) {
+    return Tensor<1, 3>({f[ids[0]], f[ids[1]], f[ids[2]]});
+  };
+  Vector<double> deformation(n), rate(n);
+  for (unsigned int k = 0; k < nf; ++k)
+    {
+      deformation.add(pose.eta[k], modes[k]);
+      rate.add(vel[6 + k], modes[k]);
+    }
+  Vector<double> rdot(n), accel(n);
+  for (const auto &[X, ids] : nodes)
+    {
+      const Tensor<1, 3> uX = Tensor<1, 3>({X[0], X[1], X[2]}) - X0 + field_at(deformation, ids);
+      const Tensor<1, 3> wd = field_at(rate, ids);
+      const Tensor<1, 3> vX = Rdot + pose.A * (cross_product_3d(omega, uX) + wd);
+      const Tensor<1, 3> aX = pose.A * (cross_product_3d(omega, cross_product_3d(omega, uX)) +
+                                        2.0 * cross_product_3d(omega, wd));
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          rdot[ids[i]]  = vX[i];
+          accel[ids[i]] = aX[i];
+        }
+    }
+  Vector<double> Mv(n);
+  M.vmult(Mv, rdot);
+  FullMatrix<double> Mq(6 + nf, 6 + nf);
+  body.add_mass_matrix(pose, Mq, 0);
+  Vector<double> Mqv(6 + nf);
+  Mq.vmult(Mqv, vel);
+  test::check_close("kinetic energy: FFRF vs FE field", 0.5 * (Mqv * vel), 0.5 * (Mv * rdot), 1e-10);
+
+  // Quadratic-velocity forces: Q_j = -dr_j^T M_FE a_v.
+  Vector<double> Q(6 + nf), Ma(n);
+  body.add_forces(pose, vel, Q, 0);
+  for (unsigned int k = 0; k < nf; ++k)
+    Q[6 + k] += lambda[k] * pose.eta[k]; // take the elastic force out
+  M.vmult(Ma, accel);
+  double worst = 0.0, scale = 0.0;
+  for (unsigned int j = 0; j < 6 + nf; ++j)
+    {
+      Vector<double> dr(n);
+      if (j >= 6)
+        {
+          for (const auto &[X, ids] : nodes)
+            {
+              const Tensor<1, 3> p = pose.A * field_at(modes[j - 6], ids);
+              for (unsigned int i = 0; i < 3; ++i)
+                dr[ids[i]] = p[i];
+            }
+        }
+      else
+        for (const auto &[X, ids] : nodes)
+          {
+            Tensor<1, 3> e;
+            e[j % 3] = 1.0;
+            const Tensor<1, 3> uX =
+                Tensor<1, 3>({X[0], X[1], X[2]}) - X0 + field_at(deformation, ids);
+            const Tensor<1, 3> p = j < 3 ? e : Tensor<1, 3>(pose.A * cross_product_3d(e, uX));
+            for (unsigned int i = 0; i < 3; ++i)
+              dr[ids[i]] = p[i];
+          }
+      const double fe = -(dr * Ma);
+      worst           = std::max(worst, std::abs(Q[j] - fe));
+      scale           = std::max(scale, std::abs(fe));
+    }
+  test::check_below("quadratic-velocity forces: max |FFRF - FE| / max |FE|", worst / scale, 1e-9);
+
+  // Constraint Jacobian: the bar hinged at face A to the ground and at face B to a rigid body.
+  MultibodySystem system;
+  for (const auto &f : {face_A, face_B})
+    {
+      FloatingFrameBody::Interface face;
+      face.name = f->name();
+      face.offset = f->reference_point() - X0;
+      face.translation_modes.reinit(3, nf);
+      face.rotation_modes.reinit(3, nf);
+      const auto &Qm = rom.modal_transformation();
+      const unsigned int o = f == face_A ? 0 : 6;
+      const Tensor<1, 3> e = f->axis(), eh = f->inplane_axis(), exi = cross_product_3d(e, eh);
+      for (unsigned int k = 0; k < nf; ++k)
+        {
+          const Tensor<1, 3> th = Qm(o + 3, 6 + k) * e + Qm(o + 4, 6 + k) * eh + Qm(o + 5, 6 + k) * exi;
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              face.translation_modes(d, k) = Qm(o + d, 6 + k);
+              face.rotation_modes(d, k)    = th[d];
+            }
+        }
+      body.add_interface(face);
+    }
+  system.add_body(body);
+  FloatingFrameBody link("LINK", 1e-4, Point<3>(L + 100, 0, 0), Tensor<2, 3>(1.0 * unit_symmetric_tensor<3>()));
+  link.add_interface({"END", Tensor<1, 3>({-100, 0, 0}), {}, {}});
+  system.add_body(link);
+  system.add_joint(RevoluteConstraint("GROUND", {0, 0}, {-1, 0}, z, face_A->reference_point()));
+  system.add_joint(RevoluteConstraint("LINK", {0, 1}, {1, 0}, Tensor<1, 3>({0.3, 0, 1}), Tensor<1, 3>()));
+  system.setup(1e-9);
+  auto q = system.reference_configuration();
+  q[0]   = pose;
+  q[1].A = rotation::exp(Tensor<1, 3>({0.2, -0.4, 1.1}));
+  MultibodySystem::Evaluation ev;
+  system.evaluate(0.0, q, Vector<double>(system.n_velocities()), ev);
+  Vector<double> dz(system.n_velocities());
+  for (unsigned int i = 0; i < dz.size(); ++i)
+    dz[i] = (i % (6 + nf) < 6 ? 1.0 : 0.01) * r(gen);
+  const double eps = 1e-6;
+  auto         qp = q, qm = q;
+  Vector<double> dzp(dz), dzm(dz);
+  dzp *= eps;
+  dzm *= -eps;
+  system.advance(qp, dzp);
+  system.advance(qm, dzm);
+  MultibodySystem::Evaluation ep, em;
+  system.evaluate(0.0, qp, Vector<double>(system.n_velocities()), ep);
+  system.evaluate(0.0, qm, Vector<double>(system.n_velocities()), em);
+  Vector<double> Bdz(system.n_constraints());
+  ev.B.vmult(Bdz, dz);
+  double jac = 0.0, jac_scale = 0.0;
+  for (unsigned int i = 0; i < Bdz.size(); ++i)
+    {
+      const double fd = (ep.phi[i] - em.phi[i]) / (2 * eps);
+      jac             = std::max(jac, std::abs(Bdz[i] - fd));
+      jac_scale       = std::max(jac_scale, std::abs(fd));
+    }
+  test::check_below("constraint Jacobian: max |B dz - FD| / max |FD|", jac / jac_scale, 1e-6);
+  test::check_below("no redundant equations (10 on 2 bodies): dropped", system.redundant_equations().size(), 0);
+  return test::failures == 0 ? 0 : 1;
+}
