@@ -2,6 +2,7 @@
 // (floating-frame Craig–Bampton) bodies, integrated by HHT or BDF (doc/theory.md Sec. 10).
 #include <deal.II/dofs/dof_tools.h>
 
+#include <flexmbd/app/multibody_fields.h>
 #include <flexmbd/app/multibody_output.h>
 #include <flexmbd/app/simulation.h>
 #include <flexmbd/base/input_error.h>
@@ -10,6 +11,7 @@
 #include <flexmbd/multibody/multibody_hht.h>
 #include <flexmbd/multibody/rigid_body_properties.h>
 #include <flexmbd/postprocessing/field_sampler.h>
+#include <flexmbd/postprocessing/vtu_writer.h>
 
 #include <chrono>
 #include <cmath>
@@ -180,7 +182,12 @@ namespace flexmbd
           {
             FloatingFrameBody body(name, props.mass(), X0, Tensor<2, 3>(props.inertia()));
             for (const auto &f : faces)
-              body.add_interface({f.face, f.attachment->reference_point() - X0, {}, {}});
+              {
+                FloatingFrameBody::Interface face;
+                face.name   = f.face;
+                face.offset = f.attachment->reference_point() - X0;
+                body.add_interface(std::move(face));
+              }
             index_of[name] = system.add_body(std::move(body));
             reduced_of.push_back(nullptr);
             body_summary << "    " << name << ": rigid, m = " << props.mass() << '\n';
@@ -268,8 +275,16 @@ namespace flexmbd
               }
             std::vector<bool> on_body = solid->dofs_outside(id);
             on_body.flip();
-            FloatingFrameBody body(
-                name, X0, solid->mass(), component, x_dof, on_body, position, modes, eigenvalues, damping);
+            FloatingFrameBody body(name,
+                                   X0,
+                                   solid->mass(),
+                                   component,
+                                   x_dof,
+                                   on_body,
+                                   position,
+                                   modes,
+                                   eigenvalues,
+                                   damping);
             // Interface kinematics from Q: the CB boundary coordinates of a field T c are c's
             // first b entries, (t_x, t_y, t_z, theta_e, theta_h, theta_xi) per interface.
             for (unsigned int f = 0; f < rom->interface_names.size(); ++f)
@@ -401,6 +416,31 @@ namespace flexmbd
           }
         stations.push_back(std::move(out_station));
       }
+    // VTU frames of the recovered fields, when asked for.
+    std::vector<unsigned int> body_of_dof(solid->n_dofs(), 0);
+    for (const auto &[name, id] : body_ids)
+      {
+        const auto outside = solid->dofs_outside(id);
+        for (unsigned int d = 0; d < outside.size(); ++d)
+          if (!outside[d])
+            body_of_dof[d] = index_of.at(name);
+      }
+    const MultibodyFields      fields(system, body_of_dof, component, x_dof, support, mode_fields);
+    const double               vtu_interval = input.get_double("Output/VTU interval");
+    std::unique_ptr<VtuWriter> vtu;
+    if (vtu_interval > 0.0)
+      vtu = std::make_unique<VtuWriter>(*solid, dir);
+    double     next_vtu    = 0.0;
+    const auto write_frame = [&](const MultibodyState &s) {
+      if (!vtu || s.time < next_vtu - 1e-9 * vtu_interval)
+        return;
+      Vector<double> u, v;
+      fields.evaluate(s, u, v);
+      vtu->write(s.time, u, v);
+      while (next_vtu <= s.time + 1e-9 * vtu_interval)
+        next_vtu += vtu_interval;
+    };
+
     MultibodyOutput output(system,
                            std::move(probes),
                            std::move(stations),
@@ -477,7 +517,10 @@ namespace flexmbd
             MultibodyBDF ida(system, bp);
             steps      = ida.run(state, end_time, [&](const MultibodyState &s) {
               if (s.time <= end_time * (1.0 + 1e-9))
-                output.write_row(s);
+                {
+                  output.write_row(s);
+                  write_frame(s);
+                }
             });
             integrator = "Multibody BDF (SUNDIALS IDA, GGL index 2)";
             numbers.emplace_back("jacobians", ida.n_jacobians());
@@ -490,6 +533,7 @@ namespace flexmbd
                         file + ": Multibody HHT: the End time must be a whole number of Time "
                                "step sizes");
             output.write_row(state);
+            write_frame(state);
             double next_output = interval;
             for (unsigned int n = 0; n < n_steps; ++n)
               {
@@ -498,6 +542,7 @@ namespace flexmbd
                 if (interval <= 0.0 || state.time >= next_output - 1e-9 * h || n + 1 == n_steps)
                   {
                     output.write_row(state);
+                    write_frame(state);
                     while (next_output <= state.time + 1e-9 * h)
                       next_output += interval;
                   }

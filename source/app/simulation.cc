@@ -434,7 +434,7 @@ namespace flexmbd
     const bool multibody = input.get("Time integration/Scheme").rfind("Multibody", 0) == 0;
     for (const auto &j : joints)
       out << "  joint " << std::setw(5) << std::left << j->name() << std::right
-          << (multibody       ? " constraint (Lagrange multipliers)"
+          << (multibody         ? " constraint (Lagrange multipliers)"
               : j->is_nitsche() ? " Nitsche"
                                 : " penalty")
           << '\n';

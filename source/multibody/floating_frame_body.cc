@@ -63,8 +63,8 @@ namespace flexmbd
       if (on_body[d])
         {
           const unsigned int i = component[d], x = x_dof[d];
-          one[x]               = 1.0;
-          f[0][i][x]           = position[d] - X0[i];
+          one[x]     = 1.0;
+          f[0][i][x] = position[d] - X0[i];
           for (unsigned int k = 0; k < n; ++k)
             f[k + 1][i][x] = modes[k][d];
         }

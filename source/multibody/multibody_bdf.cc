@@ -39,7 +39,7 @@ namespace flexmbd
     std::array<double, 4>
     euler_parameters(const Vector<double> &y, const unsigned int o)
     {
-      return {y[o + 3], y[o + 4], y[o + 5], y[o + 6]};
+      return {{y[o + 3], y[o + 4], y[o + 5], y[o + 6]}};
     }
   } // namespace
 
@@ -77,7 +77,7 @@ namespace flexmbd
         for (unsigned int k = 0; k < bodies[b].n_modes(); ++k)
           y[o + 7 + k] = state.q[b].eta[k];
         const unsigned int ov = system.offset(b);
-        const auto         G  = rotation::euler_parameter_G({ep[0], ep[1], ep[2], ep[3]});
+        const auto         G  = rotation::euler_parameter_G({{ep[0], ep[1], ep[2], ep[3]}});
         for (unsigned int i = 0; i < 3; ++i)
           yp[o + i] = state.v[ov + i];
         for (unsigned int j = 0; j < 4; ++j)
@@ -115,8 +115,8 @@ namespace flexmbd
         v[i] = Y[L.v + i];
     };
 
-    unsigned int steps  = 0;
-    double       last_t = state.time;
+    unsigned int steps    = 0;
+    double       last_t   = state.time;
     const auto   residual = [&](const double          t,
                               const Vector<double> &Y,
                               const Vector<double> &Yp,
@@ -197,16 +197,16 @@ namespace flexmbd
     differential.add_range(L.work, L.size);
 
     dealii::LAPACKFullMatrix<double> J;
-    ida.reinit_vector           = [&](Vector<double> &x) { x.reinit(L.size); };
+    ida.reinit_vector = [&](Vector<double> &x) { x.reinit(L.size); };
     // IDA's own counters are out of the wrapper's reach: a residual at a new time is a new
     // step (or a retry after a failed one).
-    ida.residual = [&](const double t, const Vector<double> &Y, const Vector<double> &Yp,
-                       Vector<double> &F) {
-      if (t != last_t)
-        ++steps;
-      last_t = t;
-      return residual(t, Y, Yp, F);
-    };
+    ida.residual =
+        [&](const double t, const Vector<double> &Y, const Vector<double> &Yp, Vector<double> &F) {
+          if (t != last_t)
+            ++steps;
+          last_t = t;
+          return residual(t, Y, Yp, F);
+        };
     ida.differential_components = [&]() { return differential; };
     ida.get_local_tolerances    = [&]() -> Vector<double>    &{ return tolerances; };
     ida.setup_jacobian          = [&](const double          t,

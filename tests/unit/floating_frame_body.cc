@@ -72,7 +72,8 @@ main(int argc, char **argv)
       for (unsigned int i = 0; i < dofs.size(); ++i)
         {
           component[dofs[i]] = fe.system_to_component_index(i).first;
-          x_dof[dofs[i]] = dofs[fe.component_to_system_index(0, fe.system_to_component_index(i).second)];
+          x_dof[dofs[i]] =
+              dofs[fe.component_to_system_index(0, fe.system_to_component_index(i).second)];
         }
     }
   Vector<double> position(n);
@@ -87,11 +88,19 @@ main(int argc, char **argv)
     }
   const RigidBodyProperties props(tria, 1, *material);
   const Tensor<1, 3>        X0 = props.center_of_mass();
-  FloatingFrameBody         body(
-      "BAR", X0, M, component, x_dof, std::vector<bool>(n, true), position, modes, lambda, std::vector<double>(nf, 0.0));
+  FloatingFrameBody         body("BAR",
+                         X0,
+                         M,
+                         component,
+                         x_dof,
+                         std::vector<bool>(n, true),
+                         position,
+                         modes,
+                         lambda,
+                         std::vector<double>(nf, 0.0));
 
   // Mass, modal mass, mean axes, rigid block.
-  BodyPose pose0{X0, Tensor<2, 3>(unit_symmetric_tensor<3>()), Vector<double>(nf)};
+  BodyPose           pose0{X0, Tensor<2, 3>(unit_symmetric_tensor<3>()), Vector<double>(nf)};
   FullMatrix<double> M0(6 + nf, 6 + nf);
   body.add_mass_matrix(pose0, M0, 0);
   test::check_close("mass vs rho a^2 L", body.mass(), rho * a * a * L, 1e-12);
@@ -158,7 +167,8 @@ main(int argc, char **argv)
   body.add_mass_matrix(pose, Mq, 0);
   Vector<double> Mqv(6 + nf);
   Mq.vmult(Mqv, vel);
-  test::check_close("kinetic energy: FFRF vs FE field", 0.5 * (Mqv * vel), 0.5 * (Mv * rdot), 1e-10);
+  test::check_close(
+      "kinetic energy: FFRF vs FE field", 0.5 * (Mqv * vel), 0.5 * (Mv * rdot), 1e-10);
 
   // Quadratic-velocity forces: Q_j = -dr_j^T M_FE a_v.
   Vector<double> Q(6 + nf), Ma(n);
@@ -201,16 +211,17 @@ main(int argc, char **argv)
   for (const auto &f : {face_A, face_B})
     {
       FloatingFrameBody::Interface face;
-      face.name = f->name();
+      face.name   = f->name();
       face.offset = f->reference_point() - X0;
       face.translation_modes.reinit(3, nf);
       face.rotation_modes.reinit(3, nf);
-      const auto &Qm = rom.modal_transformation();
-      const unsigned int o = f == face_A ? 0 : 6;
+      const auto        &Qm = rom.modal_transformation();
+      const unsigned int o  = f == face_A ? 0 : 6;
       const Tensor<1, 3> e = f->axis(), eh = f->inplane_axis(), exi = cross_product_3d(e, eh);
       for (unsigned int k = 0; k < nf; ++k)
         {
-          const Tensor<1, 3> th = Qm(o + 3, 6 + k) * e + Qm(o + 4, 6 + k) * eh + Qm(o + 5, 6 + k) * exi;
+          const Tensor<1, 3> th =
+              Qm(o + 3, 6 + k) * e + Qm(o + 4, 6 + k) * eh + Qm(o + 5, 6 + k) * exi;
           for (unsigned int d = 0; d < 3; ++d)
             {
               face.translation_modes(d, k) = Qm(o + d, 6 + k);
@@ -220,11 +231,16 @@ main(int argc, char **argv)
       body.add_interface(face);
     }
   system.add_body(body);
-  FloatingFrameBody link("LINK", 1e-4, Point<3>(L + 100, 0, 0), Tensor<2, 3>(1.0 * unit_symmetric_tensor<3>()));
-  link.add_interface({"END", Tensor<1, 3>({-100, 0, 0}), {}, {}});
+  FloatingFrameBody link(
+      "LINK", 1e-4, Point<3>(L + 100, 0, 0), Tensor<2, 3>(1.0 * unit_symmetric_tensor<3>()));
+  FloatingFrameBody::Interface end;
+  end.name   = "END";
+  end.offset = Tensor<1, 3>({-100, 0, 0});
+  link.add_interface(end);
   system.add_body(link);
   system.add_joint(RevoluteConstraint("GROUND", {0, 0}, {-1, 0}, z, face_A->reference_point()));
-  system.add_joint(RevoluteConstraint("LINK", {0, 1}, {1, 0}, Tensor<1, 3>({0.3, 0, 1}), Tensor<1, 3>()));
+  system.add_joint(
+      RevoluteConstraint("LINK", {0, 1}, {1, 0}, Tensor<1, 3>({0.3, 0, 1}), Tensor<1, 3>()));
   system.setup(1e-9);
   auto q = system.reference_configuration();
   q[0]   = pose;
@@ -234,8 +250,8 @@ main(int argc, char **argv)
   Vector<double> dz(system.n_velocities());
   for (unsigned int i = 0; i < dz.size(); ++i)
     dz[i] = (i % (6 + nf) < 6 ? 1.0 : 0.01) * r(gen);
-  const double eps = 1e-6;
-  auto         qp = q, qm = q;
+  const double   eps = 1e-6;
+  auto           qp = q, qm = q;
   Vector<double> dzp(dz), dzm(dz);
   dzp *= eps;
   dzm *= -eps;
@@ -254,6 +270,7 @@ main(int argc, char **argv)
       jac_scale       = std::max(jac_scale, std::abs(fd));
     }
   test::check_below("constraint Jacobian: max |B dz - FD| / max |FD|", jac / jac_scale, 1e-6);
-  test::check_below("no redundant equations (10 on 2 bodies): dropped", system.redundant_equations().size(), 0);
+  test::check_below(
+      "no redundant equations (10 on 2 bodies): dropped", system.redundant_equations().size(), 0);
   return test::failures == 0 ? 0 : 1;
 }

@@ -72,7 +72,7 @@ namespace flexmbd
     euler_parameter_G(const std::array<double, 4> &q)
     {
       const double e0 = q[0], e1 = q[1], e2 = q[2], e3 = q[3];
-      return {{{-e1, e0, e3, -e2}, {-e2, -e3, e0, e1}, {-e3, e2, -e1, e0}}};
+      return {{{{-e1, e0, e3, -e2}}, {{-e2, -e3, e0, e1}}, {{-e3, e2, -e1, e0}}}};
     }
   } // namespace rotation
 } // namespace flexmbd
