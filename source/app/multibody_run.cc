@@ -12,6 +12,7 @@
 #include <flexmbd/multibody/rigid_body_properties.h>
 #include <flexmbd/postprocessing/field_sampler.h>
 #include <flexmbd/postprocessing/vtu_writer.h>
+#include <flexmbd/rom/interface_coordinates.h>
 
 #include <chrono>
 #include <cmath>
@@ -54,6 +55,14 @@ namespace flexmbd
     check_input(input.get_list("Boundary conditions").empty(),
                 file + ": Boundary conditions are not available in the multibody schemes "
                        "(attach the bodies to the ground by joints)");
+    check_input(input.get_double("Damping/Mass coefficient") == 0.0 &&
+                    input.get_double("Damping/Stiffness coefficient") == 0.0,
+                file + ": Damping/Mass coefficient and Stiffness coefficient (Rayleigh) are not "
+                       "available in the multibody schemes: reduced bodies take modal damping "
+                       "(Reduction/Modal damping)");
+    check_input(bdf || !input.get_bool("Time integration/Automatic increments"),
+                file + ": Time integration/Automatic increments: Multibody HHT takes fixed "
+                       "steps; Multibody BDF controls its steps by the error");
     check_input(input.get("Initial conditions/Velocity field").empty(),
                 file + ": Initial conditions/Velocity field is not available in the "
                        "multibody schemes (use Velocity and Angular velocity)");
@@ -91,6 +100,9 @@ namespace flexmbd
         check_input(input.get(s + "Driver amplitude").empty(),
                     ctx + "/Driver amplitude: rotation drivers are not available in the "
                           "multibody schemes (drive by a Moment load)");
+        if (input.get(s + "Enforcement") != "Penalty")
+          out << "  note: " << ctx
+              << "/Enforcement is not used: multibody joints are exact constraints\n";
         JointInput j;
         j.name   = name;
         j.axis   = text::parse_point(input.get(s + "Axis"), ctx + "/Axis");
@@ -127,14 +139,9 @@ namespace flexmbd
         m.moment    = text::parse_point(input.get(s + "Vector"), ctx + "/Vector");
         m.amplitude = input.get(s + "Amplitude");
         check_input(!m.face.empty(), ctx + "/Face: name the face the moment acts on");
-        m.body = use_face(m.face, Tensor<1, 3>({0, 0, 1}), ctx + "/Face");
+        check_input(m.moment.norm() > 0.0, ctx + "/Vector: the moment must be nonzero");
+        m.body = use_face(m.face, m.moment, ctx + "/Face");
         moment_inputs.push_back(m);
-      }
-    for (const auto &name : input.get_list("Probes"))
-      {
-        const std::string face = input.get("Probe " + name + "/Face");
-        if (!face.empty())
-          use_face(face, Tensor<1, 3>({0, 0, 1}), file + ": Probe " + name + "/Face");
       }
 
     // DoF data for the invariants and the recovery: component and reference position.
@@ -180,6 +187,8 @@ namespace flexmbd
         std::vector<Vector<double>> modes;
         if (input.get(s + "Multibody model") == "Rigid")
           {
+            if (!input.get(s + "Reduced model file").empty())
+              out << "  note: " << ctx << "/Reduced model file is not used: the body is Rigid\n";
             FloatingFrameBody body(name, props.mass(), X0, Tensor<2, 3>(props.inertia()));
             for (const auto &f : faces)
               {
@@ -247,19 +256,26 @@ namespace flexmbd
                                     " is not an interface of the reduced body " + name + " (" +
                                     rom_file + " has " + list + ")");
                   }
+                // Sizes that a foreign or damaged file could get wrong.
+                const unsigned int b = rom->size(), n_if = rom->interface_names.size();
+                bool               ok =
+                    rom->modal_transformation.m() == b && rom->modal_transformation.n() == b &&
+                    rom->modal_eigenvalues.size() == b && rom->modal_damping.size() == b &&
+                    rom->basis.size() == b && rom->reference_points.size() == n_if &&
+                    rom->axes.size() == n_if && rom->inplane_axes.size() == n_if && b >= 6 * n_if;
+                for (const auto &t : rom->basis)
+                  ok = ok && t.size() == solid->n_dofs();
+                check_input(ok,
+                            where + " is inconsistent (matrix, mode and interface sizes differ)");
+                for (unsigned int i = 0; i < n_if; ++i)
+                  for (const auto &f : faces)
+                    if (f.face == rom->interface_names[i])
+                      check_input(
+                          (Tensor<1, 3>(rom->reference_points[i]) - f.attachment->reference_point())
+                                  .norm() <= 1e-6 * (1.0 + X0.norm()),
+                          where + ": interface " + f.face +
+                              " lies elsewhere on this mesh (another geometry)");
               }
-            for (const auto &st : stations_fe)
-              if (!st.sample_points().empty() && st.sample_points()[0].body() == id)
-                {
-                  bool found = false;
-                  for (const auto &sn : rom->station_names)
-                    found = found || sn == st.name();
-                  check_input(found,
-                              file + ": Station " + st.name() +
-                                  " is on a reduced body whose reduced-model file has no stress "
-                                  "shapes for it; reduce " +
-                                  name + " again with this station");
-                }
             const auto        &Q    = rom->modal_transformation;
             const unsigned int size = rom->size();
             check_input(size > 6, ctx + ": the reduced model has no flexible modes");
@@ -362,12 +378,18 @@ namespace flexmbd
         const std::string face = input.get(s + "Face");
         if (!face.empty())
           {
-            const std::string body = use_face(face, Tensor<1, 3>({0, 0, 1}), ctx + "/Face");
-            const auto        e    = end_of(body, face);
-            p.body                 = e.body;
-            p.face                 = e.face;
-            p.X                    = system.bodies()[e.body].origin() +
-                  system.bodies()[e.body].interfaces()[e.face].offset;
+            // The face's mean translation, from the modes' face functionals (the face need
+            // not be an interface of the reduced body).
+            const auto attachment = solid->make_attachment(
+                face, names->tag(face, 2, ctx + "/Face"), Tensor<1, 3>({0, 0, 1}));
+            const InterfaceCoordinates functionals(*attachment);
+            p.body            = index_of.at(body_name.at(attachment->body()));
+            p.X               = attachment->reference_point();
+            const auto &modes = mode_fields[p.body];
+            p.modes.reinit(3, modes.size());
+            for (unsigned int k = 0; k < modes.size(); ++k)
+              for (unsigned int d = 0; d < 3; ++d)
+                p.modes(d, k) = functionals.value(d, modes[k]);
           }
         else
           {
@@ -390,7 +412,7 @@ namespace flexmbd
                         ctx + "/Chord: '" + other + "' is not another probe");
             p.chord.push_back(it - probe_names.begin());
           }
-        check_input(p.chord.empty() || p.chord.size() == 2,
+        check_input(p.chord.empty() || (p.chord.size() == 2 && p.chord[0] != p.chord[1]),
                     ctx + "/Chord: name exactly two other probes");
         probes.push_back(std::move(p));
       }
@@ -400,19 +422,26 @@ namespace flexmbd
         MultibodyOutput::Station out_station;
         out_station.name     = st.name();
         const unsigned int b = index_of.at(body_name.at(st.sample_points()[0].body()));
-        if (const ReducedModel *rom = reduced_of[b])
+        if (reduced_of[b])
           {
-            unsigned int k = 0;
-            while (rom->station_names[k] != st.name())
-              ++k;
-            const auto &shapes = rom->station_stresses[k];
-            const auto &Q      = rom->modal_transformation;
-            out_station.body   = b;
-            out_station.modal.reinit(rom->size() - 6, shapes.n());
-            for (unsigned int m = 6; m < rom->size(); ++m)
-              for (unsigned int j = 0; j < rom->size(); ++j)
-                for (unsigned int c = 0; c < shapes.n(); ++c)
-                  out_station.modal(m - 6, c) += Q(j, m) * shapes(j, c);
+            // Modal stress shapes C_0 : sym(grad Phi_k) at the section's samples, computed
+            // here from the modes (so a station moved after the reduction is still right).
+            const auto                 &modes   = mode_fields[b];
+            const auto                 &samples = st.sample_points();
+            const SymmetricTensor<4, 3> C0 =
+                solid->material(body_ids.at(system.bodies()[b].name())).linear_elasticity_tensor();
+            out_station.body = b;
+            out_station.modal.reinit(modes.size(), 6 * samples.size());
+            for (unsigned int k = 0; k < modes.size(); ++k)
+              for (unsigned int q = 0; q < samples.size(); ++q)
+                {
+                  const SymmetricTensor<2, 3> sigma =
+                      C0 * symmetrize(samples[q].gradient(modes[k]));
+                  const double c[6] = {
+                      sigma[0][0], sigma[1][1], sigma[2][2], sigma[0][1], sigma[0][2], sigma[1][2]};
+                  for (unsigned int i = 0; i < 6; ++i)
+                    out_station.modal(k, 6 * q + i) = c[i];
+                }
           }
         stations.push_back(std::move(out_station));
       }
@@ -489,8 +518,7 @@ namespace flexmbd
                                                     : input.get_double("Time integration/HHT alpha");
     hp.tolerance = input.get_double("Multibody/Newton tolerance");
     MultibodyHHT hht(system, hp);
-    hht.initialize(state);
-    const double setup_seconds = seconds_since(start);
+    double       setup_seconds = 0.0;
 
     const double end_time = input.get_double("Time integration/End time");
     const double interval = input.get_double("Output/Output interval");
@@ -504,6 +532,11 @@ namespace flexmbd
     };
     try
       {
+        const double misfit = hht.initialize(state);
+        if (misfit > 1e-12 * (1.0 + state.v.linfty_norm()))
+          out << "  note: the initial velocities violate the joints (|B v0| = " << misfit
+              << "); they are replaced by their projection onto the joints' constraints\n";
+        setup_seconds = seconds_since(start);
         if (bdf)
           {
             MultibodyBDF::Parameters bp;

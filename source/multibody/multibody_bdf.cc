@@ -169,11 +169,17 @@ namespace flexmbd
       return 0;
     };
 
-    using IDA = dealii::SUNDIALS::IDA<Vector<double>>;
+    // deal.II 9.4 leaves IDA's limit of 500 steps per call in place and calls IDA once per
+    // output period: the period is cut into chunks of at most 1 ms, and only every
+    // chunks_per_output-th result is passed on.
+    const unsigned int chunks_per_output =
+        std::max(1u, static_cast<unsigned int>(std::ceil(p.output_interval / 1e-3 - 1e-9)));
+    const double chunk = p.output_interval / chunks_per_output;
+    using IDA          = dealii::SUNDIALS::IDA<Vector<double>>;
     typename IDA::AdditionalData data(state.time,
                                       end_time,
                                       p.initial_step,
-                                      p.output_interval,
+                                      chunk,
                                       1e-14, // minimum step
                                       p.maximum_order,
                                       5, // nonlinear iterations per step
@@ -216,19 +222,29 @@ namespace flexmbd
       Vector<double> F0(L.size), F1(L.size), Y1(Y), Yp1(Yp);
       if (residual(t, Y, Yp, F0) != 0)
         return 1;
+      int status = 0;
       J.reinit(L.size, L.size);
       for (unsigned int j = 0; j < L.size; ++j)
         {
           const double eps = 1e-8 * std::max(1.0, std::abs(Y[j]));
           Y1[j] += eps;
           Yp1[j] += alpha * eps;
-          residual(t, Y1, Yp1, F1);
+          status = std::max(status, residual(t, Y1, Yp1, F1));
           Y1[j]  = Y[j];
           Yp1[j] = Yp[j];
           for (unsigned int i = 0; i < L.size; ++i)
             J(i, j) = (F1[i] - F0[i]) / eps;
         }
-      J.compute_lu_factorization();
+      if (status != 0)
+        return 1;
+      try
+        {
+          J.compute_lu_factorization();
+        }
+      catch (const dealii::ExceptionBase &)
+        {
+          return 1; // singular: recoverable, IDA cuts the step (and fails if it keeps on)
+        }
       ++jacobians;
       return 0;
     };
@@ -238,19 +254,24 @@ namespace flexmbd
       return 0;
     };
 
-    double expected = state.time;
+    double       expected = state.time;
+    unsigned int n_chunks = 0;
     ida.output_step =
         [&](const double t, const Vector<double> &Y, const Vector<double> &Yp, const unsigned int) {
           // deal.II 9.4 only Asserts on IDA's return codes: a failed step shows as a time that
           // falls behind the output times.
-          if (std::abs(t - expected) > 1e-6 * p.output_interval + 1e-14)
+          if (std::abs(t - expected) > 1e-6 * chunk + 1e-14)
             {
               std::ostringstream msg;
-              msg << "Multibody BDF: IDA failed near t = " << t
-                  << " s; loosen the tolerances or check the model";
+              msg << "Multibody BDF: IDA failed between t = " << t << " and " << expected
+                  << " s (a convergence or error-test failure at the smallest step, or more "
+                     "than 500 steps in "
+                  << chunk << " s); check the model, or loosen Multibody/Relative tolerance";
               throw SolverError(msg.str());
             }
-          expected = std::min(t + p.output_interval, end_time);
+          expected = t + chunk;
+          if (n_chunks++ % chunks_per_output != 0)
+            return;
           unpack(Y);
           state.time = t;
           state.q    = q;

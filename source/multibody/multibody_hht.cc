@@ -2,6 +2,7 @@
 #include <flexmbd/multibody/multibody_hht.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace flexmbd
@@ -32,7 +33,16 @@ namespace flexmbd
             K(n + r, j) = K(j, n + r) = B(r, j);
           x[n + r] = g[r];
         }
-      K.compute_lu_factorization();
+      try
+        {
+          K.compute_lu_factorization();
+        }
+      catch (const dealii::ExceptionBase &)
+        {
+          throw SolverError("Multibody: [M B^T; B 0] is singular at t = 0: the joint equations "
+                            "are dependent (raise Multibody/Redundancy tolerance) or a body has "
+                            "no mass");
+        }
       K.solve(x);
       a.reinit(n);
       lambda.reinit(m);
@@ -51,11 +61,23 @@ namespace flexmbd
   {
   }
 
-  void
+  double
   MultibodyHHT::initialize(MultibodyState &s) const
   {
     MultibodySystem::Evaluation e;
     system.evaluate(s.time, s.q, s.v, e);
+    // Initial velocities that the joints do not allow (B v0 != 0) are replaced by their
+    // M-orthogonal projection: [M B^T; B 0] [v; mu] = [M v0; 0].
+    Vector<double> Bv(system.n_constraints());
+    e.B.vmult(Bv, s.v);
+    const double violation = Bv.size() ? Bv.linfty_norm() : 0.0;
+    if (violation > 0.0)
+      {
+        Vector<double> Mv(s.v.size()), mu;
+        e.M.vmult(Mv, s.v);
+        solve_saddle(e.M, e.B, Mv, Vector<double>(Bv.size()), s.v, mu);
+        system.evaluate(s.time, s.q, s.v, e);
+      }
     // The acceleration-level constraint B a = -B' v, B' v by a difference along v.
     Vector<double> g(system.n_constraints());
     if (s.v.linfty_norm() > 0.0)
@@ -67,13 +89,14 @@ namespace flexmbd
         dz *= eps;
         system.advance(q1, dz);
         system.evaluate(s.time, q1, s.v, e1);
-        Vector<double> Bv(g.size()), B1v(g.size());
-        e.B.vmult(Bv, s.v);
+        Vector<double> B0v(g.size()), B1v(g.size());
+        e.B.vmult(B0v, s.v);
         e1.B.vmult(B1v, s.v);
         for (unsigned int i = 0; i < g.size(); ++i)
-          g[i] = -(B1v[i] - Bv[i]) / eps;
+          g[i] = -(B1v[i] - B0v[i]) / eps;
       }
     solve_saddle(e.M, e.B, e.Q, g, s.a, s.lambda);
+    return violation;
   }
 
   void
@@ -133,7 +156,17 @@ namespace flexmbd
         for (unsigned int i = 0; i < n; ++i)
           S(i, j) = (r1[i] - r0[i]) / eps;
       }
-    S.compute_lu_factorization();
+    try
+      {
+        S.compute_lu_factorization();
+      }
+    catch (const dealii::ExceptionBase &)
+      {
+        std::ostringstream msg;
+        msg << "Multibody HHT: singular iteration matrix at t = " << s.time + h
+            << " s (dependent joint equations: raise Multibody/Redundancy tolerance)";
+        throw SolverError(msg.str());
+      }
     have_matrix = true;
     matrix_h    = h;
     ++factorizations;
@@ -158,11 +191,23 @@ namespace flexmbd
                            last_iterations > 3;
         if (fresh)
           build_matrix(s, h, a, lambda);
-        double previous = 0.0;
-        bool   ok       = false;
-        for (unsigned int it = 0; it < p.max_iterations; ++it)
+        // Modified Newton: converged when the estimated error of a, rho/(1 - rho) x the last
+        // correction (rho its contraction; at least the correction itself), and the constraint
+        // violation at the updated iterate are below the tolerance.
+        double previous = 0.0, estimate = std::numeric_limits<double>::infinity();
+        bool   ok = false;
+        for (unsigned int it = 0; it <= p.max_iterations; ++it)
           {
             residual(s, h, a, lambda, r, q, v);
+            const double violation = eval.phi.size() ? eval.phi.linfty_norm() : 0.0;
+            if (estimate <= p.tolerance && violation <= p.tolerance)
+              {
+                last_iterations = it;
+                ok              = true;
+                break;
+              }
+            if (it == p.max_iterations)
+              break;
             x = r;
             S.solve(x);
             double da = 0.0;
@@ -175,22 +220,16 @@ namespace flexmbd
               lambda[j] -= x[n + j];
             ++iterations;
             const double correction = beta * h * h * da;
-            const double violation  = eval.phi.size() ? eval.phi.linfty_norm() : 0.0;
             if (!std::isfinite(correction))
               break;
-            if (correction <= p.tolerance && violation <= 10.0 * p.tolerance)
-              {
-                last_iterations = it + 1;
-                ok              = true;
-                break;
-              }
-            if (it > 1 && correction > 0.9 * previous)
+            const double rho = it > 0 && previous > 0.0 ? correction / previous : 0.0;
+            if (it > 1 && rho > 0.9)
               break; // not contracting: a fresh matrix, or give up
+            estimate = correction * std::max(1.0, rho < 1.0 ? rho / (1.0 - rho) : 1e300);
             previous = correction;
           }
         if (ok)
           {
-            residual(s, h, a, lambda, r, q, v);
             const double P0 = system.external_power(s.time, s.q, s.v);
             const double D0 = system.damping_power(s.v);
             s.q             = q;

@@ -34,8 +34,12 @@ namespace flexmbd
 
     MultibodyHHT(const MultibodySystem &system, const Parameters &parameters);
 
-    /** The state at rest-consistent start: a and lambda from [M B^T; B 0] at (q0, v0). */
-    void
+    /**
+     * A consistent start: v0 projected onto the joints' velocity constraints B v = 0 (M-
+     * orthogonally), then a and lambda from [M B^T; B 0] at (q0, v0). Returns |B v0| before
+     * the projection (0 when the given velocities fit the joints).
+     */
+    double
     initialize(MultibodyState &state) const;
 
     /** Advance by @p h; throws SolverError (state unchanged) when Newton fails. */
