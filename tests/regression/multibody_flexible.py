@@ -9,7 +9,8 @@
 2. The three-bar (16 Q2 per bar, 0.25 s, HHT dt = 2.5e-4; reduced: prm/three_bar_rom.prm, 4
    normal modes per bar): B and C displacement histories within 3 % of their motion, peak von
    Mises at P1, Q1, L1 within 10 %; the same with BDF (IDA), whose energy balance
-   |E_kin + E_int - W_ext| / W_ext stays below 1e-5."""
+   |E_kin + E_int - W_ext| / W_ext stays below 1e-5; and with Adams' modal damping (BDF), the
+   balance with the damping's dissipation E_damp (about 1 % of W_ext) below 1e-5."""
 import os
 import numpy as np
 from _harness import run, prm, check_below, finish
@@ -48,4 +49,10 @@ for scheme in ['Multibody HHT', 'Multibody BDF']:
                     abs(rom[s + '_vm'].max() / fe[s + '_vm'].max() - 1), 0.10)
     if scheme == 'Multibody BDF':
         check_below('BDF energy balance max |E_total| / max W_ext', abs(rom['E_total']).max() / rom['W_ext'].max(), 1e-5)
+damped = run(prm('three_bar_rom.prm'), 'mb_three_bar_damped',
+             coarse + ['Time integration/Scheme=Multibody BDF', 'Reduction/Modal damping=Adams'])
+check_below('Adams modal damping: -E_damp / W_ext (dissipation, expected about 1 %)',
+            -damped['E_damp'][-1] / damped['W_ext'].max(), -1e-3)
+check_below('Adams modal damping: energy balance with E_damp, max |E_total| / max W_ext',
+            abs(damped['E_total']).max() / damped['W_ext'].max(), 1e-5)
 finish()
