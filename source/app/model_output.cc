@@ -40,33 +40,22 @@ namespace flexmbd
                 face, names.tag(face, 2, ctx + "/Face"), Tensor<1, 3>({0, 0, 1}));
             p.X = p.face->reference_point();
           }
-        for (const auto &other : input.get_list(s + "Chord"))
-          {
-            const auto it = std::find(probe_names.begin(), probe_names.end(), other);
-            check_input(it != probe_names.end() && other != name,
-                        ctx + "/Chord: '" + other + "' is not another probe");
-            p.chord.push_back(it - probe_names.begin());
-          }
-        check_input(p.chord.empty() || p.chord.size() == 2,
-                    ctx + "/Chord: name exactly two other probes");
+        p.chord = chord_of(input, name);
         probes.push_back(std::move(p));
       }
-    stations                         = build_stations(input, solid);
-    std::vector<std::string> columns = {
-        "time", "W_ext", "E_kin", "E_int", "E_joint", "E_visc", "E_damp", "E_total"};
+    stations = build_stations(input, solid);
+    std::vector<std::string> station_names, joint_names, driver_names;
+    std::vector<bool>        has_chord;
     for (const auto &p : probes)
-      for (const char *q : {"_ux", "_uy", "_uz", "_vx", "_vy", "_vz"})
-        columns.push_back(p.name + q);
-    for (const auto &p : probes)
-      if (!p.chord.empty())
-        columns.push_back(p.name + "_defl");
-    for (const auto &s : stations)
-      columns.push_back(s.name() + "_vm");
+      has_chord.push_back(!p.chord.empty());
+    for (const auto &st : stations)
+      station_names.push_back(st.name());
     for (const auto &j : joints)
-      for (const char *q : {"_angle", "_gap", "_tilt", "_Fx", "_Fy", "_Fz", "_Mtilt"})
-        columns.push_back(j->name() + q);
+      joint_names.push_back(j->name());
     for (const auto &d : drivers)
-      columns.push_back(d->name() + "_drive_moment");
+      driver_names.push_back(d->name());
+    const auto columns =
+        history_columns(probe_names, has_chord, station_names, joint_names, driver_names);
     history = std::make_unique<HistoryWriter>(
         dir + "/history.csv",
         std::vector<std::string>{"flexmbd " + std::string(FLEXMBD_VERSION),
@@ -77,6 +66,58 @@ namespace flexmbd
     vtu_interval = input.get_double("Output/VTU interval");
     if (vtu_interval > 0.0)
       vtu = std::make_unique<VtuWriter>(solid, dir);
+  }
+
+  std::vector<std::string>
+  ModelOutput::history_columns(const std::vector<std::string> &probes,
+                               const std::vector<bool>        &has_chord,
+                               const std::vector<std::string> &stations,
+                               const std::vector<std::string> &joints,
+                               const std::vector<std::string> &drivers)
+  {
+    std::vector<std::string> columns = {
+        "time", "W_ext", "E_kin", "E_int", "E_joint", "E_visc", "E_damp", "E_total"};
+    for (const auto &p : probes)
+      for (const char *q : {"_ux", "_uy", "_uz", "_vx", "_vy", "_vz"})
+        columns.push_back(p + q);
+    for (unsigned int i = 0; i < probes.size(); ++i)
+      if (has_chord[i])
+        columns.push_back(probes[i] + "_defl");
+    for (const auto &s : stations)
+      columns.push_back(s + "_vm");
+    for (const auto &j : joints)
+      for (const char *q : {"_angle", "_gap", "_tilt", "_Fx", "_Fy", "_Fz", "_Mtilt"})
+        columns.push_back(j + q);
+    for (const auto &d : drivers)
+      columns.push_back(d + "_drive_moment");
+    return columns;
+  }
+
+  std::vector<unsigned int>
+  ModelOutput::chord_of(const ModelInput &input, const std::string &name)
+  {
+    const auto                probe_names = input.get_list("Probes");
+    const std::string         ctx         = input.file() + ": Probe " + name;
+    std::vector<unsigned int> chord;
+    for (const auto &other : input.get_list("Probe " + name + "/Chord"))
+      {
+        const auto it = std::find(probe_names.begin(), probe_names.end(), other);
+        check_input(it != probe_names.end() && other != name,
+                    ctx + "/Chord: '" + other + "' is not another probe");
+        chord.push_back(it - probe_names.begin());
+      }
+    check_input(chord.empty() || (chord.size() == 2 && chord[0] != chord[1]),
+                ctx + "/Chord: name exactly two other probes");
+    return chord;
+  }
+
+  double
+  ModelOutput::chord_deflection(const Tensor<1, 3> &x,
+                                const Tensor<1, 3> &x1,
+                                const Tensor<1, 3> &x2)
+  {
+    const double cx = x2[0] - x1[0], cy = x2[1] - x1[1];
+    return (cx * (x[1] - x1[1]) - cy * (x[0] - x1[0])) / std::hypot(cx, cy);
   }
 
   std::vector<StressStation>
@@ -128,16 +169,9 @@ namespace flexmbd
     for (const auto &p : probes)
       if (!p.chord.empty())
         {
-          // Signed in-plane distance from the line through the chord's two probes.
-          const auto         position = [&](const Probe &q) { return q.X + q.value(state.u); };
-          const Tensor<1, 3> x        = position(p);
-          const Tensor<1, 3> x1       = position(probes[p.chord[0]]);
-          const Tensor<1, 3> x2       = position(probes[p.chord[1]]);
-          Tensor<1, 3>       c        = x2 - x1;
-          c[2]                        = 0.0;
-          Tensor<1, 3> r              = x - x1;
-          r[2]                        = 0.0;
-          row.push_back((c[0] * r[1] - c[1] * r[0]) / c.norm());
+          const auto position = [&](const Probe &q) { return q.X + q.value(state.u); };
+          row.push_back(chord_deflection(
+              position(p), position(probes[p.chord[0]]), position(probes[p.chord[1]])));
         }
     for (const auto &s : stations)
       row.push_back(s.von_mises(state.u));

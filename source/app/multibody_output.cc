@@ -1,4 +1,6 @@
+#include <flexmbd/app/model_output.h>
 #include <flexmbd/app/multibody_output.h>
+#include <flexmbd/kinematics/kinematics_kernel.h>
 
 #include <cmath>
 
@@ -14,31 +16,27 @@ namespace flexmbd
       , stations(std::move(stations_in))
       , joint_angles(system.joints().size(), 0.0)
   {
-    std::vector<std::string> columns = {
-        "time", "W_ext", "E_kin", "E_int", "E_joint", "E_visc", "E_damp", "E_total"};
+    std::vector<std::string> probe_names, station_names, joint_names;
+    std::vector<bool>        has_chord;
     for (const auto &p : probes)
-      for (const char *q : {"_ux", "_uy", "_uz", "_vx", "_vy", "_vz"})
-        columns.push_back(p.name + q);
-    for (const auto &p : probes)
-      if (!p.chord.empty())
-        columns.push_back(p.name + "_defl");
-    for (const auto &s : stations)
-      columns.push_back(s.name + "_vm");
+      {
+        probe_names.push_back(p.name);
+        has_chord.push_back(!p.chord.empty());
+      }
+    for (const auto &st : stations)
+      station_names.push_back(st.name);
     for (const auto &j : system.joints())
-      for (const char *q : {"_angle", "_gap", "_tilt", "_Fx", "_Fy", "_Fz", "_Mtilt"})
-        columns.push_back(j.name() + q);
+      joint_names.push_back(j.name());
+    const auto columns =
+        ModelOutput::history_columns(probe_names, has_chord, station_names, joint_names, {});
     history = std::make_unique<HistoryWriter>(file, provenance, columns);
   }
 
   void
   MultibodyOutput::write_row(const MultibodyState &s)
   {
-    last_time = s.time;
-    MultibodySystem::Evaluation e;
-    system.evaluate(s.time, s.q, s.v, e);
-    Vector<double> Mv(s.v.size());
-    e.M.vmult(Mv, s.v);
-    const double        kinetic  = 0.5 * (Mv * s.v);
+    last_time                    = s.time;
+    const double        kinetic  = system.kinetic_energy(s.q, s.v);
     const double        internal = system.strain_energy(s.q);
     std::vector<double> row      = {s.time,
                                     s.external_work,
@@ -81,11 +79,8 @@ namespace flexmbd
     for (unsigned int i = 0; i < probes.size(); ++i)
       if (!probes[i].chord.empty())
         {
-          // Signed in-plane distance from the line through the chord's two probes.
-          Tensor<1, 3> c = x[probes[i].chord[1]] - x[probes[i].chord[0]];
-          Tensor<1, 3> r = x[i] - x[probes[i].chord[0]];
-          c[2] = r[2] = 0.0;
-          row.push_back((c[0] * r[1] - c[1] * r[0]) / c.norm());
+          row.push_back(
+              ModelOutput::chord_deflection(x[i], x[probes[i].chord[0]], x[probes[i].chord[1]]));
         }
 
     // Von Mises from the modal stress shapes (small strain in the frame: invariant).
@@ -97,15 +92,18 @@ namespace flexmbd
             const auto &eta = s.q[st.body].eta;
             for (unsigned int p = 0; p < st.modal.n() / 6; ++p)
               {
-                double c[6] = {0, 0, 0, 0, 0, 0};
+                SymmetricTensor<2, 3> sigma;
                 for (unsigned int k = 0; k < eta.size(); ++k)
-                  for (unsigned int i = 0; i < 6; ++i)
-                    c[i] += eta[k] * st.modal(k, 6 * p + i);
-                const double vm =
-                    std::sqrt(0.5 * ((c[0] - c[1]) * (c[0] - c[1]) + (c[1] - c[2]) * (c[1] - c[2]) +
-                                     (c[2] - c[0]) * (c[2] - c[0])) +
-                              3.0 * (c[3] * c[3] + c[4] * c[4] + c[5] * c[5]));
-                vm_max = std::max(vm_max, vm);
+                  {
+                    sigma[0][0] += eta[k] * st.modal(k, 6 * p + 0);
+                    sigma[1][1] += eta[k] * st.modal(k, 6 * p + 1);
+                    sigma[2][2] += eta[k] * st.modal(k, 6 * p + 2);
+                    sigma[0][1] += eta[k] * st.modal(k, 6 * p + 3);
+                    sigma[0][2] += eta[k] * st.modal(k, 6 * p + 4);
+                    sigma[1][2] += eta[k] * st.modal(k, 6 * p + 5);
+                  }
+                const double vm = von_mises_stress(sigma);
+                vm_max          = std::max(vm_max, vm);
               }
           }
         row.push_back(vm_max);

@@ -1,7 +1,5 @@
 // Simulation::run_multibody: the .prm model as a multibody system of rigid and reduced
 // (floating-frame Craig–Bampton) bodies, integrated by HHT or BDF (doc/theory.md Sec. 10).
-#include <deal.II/dofs/dof_tools.h>
-
 #include <flexmbd/app/multibody_fields.h>
 #include <flexmbd/app/multibody_output.h>
 #include <flexmbd/app/simulation.h>
@@ -25,12 +23,6 @@ namespace flexmbd
 
   namespace
   {
-    double
-    seconds_since(const std::chrono::steady_clock::time_point start)
-    {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-
     /** A face the multibody model attaches to, with the entry that first named it. */
     struct FaceUse
     {
@@ -144,28 +136,8 @@ namespace flexmbd
         moment_inputs.push_back(m);
       }
 
-    // DoF data for the invariants and the recovery: component and reference position.
-    const auto               &dh = solid->dof_handler();
-    std::vector<unsigned int> component(solid->n_dofs()), x_dof(solid->n_dofs());
-    std::vector<Point<3>>     support(solid->n_dofs());
-    DoFTools::map_dofs_to_support_points(solid->reference_mapping(), dh, support);
-    {
-      std::vector<types::global_dof_index> dofs(dh.get_fe().n_dofs_per_cell());
-      for (const auto &cell : dh.active_cell_iterators())
-        {
-          cell->get_dof_indices(dofs);
-          const auto &fe = dh.get_fe();
-          for (unsigned int i = 0; i < dofs.size(); ++i)
-            {
-              const auto [c, base] = fe.system_to_component_index(i);
-              component[dofs[i]]   = c;
-              x_dof[dofs[i]]       = dofs[fe.component_to_system_index(0, base)];
-            }
-        }
-    }
-    Vector<double> position(solid->n_dofs());
-    for (unsigned int d = 0; d < position.size(); ++d)
-      position[d] = support[d][component[d]];
+    // DoF data for the invariants and the recovery: component, node, reference position.
+    const auto layout      = solid->nodal_layout();
     const auto stations_fe = ModelOutput::build_stations(input, *solid);
 
     // The bodies.
@@ -294,36 +266,21 @@ namespace flexmbd
             FloatingFrameBody body(name,
                                    X0,
                                    solid->mass(),
-                                   component,
-                                   x_dof,
+                                   layout.component,
+                                   layout.x_dof,
                                    on_body,
-                                   position,
+                                   layout.position,
                                    modes,
                                    eigenvalues,
                                    damping);
-            // Interface kinematics from Q: the CB boundary coordinates of a field T c are c's
-            // first b entries, (t_x, t_y, t_z, theta_e, theta_h, theta_xi) per interface.
             for (unsigned int f = 0; f < rom->interface_names.size(); ++f)
-              {
-                FloatingFrameBody::Interface face;
-                face.name   = rom->interface_names[f];
-                face.offset = Tensor<1, 3>(rom->reference_points[f]) - X0;
-                face.translation_modes.reinit(3, size - 6);
-                face.rotation_modes.reinit(3, size - 6);
-                const Tensor<1, 3> e(rom->axes[f]), eh(rom->inplane_axes[f]);
-                const Tensor<1, 3> exi = cross_product_3d(e, eh);
-                for (unsigned int k = 6; k < size; ++k)
-                  {
-                    const Tensor<1, 3> theta =
-                        Q(6 * f + 3, k) * e + Q(6 * f + 4, k) * eh + Q(6 * f + 5, k) * exi;
-                    for (unsigned int d = 0; d < 3; ++d)
-                      {
-                        face.translation_modes(d, k - 6) = Q(6 * f + d, k);
-                        face.rotation_modes(d, k - 6)    = theta[d];
-                      }
-                  }
-                body.add_interface(std::move(face));
-              }
+              body.add_interface(
+                  FloatingFrameBody::reduced_interface(rom->interface_names[f],
+                                                       Tensor<1, 3>(rom->reference_points[f]) - X0,
+                                                       Q,
+                                                       f,
+                                                       Tensor<1, 3>(rom->axes[f]),
+                                                       Tensor<1, 3>(rom->inplane_axes[f])));
             body_summary << "    " << name << ": reduced, " << size - 6 << " flexible modes ("
                          << std::setprecision(5) << std::sqrt(eigenvalues.front()) / (2 * M_PI)
                          << " to " << std::sqrt(eigenvalues.back()) / (2 * M_PI) << " Hz)"
@@ -405,15 +362,7 @@ namespace flexmbd
                   p.modes(d, k) = value[d];
               }
           }
-        for (const auto &other : input.get_list(s + "Chord"))
-          {
-            const auto it = std::find(probe_names.begin(), probe_names.end(), other);
-            check_input(it != probe_names.end() && other != name,
-                        ctx + "/Chord: '" + other + "' is not another probe");
-            p.chord.push_back(it - probe_names.begin());
-          }
-        check_input(p.chord.empty() || (p.chord.size() == 2 && p.chord[0] != p.chord[1]),
-                    ctx + "/Chord: name exactly two other probes");
+        p.chord = ModelOutput::chord_of(input, name);
         probes.push_back(std::move(p));
       }
     std::vector<MultibodyOutput::Station> stations;
@@ -426,22 +375,11 @@ namespace flexmbd
           {
             // Modal stress shapes C_0 : sym(grad Phi_k) at the section's samples, computed
             // here from the modes (so a station moved after the reduction is still right).
-            const auto                 &modes   = mode_fields[b];
-            const auto                 &samples = st.sample_points();
+            const auto                 &modes = mode_fields[b];
             const SymmetricTensor<4, 3> C0 =
                 solid->material(body_ids.at(system.bodies()[b].name())).linear_elasticity_tensor();
-            out_station.body = b;
-            out_station.modal.reinit(modes.size(), 6 * samples.size());
-            for (unsigned int k = 0; k < modes.size(); ++k)
-              for (unsigned int q = 0; q < samples.size(); ++q)
-                {
-                  const SymmetricTensor<2, 3> sigma =
-                      C0 * symmetrize(samples[q].gradient(modes[k]));
-                  const double c[6] = {
-                      sigma[0][0], sigma[1][1], sigma[2][2], sigma[0][1], sigma[0][2], sigma[1][2]};
-                  for (unsigned int i = 0; i < 6; ++i)
-                    out_station.modal(k, 6 * q + i) = c[i];
-                }
+            out_station.body  = b;
+            out_station.modal = st.stress_shapes(modes, C0);
           }
         stations.push_back(std::move(out_station));
       }
@@ -454,7 +392,8 @@ namespace flexmbd
           if (!outside[d])
             body_of_dof[d] = index_of.at(name);
       }
-    const MultibodyFields      fields(system, body_of_dof, component, x_dof, support, mode_fields);
+    const MultibodyFields fields(
+        system, body_of_dof, layout.component, layout.x_dof, layout.position, mode_fields);
     const double               vtu_interval = input.get_double("Output/VTU interval");
     std::unique_ptr<VtuWriter> vtu;
     if (vtu_interval > 0.0)

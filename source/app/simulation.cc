@@ -59,13 +59,13 @@ namespace flexmbd
         }
       return f;
     }
-
-    double
-    seconds(const std::chrono::steady_clock::time_point &start)
-    {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
   } // namespace
+
+  double
+  Simulation::seconds_since(const std::chrono::steady_clock::time_point start)
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
 
   Simulation::Simulation(const ModelInput &input, std::ostream &out)
       : input(input)
@@ -475,7 +475,7 @@ namespace flexmbd
                               const std::string      &extra,
                               const bool              force)
   {
-    const double wall     = seconds(wall_start);
+    const double wall     = seconds_since(wall_start);
     const double interval = input.get_double("Output/Progress interval");
     if (!force && interval > 0.0 && wall - last_progress < interval)
       return;
@@ -538,7 +538,7 @@ namespace flexmbd
         throw;
       }
 
-    const double  wall = seconds(wall_start);
+    const double  wall = seconds_since(wall_start);
     const double  cpu  = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     std::ofstream info(dir + "/run_info.json");
     info << std::setprecision(10) << "{\n"
@@ -643,10 +643,10 @@ namespace flexmbd
     std::ofstream info(dir + "/run_info.json");
     info << std::setprecision(10) << "{\n  \"status\": \"completed\",\n  \"model\": \"" << file
          << "\",\n  \"analysis\": \"frequency\",\n  \"dofs\": " << solid->n_dofs()
-         << ",\n  \"modes\": " << modes->n_modes() << ",\n  \"wall_seconds\": " << seconds(start)
-         << "\n}\n";
-    out << "  done: " << modes->n_modes() << " modes, " << std::setprecision(4) << seconds(start)
-        << " s wall\n";
+         << ",\n  \"modes\": " << modes->n_modes()
+         << ",\n  \"wall_seconds\": " << seconds_since(start) << "\n}\n";
+    out << "  done: " << modes->n_modes() << " modes, " << std::setprecision(4)
+        << seconds_since(start) << " s wall\n";
   }
 
   Simulation::Reduction
@@ -734,17 +734,7 @@ namespace flexmbd
         const auto &samples = station.sample_points();
         if (samples.empty() || samples[0].body() != id)
           continue;
-        FullMatrix<double> shapes(rom->size(), 6 * samples.size());
-        for (unsigned int k = 0; k < rom->size(); ++k)
-          for (unsigned int p = 0; p < samples.size(); ++p)
-            {
-              const SymmetricTensor<2, 3> sigma =
-                  C0 * symmetrize(samples[p].gradient(rom->basis_vector(k)));
-              const double c[6] = {
-                  sigma[0][0], sigma[1][1], sigma[2][2], sigma[0][1], sigma[0][2], sigma[1][2]};
-              for (unsigned int i = 0; i < 6; ++i)
-                shapes(k, 6 * p + i) = c[i];
-            }
+        FullMatrix<double> shapes = station.stress_shapes(r.basis, C0);
         r.station_names.push_back(station.name());
         r.station_stresses.push_back(std::move(shapes));
       }
@@ -818,8 +808,8 @@ namespace flexmbd
     info << std::setprecision(10) << "{\n  \"status\": \"completed\",\n  \"model\": \"" << file
          << "\",\n  \"analysis\": \"reduction\",\n  \"body\": \"" << body
          << "\",\n  \"reduced_size\": " << rom->size()
-         << ",\n  \"wall_seconds\": " << seconds(start) << "\n}\n";
-    out << "  done: " << std::setprecision(4) << seconds(start) << " s wall\n";
+         << ",\n  \"wall_seconds\": " << seconds_since(start) << "\n}\n";
+    out << "  done: " << std::setprecision(4) << seconds_since(start) << " s wall\n";
   }
 
   void
@@ -915,7 +905,7 @@ namespace flexmbd
             const auto t_out = std::chrono::steady_clock::now();
             output.write_row(state, record.energies);
             output.write_frame_if_due(state);
-            record.output_seconds += seconds(t_out);
+            record.output_seconds += seconds_since(t_out);
             report_progress(state,
                             dt,
                             time_control.n_increments(),
@@ -1013,7 +1003,7 @@ namespace flexmbd
             const auto t_refresh = std::chrono::steady_clock::now();
             integrator.refresh_stable_increment(state);
             ++refreshes;
-            refresh_seconds += seconds(t_refresh);
+            refresh_seconds += seconds_since(t_refresh);
             min_critical = std::min(min_critical, integrator.critical_increment());
             if (fixed && dt0 > integrator.critical_increment())
               {
@@ -1031,11 +1021,11 @@ namespace flexmbd
             const auto t_out = std::chrono::steady_clock::now();
             output.write_row(state, record.energies);
             output.write_frame_if_due(state);
-            record.output_seconds += seconds(t_out);
+            record.output_seconds += seconds_since(t_out);
             report_progress(state, dt, record.increments, "", time_control.is_finished());
           }
       }
-    const double stepping = seconds(loop_start) - record.output_seconds - refresh_seconds;
+    const double stepping = seconds_since(loop_start) - record.output_seconds - refresh_seconds;
     const double per_dof_step =
         1e9 * stepping / (double(std::max(record.increments, 1u)) * solid->n_dofs());
     record.numbers = {{"critical_increment_initial", integrator.critical_increment()},

@@ -329,6 +329,28 @@ namespace flexmbd
       }
   }
 
+  SolidModel::NodalLayout
+  SolidModel::nodal_layout() const
+  {
+    NodalLayout layout;
+    layout.component.resize(dofs.n_dofs());
+    layout.x_dof.resize(dofs.n_dofs());
+    layout.position.resize(dofs.n_dofs());
+    DoFTools::map_dofs_to_support_points(mapping, dofs, layout.position);
+    std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        cell->get_dof_indices(indices);
+        for (unsigned int i = 0; i < indices.size(); ++i)
+          {
+            const auto [c, base]         = fe.system_to_component_index(i);
+            layout.component[indices[i]] = c;
+            layout.x_dof[indices[i]]     = indices[fe.component_to_system_index(0, base)];
+          }
+      }
+    return layout;
+  }
+
   double
   SolidModel::mass_of(const material_id body) const
   {

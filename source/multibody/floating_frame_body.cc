@@ -28,16 +28,16 @@ namespace flexmbd
         gram(0, i, 0, j) = (i == j ? half_trace : 0.0) - J[i][j];
   }
 
-  FloatingFrameBody::FloatingFrameBody(const std::string                  &name,
-                                       const Tensor<1, 3>                 &centre,
-                                       const dealii::SparseMatrix<double> &mass_matrix,
-                                       const std::vector<unsigned int>    &component,
-                                       const std::vector<unsigned int>    &x_dof,
-                                       const std::vector<bool>            &on_body,
-                                       const Vector<double>               &position,
-                                       const std::vector<Vector<double>>  &modes,
-                                       const std::vector<double>          &eigenvalues,
-                                       const std::vector<double>          &damping)
+  FloatingFrameBody::FloatingFrameBody(const std::string                   &name,
+                                       const Tensor<1, 3>                  &centre,
+                                       const dealii::SparseMatrix<double>  &mass_matrix,
+                                       const std::vector<unsigned int>     &component,
+                                       const std::vector<unsigned int>     &x_dof,
+                                       const std::vector<bool>             &on_body,
+                                       const std::vector<dealii::Point<3>> &position,
+                                       const std::vector<Vector<double>>   &modes,
+                                       const std::vector<double>           &eigenvalues,
+                                       const std::vector<double>           &damping)
       : body_name(name)
       , n(modes.size())
       , X0(centre)
@@ -64,7 +64,7 @@ namespace flexmbd
         {
           const unsigned int i = component[d], x = x_dof[d];
           one[x]     = 1.0;
-          f[0][i][x] = position[d] - X0[i];
+          f[0][i][x] = position[d][i] - X0[i];
           for (unsigned int k = 0; k < n; ++k)
             f[k + 1][i][x] = modes[k][d];
         }
@@ -85,6 +85,34 @@ namespace flexmbd
     check_input(m > 0.0, "body " + name + ": no mass on the mesh");
     for (unsigned int k = 0; k < n; ++k)
       damping_coefficient.push_back(2.0 * damping[k] * std::sqrt(std::max(eigenvalues[k], 0.0)));
+  }
+
+  FloatingFrameBody::Interface
+  FloatingFrameBody::reduced_interface(const std::string        &name,
+                                       const Tensor<1, 3>       &offset,
+                                       const FullMatrix<double> &Q,
+                                       const unsigned int        f,
+                                       const Tensor<1, 3>       &e,
+                                       const Tensor<1, 3>       &e_h)
+  {
+    const unsigned int n_flexible = Q.n() - 6;
+    const Tensor<1, 3> e_xi       = cross_product_3d(e, e_h);
+    Interface          face;
+    face.name   = name;
+    face.offset = offset;
+    face.translation_modes.reinit(3, n_flexible);
+    face.rotation_modes.reinit(3, n_flexible);
+    for (unsigned int k = 0; k < n_flexible; ++k)
+      {
+        const Tensor<1, 3> theta =
+            Q(6 * f + 3, 6 + k) * e + Q(6 * f + 4, 6 + k) * e_h + Q(6 * f + 5, 6 + k) * e_xi;
+        for (unsigned int d = 0; d < 3; ++d)
+          {
+            face.translation_modes(d, k) = Q(6 * f + d, 6 + k);
+            face.rotation_modes(d, k)    = theta[d];
+          }
+      }
+    return face;
   }
 
   void

@@ -136,20 +136,7 @@ namespace flexmbd
         body_list[b].add_mass_matrix(q[b], r.M, offsets[b]);
         body_list[b].add_forces(q[b], v, r.Q, offsets[b]);
       }
-    // A moment m on a face does the virtual work m . A (dpi + Phi_r deta).
-    for (const auto &load : moments)
-      {
-        const auto        &face = body_list[load.body].interfaces()[load.face];
-        const Tensor<1, 3> mb =
-            transpose(q[load.body].A) * (load.amplitude->value(t) * load.moment);
-        const unsigned int o = offsets[load.body];
-        for (unsigned int i = 0; i < 3; ++i)
-          {
-            r.Q[o + 3 + i] += mb[i];
-            for (unsigned int k = 0; k < face.rotation_modes.n(); ++k)
-              r.Q[o + 6 + k] += face.rotation_modes(i, k) * mb[i];
-          }
-      }
+    add_moment_forces(t, q, r.Q);
     all_constraints(q, phi_all, B_all);
     if (r.phi.size() != active.size() || r.B.n() != n_v)
       {
@@ -164,12 +151,12 @@ namespace flexmbd
       }
   }
 
-  double
-  MultibodySystem::external_power(const double                 t,
-                                  const std::vector<BodyPose> &q,
-                                  const Vector<double>        &v) const
+  void
+  MultibodySystem::add_moment_forces(const double                 t,
+                                     const std::vector<BodyPose> &q,
+                                     Vector<double>              &Q) const
   {
-    double p = 0.0;
+    // A moment m on a face does the virtual work m . A (dpi + Phi_r deta).
     for (const auto &load : moments)
       {
         const auto        &face = body_list[load.body].interfaces()[load.face];
@@ -178,13 +165,30 @@ namespace flexmbd
         const unsigned int o = offsets[load.body];
         for (unsigned int i = 0; i < 3; ++i)
           {
-            double w = v[o + 3 + i];
+            Q[o + 3 + i] += mb[i];
             for (unsigned int k = 0; k < face.rotation_modes.n(); ++k)
-              w += face.rotation_modes(i, k) * v[o + 6 + k];
-            p += mb[i] * w;
+              Q[o + 6 + k] += face.rotation_modes(i, k) * mb[i];
           }
       }
-    return p;
+  }
+
+  double
+  MultibodySystem::external_power(const double                 t,
+                                  const std::vector<BodyPose> &q,
+                                  const Vector<double>        &v) const
+  {
+    Vector<double> Q(n_v);
+    add_moment_forces(t, q, Q);
+    return Q * v;
+  }
+
+  double
+  MultibodySystem::kinetic_energy(const std::vector<BodyPose> &q, const Vector<double> &v) const
+  {
+    FullMatrix<double> M(n_v, n_v);
+    for (unsigned int b = 0; b < body_list.size(); ++b)
+      body_list[b].add_mass_matrix(q[b], M, offsets[b]);
+    return 0.5 * M.matrix_norm_square(v);
   }
 
   double

@@ -46,4 +46,21 @@ namespace flexmbd
       vm = std::max(vm, von_mises_stress(s.cauchy_stress(u)));
     return vm;
   }
+
+  dealii::FullMatrix<double>
+  StressStation::stress_shapes(const std::vector<dealii::Vector<double>> &fields,
+                               const SymmetricTensor<4, 3>               &C0) const
+  {
+    dealii::FullMatrix<double> shapes(fields.size(), 6 * samples.size());
+    for (unsigned int k = 0; k < fields.size(); ++k)
+      for (unsigned int p = 0; p < samples.size(); ++p)
+        {
+          const SymmetricTensor<2, 3> sigma = C0 * symmetrize(samples[p].gradient(fields[k]));
+          const double                c[6]  = {
+                              sigma[0][0], sigma[1][1], sigma[2][2], sigma[0][1], sigma[0][2], sigma[1][2]};
+          for (unsigned int i = 0; i < 6; ++i)
+            shapes(k, 6 * p + i) = c[i];
+        }
+    return shapes;
+  }
 } // namespace flexmbd

@@ -23,6 +23,7 @@
 #include <fstream>
 
 #include "check.h"
+#include "free_bar.h"
 
 using namespace dealii;
 using namespace flexmbd;
@@ -31,26 +32,14 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const double                     E = 70000, nu = 0.29, rho = 7.8e-9, a = 10, L = 400;
-  Triangulation<3>                 tria;
-  GridGenerator::subdivided_hyper_rectangle(
-      tria, {16, 1, 1}, Point<3>(0, -a / 2, -a / 2), Point<3>(L, a / 2, a / 2), true);
-  for (const auto &cell : tria.active_cell_iterators())
-    cell->set_material_id(1);
-  auto       material = std::make_shared<StVenantKirchhoff>(E, nu, rho);
-  SolidModel model(tria, {{"BAR", 1, material}}, 2, Formulation::total_lagrangian, {}, {});
-  model.setup();
-  const Tensor<1, 3>  z({0, 0, 1});
-  const auto          face_A = model.make_attachment("A", 0, z); // x = 0
-  const auto          face_B = model.make_attachment("B", 1, z); // x = L
-  const unsigned int  n      = model.n_dofs();
-  Vector<double>      u(n), v(n);
-  SystemForces        forces;
-  TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
-  model.evaluate(0.0, u, v, forces, &stiffness_only);
-  const SparseMatrix<double> &K = model.last_tangent();
-  const SparseMatrix<double> &M = model.mass();
-  const std::vector<bool>     none(n, false);
+  const test::FreeBar              bar;
+  const double                     E = bar.E, nu = bar.nu, rho = bar.rho, a = bar.a, L = bar.L;
+  const SolidModel                &model  = *bar.model;
+  const auto                      &face_A = bar.face_A, &face_B = bar.face_B;
+  const unsigned int               n = model.n_dofs();
+  const SparseMatrix<double>      &K = *bar.K;
+  const SparseMatrix<double>      &M = model.mass();
+  const std::vector<bool>          none(n, false);
 
   const std::vector<InterfaceCoordinates> interfaces = {InterfaceCoordinates(*face_A),
                                                         InterfaceCoordinates(*face_B)};
@@ -159,7 +148,7 @@ main(int argc, char **argv)
                           5);
   const auto                 &samples = mid.sample_points();
   FullMatrix<double>          shapes(rom.size(), 6 * samples.size());
-  const SymmetricTensor<4, 3> C0 = material->linear_elasticity_tensor();
+  const SymmetricTensor<4, 3> C0 = bar.material->linear_elasticity_tensor();
   for (unsigned int k = 0; k < rom.size(); ++k)
     for (unsigned int p = 0; p < samples.size(); ++p)
       {

@@ -10,7 +10,6 @@
 //  - the joint constraint Jacobian B against central differences of Phi along q (+) eps dz.
 
 #include <deal.II/base/mpi.h>
-#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/grid/grid_generator.h>
 
 #include <flexmbd/body/solid_model.h>
@@ -25,6 +24,7 @@
 #include <random>
 
 #include "check.h"
+#include "free_bar.h"
 
 using namespace dealii;
 using namespace flexmbd;
@@ -33,52 +33,26 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const double                     E = 70000, nu = 0.29, rho = 7.8e-9, a = 10, L = 400;
-  Triangulation<3>                 tria;
-  GridGenerator::subdivided_hyper_rectangle(
-      tria, {16, 1, 1}, Point<3>(0, -a / 2, -a / 2), Point<3>(L, a / 2, a / 2), true);
-  for (const auto &cell : tria.active_cell_iterators())
-    cell->set_material_id(1);
-  auto       material = std::make_shared<StVenantKirchhoff>(E, nu, rho);
-  SolidModel model(tria, {{"BAR", 1, material}}, 2, Formulation::total_lagrangian, {}, {});
-  model.setup();
-  const Tensor<1, 3>  z({0, 0, 1});
-  const auto          face_A = model.make_attachment("A", 0, z);
-  const auto          face_B = model.make_attachment("B", 1, z);
-  const unsigned int  n      = model.n_dofs();
-  Vector<double>      u(n), v(n);
-  SystemForces        forces;
-  TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
-  model.evaluate(0.0, u, v, forces, &stiffness_only);
-  const SparseMatrix<double> &M = model.mass();
-  CraigBampton::Parameters    cp;
+  const test::FreeBar              bar;
+  const double                     rho = bar.rho, a = bar.a, L = bar.L;
+  const SolidModel                &model  = *bar.model;
+  const auto                      &face_A = bar.face_A, &face_B = bar.face_B;
+  const Tensor<1, 3>               z({0, 0, 1});
+  const unsigned int               n = model.n_dofs();
+  const SparseMatrix<double>      &M = model.mass();
+  CraigBampton::Parameters         cp;
   cp.n_normal_modes = 4;
-  const CraigBampton rom(model.last_tangent(),
+  const CraigBampton rom(*bar.K,
                          M,
                          std::vector<bool>(n, false),
                          {InterfaceCoordinates(*face_A), InterfaceCoordinates(*face_B)},
                          cp);
   const unsigned int nf = rom.size() - 6;
 
-  // DoF components and reference positions.
-  std::vector<unsigned int> component(n), x_dof(n);
-  std::vector<Point<3>>     support(n);
-  DoFTools::map_dofs_to_support_points(model.reference_mapping(), model.dof_handler(), support);
-  std::vector<types::global_dof_index> dofs(model.dof_handler().get_fe().n_dofs_per_cell());
-  for (const auto &cell : model.dof_handler().active_cell_iterators())
-    {
-      cell->get_dof_indices(dofs);
-      const auto &fe = model.dof_handler().get_fe();
-      for (unsigned int i = 0; i < dofs.size(); ++i)
-        {
-          component[dofs[i]] = fe.system_to_component_index(i).first;
-          x_dof[dofs[i]] =
-              dofs[fe.component_to_system_index(0, fe.system_to_component_index(i).second)];
-        }
-    }
-  Vector<double> position(n);
-  for (unsigned int d = 0; d < n; ++d)
-    position[d] = support[d][component[d]];
+  // DoF components, nodes and reference positions.
+  const auto                  layout    = model.nodal_layout();
+  const auto                 &component = layout.component;
+  const auto                 &support   = layout.position;
   std::vector<Vector<double>> modes;
   std::vector<double>         lambda;
   for (unsigned int k = 6; k < rom.size(); ++k)
@@ -86,15 +60,15 @@ main(int argc, char **argv)
       modes.push_back(rom.modal_shape(k));
       lambda.push_back(rom.modal_eigenvalues()[k]);
     }
-  const RigidBodyProperties props(tria, 1, *material);
+  const RigidBodyProperties props(bar.tria, 1, *bar.material);
   const Tensor<1, 3>        X0 = props.center_of_mass();
   FloatingFrameBody         body("BAR",
                          X0,
                          M,
                          component,
-                         x_dof,
+                         layout.x_dof,
                          std::vector<bool>(n, true),
-                         position,
+                         support,
                          modes,
                          lambda,
                          std::vector<double>(nf, 0.0));
@@ -209,27 +183,12 @@ main(int argc, char **argv)
   // Constraint Jacobian: the bar hinged at face A to the ground and at face B to a rigid body.
   MultibodySystem system;
   for (const auto &f : {face_A, face_B})
-    {
-      FloatingFrameBody::Interface face;
-      face.name   = f->name();
-      face.offset = f->reference_point() - X0;
-      face.translation_modes.reinit(3, nf);
-      face.rotation_modes.reinit(3, nf);
-      const auto        &Qm = rom.modal_transformation();
-      const unsigned int o  = f == face_A ? 0 : 6;
-      const Tensor<1, 3> e = f->axis(), eh = f->inplane_axis(), exi = cross_product_3d(e, eh);
-      for (unsigned int k = 0; k < nf; ++k)
-        {
-          const Tensor<1, 3> th =
-              Qm(o + 3, 6 + k) * e + Qm(o + 4, 6 + k) * eh + Qm(o + 5, 6 + k) * exi;
-          for (unsigned int d = 0; d < 3; ++d)
-            {
-              face.translation_modes(d, k) = Qm(o + d, 6 + k);
-              face.rotation_modes(d, k)    = th[d];
-            }
-        }
-      body.add_interface(face);
-    }
+    body.add_interface(FloatingFrameBody::reduced_interface(f->name(),
+                                                            f->reference_point() - X0,
+                                                            rom.modal_transformation(),
+                                                            f == face_A ? 0 : 1,
+                                                            f->axis(),
+                                                            f->inplane_axis()));
   system.add_body(body);
   FloatingFrameBody link(
       "LINK", 1e-4, Point<3>(L + 100, 0, 0), Tensor<2, 3>(1.0 * unit_symmetric_tensor<3>()));

@@ -34,6 +34,26 @@ namespace flexmbd
                 const std::string                                        &directory,
                 const std::string                                        &mesh_file);
 
+    /**
+     * The history.csv columns (design.md Sec. 6), shared by the FE and the multibody runs:
+     * energies, per probe u and v, a deflection per probe with a chord, per station von Mises,
+     * per joint angle, gap, tilt, reaction force and tilt moment, per driver its moment.
+     */
+    static std::vector<std::string>
+    history_columns(const std::vector<std::string> &probes,
+                    const std::vector<bool>        &has_chord,
+                    const std::vector<std::string> &stations,
+                    const std::vector<std::string> &joints,
+                    const std::vector<std::string> &drivers);
+
+    /** Probe @p name's Chord: the indices of its two other probes (or none). */
+    static std::vector<unsigned int>
+    chord_of(const ModelInput &input, const std::string &name);
+
+    /** Signed in-plane (x, y) distance of @p x from the line through @p x1 and @p x2. */
+    static double
+    chord_deflection(const Tensor<1, 3> &x, const Tensor<1, 3> &x1, const Tensor<1, 3> &x2);
+
     /** The stress stations the .prm names (Stations), checked against the mesh. */
     static std::vector<StressStation>
     build_stations(const ModelInput &input, const SolidModel &solid);

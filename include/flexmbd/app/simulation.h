@@ -88,6 +88,9 @@ namespace flexmbd
      *  (source/app/multibody_run.cc). */
     void
     run_multibody(const std::string &directory);
+    /** Wall seconds since @p start. */
+    static double
+    seconds_since(std::chrono::steady_clock::time_point start);
     /** One progress line, at most every Output/Progress interval wall seconds. */
     void
     report_progress(const IntegrationState &state,

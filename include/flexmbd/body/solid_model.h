@@ -112,6 +112,16 @@ namespace flexmbd
                                const Tensor<1, 3> &center,
                                Vector<double>     &v) const;
 
+    /** Per DoF: its component, the x DoF of the same node, and the node's reference position
+     *  (what fields over the nodes, such as the floating-frame invariants, need). */
+    struct NodalLayout
+    {
+      std::vector<unsigned int>     component, x_dof;
+      std::vector<dealii::Point<3>> position;
+    };
+    NodalLayout
+    nodal_layout() const;
+
     /** 1^T M 1 over the x-components of one body: its mass. */
     double
     mass_of(material_id body) const;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/sparse_matrix.h>
@@ -52,6 +53,20 @@ namespace flexmbd
       FullMatrix<double> rotation_modes;    ///< 3 x n: small face rotation per mode
     };
 
+    /**
+     * Interface @p f of a Craig–Bampton body from its modal transformation Q: the boundary
+     * coordinates of a field T c are c's first 6 x interfaces entries, (t_x, t_y, t_z, theta_e,
+     * theta_h, theta_xi) per interface, so flexible mode k (column k >= 6 of Q) moves the face
+     * by Q(6 f + 0..2, k) and turns it by Q(6 f + 3..5, k) about (e, e_h, e x e_h).
+     */
+    static Interface
+    reduced_interface(const std::string        &name,
+                      const Tensor<1, 3>       &offset,
+                      const FullMatrix<double> &Q,
+                      unsigned int              f,
+                      const Tensor<1, 3>       &e,
+                      const Tensor<1, 3>       &e_h);
+
     /** A rigid body: mass @p m, centre @p X0, inertia @p J about it (global axes). */
     FloatingFrameBody(const std::string  &name,
                       double              m,
@@ -62,19 +77,19 @@ namespace flexmbd
      * A flexible body. @p mass is the FE consistent mass (block-diagonal in the components),
      * @p component the component of each DoF, @p x_dof the x DoF of the same node (the scalar
      * mass matrix is M's x block), @p on_body whether a DoF belongs to the body,
-     * @p position the field X (the DoF values of the identity), @p modes the flexible mode
+     * @p position the reference position of each DoF's node, @p modes the flexible mode
      * fields, @p eigenvalues their omega^2 and @p damping their damping ratios.
      */
-    FloatingFrameBody(const std::string                  &name,
-                      const Tensor<1, 3>                 &X0,
-                      const dealii::SparseMatrix<double> &mass,
-                      const std::vector<unsigned int>    &component,
-                      const std::vector<unsigned int>    &x_dof,
-                      const std::vector<bool>            &on_body,
-                      const Vector<double>               &position,
-                      const std::vector<Vector<double>>  &modes,
-                      const std::vector<double>          &eigenvalues,
-                      const std::vector<double>          &damping);
+    FloatingFrameBody(const std::string                   &name,
+                      const Tensor<1, 3>                  &X0,
+                      const dealii::SparseMatrix<double>  &mass,
+                      const std::vector<unsigned int>     &component,
+                      const std::vector<unsigned int>     &x_dof,
+                      const std::vector<bool>             &on_body,
+                      const std::vector<dealii::Point<3>> &position,
+                      const std::vector<Vector<double>>   &modes,
+                      const std::vector<double>           &eigenvalues,
+                      const std::vector<double>           &damping);
 
     void
     add_interface(Interface face);

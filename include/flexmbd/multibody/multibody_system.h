@@ -111,6 +111,9 @@ namespace flexmbd
                     Vector<double>              &phi,
                     FullMatrix<double>          &B) const;
 
+    /** 1/2 v^T M(q) v */
+    double
+    kinetic_energy(const std::vector<BodyPose> &q, const Vector<double> &v) const;
     /** Power of the moment loads at (q, v, t). */
     double
     external_power(double t, const std::vector<BodyPose> &q, const Vector<double> &v) const;
@@ -120,6 +123,10 @@ namespace flexmbd
     damping_power(const Vector<double> &v) const;
 
   private:
+    /** The moment loads' generalized forces at (q, t), added to @p Q. */
+    void
+    add_moment_forces(double t, const std::vector<BodyPose> &q, Vector<double> &Q) const;
+
     std::vector<FloatingFrameBody>  body_list;
     std::vector<RevoluteConstraint> joint_list;
     std::vector<MomentLoad>         moments;

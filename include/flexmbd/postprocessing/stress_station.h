@@ -1,5 +1,8 @@
 #pragma once
 
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/lac/full_matrix.h>
+
 #include <flexmbd/postprocessing/field_sampler.h>
 
 #include <string>
@@ -28,6 +31,15 @@ namespace flexmbd
     /** Largest von Mises stress over the section. */
     double
     von_mises(const dealii::Vector<double> &u) const;
+
+    /**
+     * Small-strain stress shapes of @p fields at the samples: row k holds C0 : sym(grad f_k) at
+     * sample 0 as (s_xx, s_yy, s_zz, s_xy, s_xz, s_yz), then at sample 1, ... (the modal stress
+     * recovery of the reduced bodies, doc/formats.md).
+     */
+    dealii::FullMatrix<double>
+    stress_shapes(const std::vector<dealii::Vector<double>> &fields,
+                  const SymmetricTensor<4, 3>               &C0) const;
 
     const std::string &
     name() const
