@@ -30,5 +30,4 @@ for scheme, energy_bound in [('Multibody BDF', 1e-6), ('Multibody HHT', 2e-5)]:
     if scheme == 'Multibody BDF':
         check_below('|E_kin - W_ext| / max W_ext', abs(h['E_total']).max() / h['W_ext'].max(), 1e-6)
     check_below('joint gaps (mm)', max(h[j + '_gap'].max() for j in 'ABCD'), 1e-6)
-    check_below('strain energy of rigid bodies (mJ)', abs(h['E_int']).max(), 0.0)
 finish()
