@@ -49,9 +49,9 @@ rom = {}
 for n in [0, 2, 4, 8]:
     sets = [f'Body {b}/Number of normal modes={n}' for b in 'PQL']
     rom[f'HHT N={n}'] = run(f'rom_hht_{n}', 'three_bar_rom.prm', sets)
-rom['BDF N=4'] = run('rom_bdf_4', 'three_bar_rom.prm', ['Time integration/Scheme=Multibody BDF'])
+rom['BDF N=4'] = run('rom_bdf_4', 'three_bar_rom.prm', ['Analysis=Multibody', 'Time integration/Scheme=BDF'])
 rigid = {'BDF': run('rigid_bdf', 'three_bar_rigid.prm'),
-         'HHT': run('rigid_hht', 'three_bar_rigid.prm', ['Time integration/Scheme=Multibody HHT'])}
+         'HHT': run('rigid_hht', 'three_bar_rigid.prm', ['Analysis=Multibody', 'Time integration/Scheme=HHT'])}
 
 
 def diffs(h):

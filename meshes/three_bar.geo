@@ -1,4 +1,4 @@
-// Three-bar mechanism of shared/benchmark/three_bar.md (units: mm).
+// Three-bar mechanism of doc/three_bar.md (units: mm).
 // Three straight bars with square a x a cross-sections, z in [-a/2, a/2], each
 // centred on its link line; the end faces are flat, perpendicular to the link
 // line and pass through the joint points (bar length = joint-to-joint distance).

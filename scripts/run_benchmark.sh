@@ -5,7 +5,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
 export OPENBLAS_NUM_THREADS=1
 cd "$root"
-# The three-bar mechanism of shared/benchmark/three_bar.md, full 0.25 s, default mesh.
+# The three-bar mechanism of doc/three_bar.md, full 0.25 s, default mesh.
 ./build/flexmbd run prm/three_bar.prm
 /usr/bin/python3 scripts/plot_history.py output/three_bar/history.csv --probes B,C --stations P1,Q1,L1
 # The same mechanism as a multibody model: reduced bars (floating frames) and rigid bars, a few

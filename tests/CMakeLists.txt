@@ -42,3 +42,7 @@ endforeach()
 add_test(NAME parameters_doc_current
          COMMAND ${PYTHON} ${CMAKE_SOURCE_DIR}/scripts/make_parameters_doc.py ${FLEXMBD}
                  ${CMAKE_SOURCE_DIR}/doc/parameters.md --check)
+
+# The repository stands alone: no tracked file points to notes kept outside it.
+add_test(NAME standalone_check
+         COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/standalone_check.py ${CMAKE_SOURCE_DIR})

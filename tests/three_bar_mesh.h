@@ -1,6 +1,6 @@
 #pragma once
 
-// The three-bar benchmark's joint points (shared/benchmark/three_bar.md) and its gmsh mesh, for
+// The three-bar benchmark's joint points (doc/three_bar.md) and its gmsh mesh, for
 // unit tests that check bodies of that mesh.
 
 #include <deal.II/base/point.h>

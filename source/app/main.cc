@@ -1,8 +1,8 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <flexmbd/app/analysis_registry.h>
 #include <flexmbd/app/model_input.h>
-#include <flexmbd/app/simulation.h>
 #include <flexmbd/base/input_error.h>
 
 #include <iostream>
@@ -60,10 +60,10 @@ main(int argc, char **argv)
   try
     {
       const flexmbd::ModelInput input(file, overrides);
-      flexmbd::Simulation       simulation(input, std::cout);
-      simulation.print_summary();
+      const auto                analysis = flexmbd::create_analysis(input, std::cout);
+      analysis->print_summary(std::cout);
       if (!dry_run)
-        simulation.run();
+        analysis->run();
       return 0;
     }
   catch (const flexmbd::InputError &e)

@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <flexmbd/app/analysis_registry.h>
 #include <flexmbd/app/model_input.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
@@ -44,6 +45,19 @@ namespace flexmbd
       while (!out.empty() && (out.back() == '-' || out.back() == ' '))
         out.pop_back();
       return out;
+    }
+
+    /** A pointer for inputs written before the analysis became its own entry. */
+    std::string
+    migration_hint(const std::string &message)
+    {
+      if (message.find("Scheme") == std::string::npos)
+        return "";
+      for (const char *old : {"Frequency", "Reduction", "Multibody"})
+        if (message.find(old) != std::string::npos)
+          return " (the analysis is its own top-level entry now: set Analysis = Frequency or "
+                 "Reduction, or Analysis = Multibody with Time integration/Scheme = HHT or BDF)";
+      return "";
     }
 
     void
@@ -292,6 +306,16 @@ namespace flexmbd
   void
   ModelInput::declare(ParameterHandler &prm, const std::vector<std::vector<std::string>> &names)
   {
+    std::string analyses, analyses_doc;
+    for (const auto &type : analysis_types())
+      {
+        analyses += (analyses.empty() ? "" : "|") + type.name;
+        analyses_doc += " " + type.name + ": " + type.description + ".";
+      }
+    prm.declare_entry(
+        "Analysis", "Transient", Patterns::Selection(analyses), "What to compute." + analyses_doc);
+    for (const auto &type : analysis_types())
+      type.declare_parameters(prm);
     prm.declare_entry("Output directory",
                       "output",
                       Patterns::Anything(),
@@ -374,21 +398,14 @@ namespace flexmbd
     prm.leave_subsection();
 
     prm.enter_subsection("Time integration");
-    prm.declare_entry(
-        "Scheme",
-        "HHT",
-        Patterns::Selection("HHT|Newmark|Static|Central difference|Frequency|Reduction|Multibody "
-                            "HHT|Multibody BDF"),
-        "HHT-alpha (Abaqus' convention), Newmark (beta, gamma), static load "
-        "stepping over the same time axis, explicit central differences with a "
-        "lumped mass (settings in subsection Explicit), or Frequency: the "
-        "eigenfrequencies and mode shapes of the model linearized at t = 0, "
-        "joints and supports included (subsection Frequency; no time stepping), "
-        "or Reduction: the Craig-Bampton reduction of one body to a reduced-model "
-        "file (subsection Reduction), or Multibody HHT / Multibody BDF: the model as "
-        "rigid and reduced (floating-frame) bodies with joints as constraints, by "
-        "HHT-alpha (HHT alpha, Time step size) or by SUNDIALS IDA's variable-order "
-        "BDF (subsection Multibody).");
+    prm.declare_entry("Scheme",
+                      "HHT",
+                      Patterns::Selection("HHT|Newmark|Static|Central difference|BDF"),
+                      "Analysis = Transient: HHT-alpha (Abaqus' convention), Newmark (beta, "
+                      "gamma), static load stepping over the same time axis, or explicit "
+                      "central differences with a lumped mass (subsection Explicit). Analysis "
+                      "= Multibody: HHT-alpha (HHT alpha, Time step size) or SUNDIALS IDA's "
+                      "variable-order BDF (subsection Multibody).");
     prm.declare_entry("End time", "1", Patterns::Double(0), "Simulated end time (s), > 0.");
     prm.declare_entry(
         "Time step size", "1e-3", Patterns::Double(0), "The (initial) increment (s), > 0.");
@@ -420,141 +437,6 @@ namespace flexmbd
                       Patterns::Double(0),
                       "Automatic increments: bound on the local error estimate "
                       "dt^2 |beta - 1/6| |a_{n+1} - a_n| (max norm, length).");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Frequency");
-    prm.declare_entry("Number of modes",
-                      "10",
-                      Patterns::Integer(1),
-                      "Scheme = Frequency: how many modes, the nearest to the shift (rigid-body "
-                      "and mechanism modes included, at about 0 Hz).");
-    prm.declare_entry("Shift frequency",
-                      "0",
-                      Patterns::Double(0),
-                      "f_s (Hz) of the shift sigma = -(2 pi f_s)^2 of the shift-invert "
-                      "eigensolver: the modes nearest 0 Hz are found; a negative sigma keeps "
-                      "K - sigma M definite for free bodies. 0: automatic (a first solve at 1 Hz, "
-                      "then one at a tenth of the highest frequency found).");
-    prm.declare_entry("Mode shape VTU",
-                      "true",
-                      Patterns::Bool(),
-                      "Write each mode shape (scaled to a largest displacement of 1 length unit) "
-                      "to modes/modes_NNNNN.vtu, listed in modes.pvd with the mode number as "
-                      "time.");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Reduction");
-    prm.declare_entry("Body", "", Patterns::Anything(), "Scheme = Reduction: the body to reduce.");
-    prm.declare_entry("Interfaces",
-                      "",
-                      Patterns::Anything(),
-                      "Its interface faces (surface physical groups of that body), comma "
-                      "separated: six boundary coordinates each (mean translation and rotation).");
-    prm.declare_entry("Interface axis",
-                      "0, 0, 1",
-                      Patterns::Anything(),
-                      "The axis e of the interfaces' frames (the joint axis the body will be "
-                      "hinged about).");
-    prm.declare_entry("Number of normal modes",
-                      "10",
-                      Patterns::Integer(0),
-                      "N fixed-interface normal modes kept besides the 6 x interfaces "
-                      "constraint modes.");
-    prm.declare_entry("Shift frequency",
-                      "0",
-                      Patterns::Double(0),
-                      "f_s (Hz) of the fixed-interface eigensolver's shift -(2 pi f_s)^2; 0: "
-                      "automatic, as in Frequency.");
-    prm.declare_entry("Output file",
-                      "",
-                      Patterns::Anything(),
-                      "The reduced-model file (HDF5, doc/formats.md); empty: BODY.rom.h5 in the "
-                      "output directory.");
-    prm.declare_entry("Modal damping",
-                      "Adams",
-                      Patterns::Anything(),
-                      "Damping ratio of the flexible modes: Adams (Adams/Flex's default: 0.01 "
-                      "below 100 Hz, 0.1 up to 1000 Hz, 1 above) or a number in [0, 1] for all; "
-                      "rigid modes get 0.");
-    prm.declare_entry("Mode shape VTU",
-                      "true",
-                      Patterns::Bool(),
-                      "Write the orthonormalized modes' shapes to reduced_modes.pvd.");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Multibody");
-    prm.declare_entry("Relative tolerance",
-                      "1e-8",
-                      Patterns::Double(0),
-                      "Multibody BDF: IDA's relative error tolerance.");
-    prm.declare_entry("Absolute tolerance",
-                      "1e-8",
-                      Patterns::Double(0),
-                      "Multibody BDF: IDA's absolute tolerance on positions (length), Euler "
-                      "parameters and modal coordinates; velocities get 1000 x this.");
-    prm.declare_entry(
-        "Maximum order", "5", Patterns::Integer(1, 5), "Multibody BDF: the highest BDF order.");
-    prm.declare_entry("Newton tolerance",
-                      "1e-9",
-                      Patterns::Double(0),
-                      "Multibody HHT: Newton stops when beta h^2 |da| and the constraint "
-                      "violation are below this (length, rad).");
-    prm.declare_entry("Redundancy tolerance",
-                      "1e-9",
-                      Patterns::Double(0),
-                      "A joint equation whose Jacobian row, less its part in the span of the "
-                      "rows before it, is below this x its norm is redundant and dropped "
-                      "(found once, at t = 0).");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Explicit");
-    prm.declare_entry("Increment",
-                      "Automatic",
-                      Patterns::Selection("Automatic|Fixed"),
-                      "Central difference: Automatic takes Safety factor x the stable increment "
-                      "dt_crit, re-estimated every Refresh interval increments; Fixed takes Time "
-                      "integration/Time step size, refused when above dt_crit.");
-    prm.declare_entry("Safety factor",
-                      "0.9",
-                      Patterns::Double(0),
-                      "dt = safety factor x dt_crit. Above 1 the scheme is unstable: the run "
-                      "goes on with a warning until the energy guard stops it.");
-    prm.declare_entry("Stable increment estimate",
-                      "Global",
-                      Patterns::Selection("Global|Element"),
-                      "How omega_max of M_L^-1 K is estimated: Global, a Lanczos upper bound on "
-                      "the assembled operator at the current configuration (joint penalties "
-                      "included); Element, the largest of the elements' own and the "
-                      "couplings' own (more conservative).");
-    prm.declare_entry("Refresh interval",
-                      "5000",
-                      Patterns::Integer(0),
-                      "Increments between estimates of dt_crit as the configuration changes; "
-                      "0: estimate once at the start.");
-    prm.declare_entry("Linear bulk viscosity",
-                      "0.06",
-                      Patterns::Double(0),
-                      "b1 of the bulk-viscosity pressure q = rho L_e eps_vol_dot (b1 c_d - "
-                      "b2^2 L_e min(0, eps_vol_dot)) (Abaqus/Explicit's default 0.06); its "
-                      "dissipation is E_visc.");
-    prm.declare_entry("Quadratic bulk viscosity",
-                      "1.2",
-                      Patterns::Double(0),
-                      "b2 of the bulk-viscosity pressure (Abaqus/Explicit's default 1.2); acts "
-                      "in compression only.");
-    prm.declare_entry("Mass scaling target increment",
-                      "0",
-                      Patterns::Double(0),
-                      "If > 0: fixed mass scaling; every element whose own stable increment is "
-                      "below this (s) gets its lumped mass scaled so that it reaches it. The "
-                      "added mass is printed and written to run_info.json. 0: off.");
-    prm.declare_entry(
-        "Energy guard",
-        "0.1",
-        Patterns::Double(0),
-        "Stop the run (exit 3, outputs kept) when |E_total - E_total(0)| exceeds this fraction "
-        "of the largest energy put in (initial energy, max |W_ext|): the signature "
-        "of an unstable increment.");
     prm.leave_subsection();
 
     prm.enter_subsection("Newton");
@@ -686,7 +568,7 @@ namespace flexmbd
                 continue;
               throw InputError(file + ": --set \"" + path + "=" + value +
                                "\": no such entry, or the value does not fit it (" +
-                               user_message(e) + ")");
+                               user_message(e) + ")" + migration_hint(path + " " + value));
             }
         }
     };
@@ -703,7 +585,7 @@ namespace flexmbd
         }
       catch (const std::exception &e)
         {
-          throw InputError(file + ": " + user_message(e));
+          throw InputError(file + ": " + user_message(e) + migration_hint(user_message(e)));
         }
       // Sections of the file's own lists stay declared when --set shortens a list, so the
       // file still parses; only the names listed after the overrides are used.
@@ -730,7 +612,7 @@ namespace flexmbd
       }
     catch (const std::exception &e)
       {
-        throw InputError(file + ": " + user_message(e));
+        throw InputError(file + ": " + user_message(e) + migration_hint(user_message(e)));
       }
     apply(prm, false);
   }

@@ -4,6 +4,8 @@
 #include <flexmbd/base/text.h>
 #include <flexmbd/rom/reduced_model.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -214,5 +216,60 @@ namespace flexmbd
                     "' is inconsistent: sizes of its matrices, basis and "
                     "interfaces do not match (corrupt or truncated file)");
     return r;
+  }
+} // namespace flexmbd
+
+namespace flexmbd
+{
+  namespace
+  {
+    bool
+    same_value(const double a, const double b)
+    {
+      return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+    }
+  } // namespace
+
+  void
+  ReducedModel::check_matches(const std::string &body_name,
+                              const unsigned int n_fe_dofs,
+                              const unsigned int fe_degree,
+                              const double       E,
+                              const double       nu,
+                              const double       rho) const
+  {
+    check_input(body == body_name, "holds body '" + body + "'");
+    check_input(n_dofs == n_fe_dofs && degree == fe_degree,
+                "was reduced from another mesh (" + std::to_string(n_dofs) +
+                    " DoFs, this mesh has " + std::to_string(n_fe_dofs) + ")");
+    check_input(same_value(youngs_modulus, E) && same_value(poissons_ratio, nu) &&
+                    same_value(density, rho),
+                "was reduced with another material");
+    const unsigned int b = size(), n_if = interface_names.size();
+    bool               ok = modal_transformation.m() == b && modal_transformation.n() == b &&
+              modal_eigenvalues.size() == b && modal_damping.size() == b && basis.size() == b &&
+              reference_points.size() == n_if && axes.size() == n_if &&
+              inplane_axes.size() == n_if && b >= 6 * n_if;
+    for (const auto &t : basis)
+      ok = ok && t.size() == n_fe_dofs;
+    check_input(ok, "is inconsistent (matrix, mode and interface sizes differ)");
+  }
+
+  int
+  ReducedModel::find_interface(const std::string &face) const
+  {
+    for (unsigned int i = 0; i < interface_names.size(); ++i)
+      if (interface_names[i] == face)
+        return i;
+    return -1;
+  }
+
+  std::string
+  ReducedModel::interface_list() const
+  {
+    std::string list;
+    for (const auto &i : interface_names)
+      list += (list.empty() ? "" : ", ") + i;
+    return list;
   }
 } // namespace flexmbd

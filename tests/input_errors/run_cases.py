@@ -109,7 +109,7 @@ cases += [
     ('reduction of an unknown body', reduction, ['--set', 'Reduction/Body=ARM'], 2,
      ['Reduction/Body', "'ARM'"]),
     ('reduction interface on another body', three_bar, coarse + [
-        '--set', 'Time integration/Scheme=Reduction', '--set', 'Reduction/Body=P',
+        '--set', 'Analysis=Reduction', '--set', 'Reduction/Body=P',
         '--set', 'Reduction/Interfaces=P_A, Q_B'], 2,
      ['three_bar.prm', 'Reduction/Interfaces', "'Q_B' is not on body P"]),
     ('negative safety factor', wave, coarse + ['--set', 'Explicit/Safety factor=-0.9'], 2,
@@ -121,12 +121,12 @@ cases += [
 pendulum = os.path.join(SOURCE, 'prm', 'pendulum.prm')
 left_rom = os.path.join(work, 'left_only.rom.h5')
 subprocess.run([FLEXMBD, 'run', pendulum, '--set', 'Output directory=' + os.path.join(work, 'reduce_left'),
-                '--set', 'Time integration/Scheme=Reduction', '--set', 'Reduction/Body=BAR',
+                '--set', 'Analysis=Reduction', '--set', 'Reduction/Body=BAR',
                 '--set', 'Reduction/Interfaces=BAR_LEFT', '--set', 'Reduction/Number of normal modes=2',
                 '--set', 'Reduction/Output file=' + left_rom], check=True, capture_output=True)
 corrupt_rom = os.path.join(work, 'corrupt.rom.h5')
 open(corrupt_rom, 'w').write('not an HDF5 file\n')
-mb = ['--set', 'Time integration/Scheme=Multibody HHT']
+mb = ['--set', 'Analysis=Multibody', '--set', 'Time integration/Scheme=HHT']
 cases += [
     ('multibody: missing reduced-model file', pendulum, mb + ['--set', 'Body BAR/Reduced model file=nothing.rom.h5'], 2,
      ['pendulum.prm', 'Body BAR/Reduced model file', 'nothing.rom.h5']),
@@ -141,23 +141,51 @@ cases += [
     ('multibody: more modes than DoFs', pendulum, mb + ['--set', 'Body BAR/Number of normal modes=100000'], 2,
      ['pendulum.prm', 'Body BAR/Number of normal modes', '100000']),
     ('multibody: boundary conditions', base, mb, 2,
-     ['cantilever_dynamic.prm', 'Boundary conditions are not available in the multibody schemes']),
+     ['cantilever_dynamic.prm', 'Boundary conditions are not available in the multibody analysis']),
     ('multibody: a traction load', three_bar, coarse + mb + ['--set', 'Load DRIVE/Type=Traction'], 2,
      ['three_bar.prm', 'Load DRIVE/Type', 'only Moment loads']),
+    ('multibody: End time not a whole number of steps', pendulum, mb + ['--set', 'Time integration/End time=0.0101'], 2,
+     ['pendulum.prm', 'Time integration', 'whole number of Time step sizes']),
+    ('multibody: automatic increments with HHT', pendulum, mb + ['--set', 'Time integration/Automatic increments=true'], 2,
+     ['pendulum.prm', 'Time integration/Automatic increments', 'fixed']),
+    ('multibody: a transient scheme', pendulum, ['--set', 'Analysis=Multibody', '--set', 'Time integration/Scheme=Newmark'], 2,
+     ['pendulum.prm', 'Time integration/Scheme = Newmark', 'HHT or BDF']),
+    ('multibody: a rotation driver', os.path.join(SOURCE, 'prm', 'pendulum_motion_driver.prm'), mb, 2,
+     ['pendulum_motion_driver.prm', 'Driver amplitude', 'not available']),
+    ('transient: BDF', pendulum, ['--set', 'Time integration/Scheme=BDF'], 2,
+     ['pendulum.prm', 'Scheme = BDF', 'Analysis = Multibody']),
+    ('frequency with a Nitsche joint', three_bar, coarse + ['--set', 'Analysis=Frequency', '--set', 'Joint B/Enforcement=Nitsche'], 2,
+     ['three_bar.prm', 'Frequency', 'Enforcement = Penalty']),
+    ('analysis given the old way', base, ['--set', 'Time integration/Scheme=Multibody HHT'], 2,
+     ['cantilever_dynamic.prm', 'Scheme', 'Analysis = Multibody']),
+    ('unknown analysis', base, ['--set', 'Analysis=Modal'], 2, ['Analysis', 'Modal']),
+    ('automatic increments with a minimum above the step', base,
+     ['--set', 'Time integration/Automatic increments=true', '--set', 'Time integration/Minimum increment=1'], 2,
+     ['cantilever_dynamic.prm', 'automatic increments need 0 < Minimum increment']),
 ]
 
+# Errors that only the solve finds (Newton, dt_crit, the eigen solver of a reduction, an
+# unstable increment); every other case must be caught by --dry-run as well.
+NEEDS_SOLVE = {'diverging Newton', 'explicit fixed increment above dt_crit', 'explicit at 1.5 dt_crit',
+               'explicit with a Nitsche joint', 'reduction with more modes than DoFs',
+               'multibody: more modes than DoFs'}
+
 failures = 0
+checks = 0
 for name, prm, extra, code, needles in cases:
     out_dir = os.path.join(work, 'out_' + name.replace(' ', '_'))
     cmd = [FLEXMBD, 'run', prm, '--set', 'Output directory=' + out_dir] + extra
-    p = subprocess.run(cmd, capture_output=True, text=True, cwd=work)
-    message = p.stderr.strip()
-    ok = p.returncode == code and all(n in message for n in needles) and \
-        'Stacktrace' not in message and 'Abort' not in message
-    print(('  ok    ' if ok else '  FAIL  ') + f'{name}: exit {p.returncode} (expected {code}): {message}')
-    if not ok:
-        failures += 1
-        print('        expected to contain:', needles)
+    for dry in ([False] if name in NEEDS_SOLVE else [False, True]):
+        p = subprocess.run(cmd + (['--dry-run'] if dry else []), capture_output=True, text=True, cwd=work)
+        message = p.stderr.strip()
+        ok = p.returncode == code and all(n in message for n in needles) and \
+            'Stacktrace' not in message and 'Abort' not in message
+        checks += 1
+        label = name + (' (--dry-run)' if dry else '')
+        print(('  ok    ' if ok else '  FAIL  ') + f'{label}: exit {p.returncode} (expected {code}): {message}')
+        if not ok:
+            failures += 1
+            print('        expected to contain:', needles)
 
 # A run that fails in the middle keeps what it wrote: history rows up to the failure.
 for failed in ['diverging_Newton', 'explicit_at_1.5_dt_crit']:
@@ -167,5 +195,6 @@ for failed in ['diverging_Newton', 'explicit_at_1.5_dt_crit']:
         len(r.split(',')) == len(rows[0].split(',')) for r in rows)
     print(('  ok    ' if ok else '  FAIL  ') + f'failed run ({failed}) kept history.csv with {len(rows) - 1} complete rows')
     failures += 0 if ok else 1
-print('all checks passed' if failures == 0 else f'{failures} checks FAILED')
+    checks += 1
+print(f'{checks - failures} passed, {failures} failed')
 sys.exit(1 if failures else 0)

@@ -1,5 +1,5 @@
-"""Cantilever 10 x 10 x 400 mm (Q2, 16 x 1 x 1), spec material, free vibration from a
-mode-like velocity field with Newmark's average acceleration:
+"""Cantilever 10 x 10 x 400 mm (Q2, 16 x 1 x 1), the three-bar's material, free vibration from
+a mode-like velocity field with Newmark's average acceleration:
 - first bending frequency from the tip's zero crossings within 1 % of Euler-Bernoulli's
   f1 = (1.8751^2 / 2 pi L^2) sqrt(EI / rho A) = 30.25 Hz. Timoshenko's shear and rotary-inertia
   correction for L/r = 138.6 lowers it by about 0.04 %; the coarse Q2 mesh stiffens it by a

@@ -1,4 +1,4 @@
-"""Frequency analysis (Scheme = Frequency) against beam theory and rigid-body limits:
+"""Frequency analysis (Analysis = Frequency) against beam theory and rigid-body limits:
  - clamped 10 x 10 x 400 mm bar (16 Q2, 1 x 1): the first bending pair and the second bending
    pair against Euler-Bernoulli (1 %, 2 %), and the first mode's effective mass against the
    cantilever's 0.6131 of the bar's mass (2 %);
@@ -42,7 +42,7 @@ check_close('first free-free bending (Hz)', f['frequency_Hz'][6], f_eb(4.7300407
 check_close('first free-free bending, other plane (Hz)', f['frequency_Hz'][7], f_eb(4.73004074), 0.01)
 
 run(prm('three_bar.prm'), 'frequencies_three_bar',
-    ['Mesh/Elements along=8', 'Time integration/Scheme=Frequency', 'Frequency/Number of modes=4',
+    ['Mesh/Elements along=8', 'Analysis=Frequency', 'Frequency/Number of modes=4',
      'Frequency/Mode shape VTU=false'])
 f = table('frequencies_three_bar')
 print('  three-bar:', ', '.join(f'{x:.4g}' for x in f['frequency_Hz']), 'Hz')

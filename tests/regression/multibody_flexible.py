@@ -17,7 +17,7 @@ from _harness import run, prm, check_below, finish
 
 # 1. The driven flexible pendulum.
 fe = run(prm('pendulum.prm'), 'mb_pendulum_fe')
-rom_sets = ['Time integration/Scheme=Multibody HHT', 'Reduction/Modal damping=0']
+rom_sets = ['Analysis=Multibody', 'Time integration/Scheme=HHT', 'Reduction/Modal damping=0']
 rom = run(prm('pendulum.prm'), 'mb_pendulum_rom', rom_sets)
 rom_file = os.path.join(os.getcwd(), 'regression_output', 'mb_pendulum_rom', 'BAR.rom.h5')
 again = run(prm('pendulum.prm'), 'mb_pendulum_rom_file', rom_sets + ['Body BAR/Reduced model file=' + rom_file])
@@ -40,7 +40,7 @@ check_below('reduced-model file read back: max relative history difference', wor
 coarse = ['Mesh/Elements along=16', 'Output/VTU interval=0']
 fe = run(prm('three_bar.prm'), 'mb_three_bar_fe', coarse)
 for scheme in ['Multibody HHT', 'Multibody BDF']:
-    rom = run(prm('three_bar_rom.prm'), 'mb_three_bar_' + scheme.split()[1], coarse + ['Time integration/Scheme=' + scheme])
+    rom = run(prm('three_bar_rom.prm'), 'mb_three_bar_' + scheme.split()[1], coarse + ['Analysis=Multibody', 'Time integration/Scheme=' + scheme.split()[1]])
     for c in ['B_ux', 'B_uy', 'C_ux', 'C_uy']:
         d = abs(np.interp(fe['time'], rom['time'], rom[c]) - fe[c]).max()
         check_below(f'{scheme}: {c} max |ROM - FE| / FE motion', d / motion(fe, c), 0.03)
@@ -50,7 +50,7 @@ for scheme in ['Multibody HHT', 'Multibody BDF']:
     if scheme == 'Multibody BDF':
         check_below('BDF energy balance max |E_total| / max W_ext', abs(rom['E_total']).max() / rom['W_ext'].max(), 1e-5)
 damped = run(prm('three_bar_rom.prm'), 'mb_three_bar_damped',
-             coarse + ['Time integration/Scheme=Multibody BDF', 'Reduction/Modal damping=Adams'])
+             coarse + ['Analysis=Multibody', 'Time integration/Scheme=BDF', 'Reduction/Modal damping=Adams'])
 check_below('Adams modal damping: -E_damp / W_ext (dissipation, expected about 1 %)',
             -damped['E_damp'][-1] / damped['W_ext'].max(), -1e-3)
 check_below('Adams modal damping: energy balance with E_damp, max |E_total| / max W_ext',

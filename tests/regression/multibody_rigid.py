@@ -1,19 +1,20 @@
 """The rigid three-bar (prm/three_bar_rigid.prm: masses and inertias from the mesh, four revolute
-joints as constraints) against the rigid-body limit of shared/benchmark/three_bar.md:
+joints as constraints) against the rigid-body limit of doc/three_bar.md (Sec. 1.7):
 - BDF (IDA): crank angle at 0.10, 0.15, 0.25 s within 0.05 deg of 137.6, 199.5, 332.0; the
   kinetic energy after 0.15 s constant to 1e-6 (relative spread), and near 18569 mJ; the energy
   balance |E_kin - W_ext| / W_ext below 1e-6; the three redundant equations of the closed planar
   loop found; joint gaps (constraint drift) below 1e-6 mm;
 - HHT (alpha = -0.05, dt = 1e-4): the same angles, and the kinetic energy after 0.15 s constant
   as far as HHT's numerical damping allows (2e-5).
-The converged rigid answer is 137.6046 / 199.4526 / 331.9503 deg (BDF at 1e-11), so the spec's
-rounded 332.0 is met with 5e-4 deg to spare: HHT at the .prm's dt = 2.5e-4 is 1e-3 deg off."""
+The converged rigid answer is 137.6046 / 199.4526 / 331.9503 deg (BDF at 1e-11), so the
+benchmark's rounded 332.0 is met with 5e-4 deg to spare: HHT at the .prm's dt = 2.5e-4 is 1e-3
+deg off."""
 import numpy as np
 from _harness import run, prm, check_close, check_below, finish
 
 for scheme, energy_bound in [('Multibody BDF', 1e-6), ('Multibody HHT', 2e-5)]:
     h, screen = run(prm('three_bar_rigid.prm'), 'rigid_' + scheme.split()[1],
-                    ['Time integration/Scheme=' + scheme, 'Time integration/Time step size=1e-4'],
+                    ['Analysis=Multibody', 'Time integration/Scheme=' + scheme.split()[1], 'Time integration/Time step size=1e-4'],
                     with_output=True)
     print(scheme)
     check_below('redundant equations found (3 expected): |n - 3|',

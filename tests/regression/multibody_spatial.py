@@ -12,7 +12,7 @@ geometry = ['Mesh/Geometry parameters=L=400, a=10, b=20',
 fe = run(prm('spinning_bar.prm'), 'mb_spin_fe', geometry + ["Body BAR/Young's modulus=7e7"])
 for scheme in ['Multibody BDF', 'Multibody HHT']:
     mb = run(prm('spinning_bar.prm'), 'mb_spin_' + scheme.split()[1],
-             geometry + ['Time integration/Scheme=' + scheme, 'Body BAR/Multibody model=Rigid',
+             geometry + ['Analysis=Multibody', 'Time integration/Scheme=' + scheme.split()[1], 'Body BAR/Multibody model=Rigid',
                          'Time integration/Time step size=2.5e-4'])
     for c in ['TIP_ux', 'TIP_uy', 'TIP_uz']:
         d = abs(mb[c] - fe[c]).max() / (fe[c].max() - fe[c].min())

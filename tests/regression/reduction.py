@@ -1,6 +1,6 @@
 """Craig–Bampton reduction from the .prm (prm/bar_reduction.prm: free 10 x 10 x 400 mm bar,
 16 Q2, both end faces as interfaces, 10 fixed-interface modes) against the full FE free-free
-bar (Scheme = Frequency on the same mesh): six rigid modes, then every flexible mode below 0.6
+bar (Analysis = Frequency on the same mesh): six rigid modes, then every flexible mode below 0.6
 of the cut-off (the highest fixed-interface frequency) within 1 %. The reduced-model file is
 written and is HDF5. A body of the three-bar assembly is reduced free of its joints."""
 import csv
@@ -34,7 +34,7 @@ check_below('reduced-model file written (0 = yes)', 0 if open(rom, 'rb').read(8)
 
 # A body of an assembly is reduced free: the three-bar's joints do not enter its basis. Bar Q
 # (480 mm, 32 Q2) against Euler-Bernoulli's free-free first bending frequency.
-run(prm('three_bar.prm'), 'reduction_Q', ['Time integration/Scheme=Reduction', 'Reduction/Body=Q',
+run(prm('three_bar.prm'), 'reduction_Q', ['Analysis=Reduction', 'Reduction/Body=Q',
                                           'Reduction/Interfaces=Q_B, Q_C', 'Reduction/Mode shape VTU=false'])
 q = table('reduction_Q', 'reduced_frequencies.csv')
 E, rho, a, L = 70000.0, 7.8e-9, 10.0, 480.0

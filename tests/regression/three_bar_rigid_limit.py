@@ -1,5 +1,5 @@
 """The three-bar mechanism with E x 1000 (same density) behaves as the rigid linkage of
-shared/benchmark/three_bar.md: the crank angle (chord AB from +x, from the B probe) at 0.10,
+doc/three_bar.md (Sec. 1.7): the crank angle (chord AB from +x, from the B probe) at 0.10,
 0.15 and 0.25 s within 0.2 degrees of 137.6, 199.5 and 332.0, E_int / W_ext < 1e-3, and the
 kinetic energy after the moment stops near 18569 mJ. Coarse mesh (8 Q2 per bar), full run."""
 import numpy as np

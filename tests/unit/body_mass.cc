@@ -1,5 +1,5 @@
 // The consistent mass of each bar of the three-bar mesh equals rho a^2 L, with L the
-// joint-to-joint distance of the spec's points, to 1e-12; also for Q1 and a refined section.
+// joint-to-joint distance of the benchmark's points, to 1e-12; also for Q1 and a refined section.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_in.h>

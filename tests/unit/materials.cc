@@ -103,7 +103,7 @@ main()
 {
   test_material(StVenantKirchhoff(70000, 0.29, 7.8e-9));
   test_material(NeoHooke(70000, 0.29, 7.8e-9));
-  // Lame constants of the spec's material against their definitions.
+  // Lame constants of the benchmark's material against their definitions.
   const StVenantKirchhoff m(70000, 0.29, 7.8e-9);
   test::check_close("mu = E / (2 (1 + nu))", m.mu(), 70000 / 2.58, 1e-15);
   test::check_close("c_d = sqrt((lambda + 2 mu) / rho) (mm/s)",

@@ -1,7 +1,7 @@
 // Rigid-body properties of the three-bar's bars from the mesh: mass rho a^2 L, centre of mass
-// at the midpoint of the bar's joints, and the inertia tensor about it with the spec's in-plane
-// value m (L^2 + a^2) / 12 about z, the same about the other transverse axis, and m a^2 / 6
-// about the bar's axis.
+// at the midpoint of the bar's joints, and the inertia tensor about it with the benchmark's
+// in-plane value m (L^2 + a^2) / 12 about z, the same about the other transverse axis, and
+// m a^2 / 6 about the bar's axis.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_in.h>

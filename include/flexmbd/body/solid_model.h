@@ -38,7 +38,8 @@ namespace flexmbd
    * on named faces. Implements the SecondOrderSystem an integrator advances.
    *
    * The triangulation is never moved: UL evaluates through an Eulerian mapping of the
-   * current displacement (style.md).
+   * current displacement (doc/theory.md Sec. 2), so TL and UL runs and the reduced bases all
+   * refer to the same reference mesh.
    */
   class SolidModel : public SecondOrderSystem
   {

@@ -16,7 +16,7 @@ namespace flexmbd
   /**
    * A named face of a body with a reference point (its centroid) and an axis e: the place
    * where joints, face loads and reduced-model interfaces attach (Exudyn's markers). It
-   * provides the face functionals of design.md Sec. 4 (doc/theory.md, Sec. 6), all linear in u:
+   * provides the face functionals of doc/theory.md Sec. 6 (Eq. 21), all linear in u:
    *
    *   t(u)   = int_G w u dA                              mean translation
    *   d(u)   = e   + (1/I_zeta) int_G w zeta u dA        axis director

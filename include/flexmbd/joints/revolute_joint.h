@@ -16,7 +16,7 @@ namespace flexmbd
 {
   /**
    * A hinge between two attachments (or one attachment and the ground) enforced by a penalty
-   * on the face functionals (design.md Sec. 4, doc/theory.md Sec. 6):
+   * on the face functionals (doc/theory.md Sec. 6, Eqs. 21-22):
    *
    *   g_t = t_a - t_b,  g_d = d_a - d_b   (ground: g_t = t_a, g_d = d_a - e)
    *   Pi  = kappa/2 |g_t|^2 + kappa I_zeta/2 |g_d|^2,   kappa = gamma E |G| / h

@@ -14,9 +14,9 @@ namespace flexmbd
 {
   /**
    * A moment M A(t) about an attachment's axis, working through the face's rotation angle
-   * theta(u) (design.md Sec. 4): virtual work M delta theta, so f_ext = M dtheta/du and the
-   * load stiffness is -M d2theta/du2 (doc/theory.md, Sec. 6). It follows the face as it
-   * turns; its work W = int M dtheta is part of W_ext.
+   * theta(u) (doc/theory.md Sec. 6, Eq. 21): virtual work M delta theta, so f_ext = M dtheta/du
+   * and the load stiffness is -M d2theta/du2 (Eq. 23). It follows the face as it turns; its
+   * work W = int M dtheta is part of W_ext.
    */
   class FaceMoment
   {

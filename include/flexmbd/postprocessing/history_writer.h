@@ -8,7 +8,7 @@ namespace flexmbd
 {
   /**
    * history.csv: `#` provenance lines, one header row of column names, then one row per output
-   * time, appended and flushed so a run that stops keeps every row written (design.md Sec. 6).
+   * time, appended and flushed so a run that stops keeps every row written (doc/outputs.md).
    */
   class HistoryWriter
   {

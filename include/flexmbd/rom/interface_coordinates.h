@@ -15,9 +15,10 @@ namespace flexmbd
   using SparseRow = std::vector<std::pair<unsigned int, double>>;
 
   /**
-   * The six boundary coordinates of a Craig–Bampton interface (design.md Sec. 4, doc/theory.md
-   * Sec. 9): the face's mean translation t (global x, y, z) and its small mean rotation about
-   * the frame (e, e_h, e_xi = e x e_h) of the attachment, from the face directors:
+   * The six boundary coordinates of a Craig–Bampton interface (doc/theory.md Sec. 9, Eq. 30,
+   * built on the face functionals of Sec. 6): the face's mean translation t (global x, y, z)
+   * and its small mean rotation about the frame (e, e_h, e_xi = e x e_h) of the attachment,
+   * from the face directors:
    *
    *   theta_e = d_h . e_xi,   theta_h = -d . e_xi,   theta_xi = d . e_h,
    *

@@ -51,6 +51,27 @@ namespace flexmbd
       return reduced_mass.m();
     }
 
+    /**
+     * Check that this reduced model can stand for body @p body of an FE model with @p n_dofs
+     * DoFs of degree @p degree and the material (E, nu, rho), and that its sizes agree with
+     * each other (a foreign or damaged file); throws an InputError saying what differs.
+     */
+    void
+    check_matches(const std::string &body,
+                  unsigned int       n_dofs,
+                  unsigned int       degree,
+                  double             youngs_modulus,
+                  double             poissons_ratio,
+                  double             density) const;
+
+    /** Index of the interface @p face, or -1. */
+    int
+    find_interface(const std::string &face) const;
+
+    /** The interfaces' names, comma-separated (for messages). */
+    std::string
+    interface_list() const;
+
     /** Write to @p file (HDF5), replacing it atomically (temporary file + rename). */
     void
     save(const std::string &file) const;

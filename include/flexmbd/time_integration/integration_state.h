@@ -15,7 +15,8 @@ namespace flexmbd
 
   /**
    * The energy account since t = 0 (model units, mJ in the examples), Abaqus' names:
-   * E_total = E_kin + E_int + E_joint + E_visc + E_damp - W_ext (design.md Sec. 6).
+   * E_total = E_kin + E_int + E_joint + E_visc + E_damp - W_ext (doc/theory.md Eq. 20; the
+   * history.csv columns of doc/outputs.md).
    */
   struct EnergyAccount
   {

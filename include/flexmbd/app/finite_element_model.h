@@ -1,0 +1,137 @@
+#pragma once
+
+#include <deal.II/grid/tria.h>
+
+#include <flexmbd/app/model_input.h>
+#include <flexmbd/body/solid_model.h>
+#include <flexmbd/joints/revolute_joint.h>
+#include <flexmbd/loads/amplitude.h>
+#include <flexmbd/loads/rotation_driver.h>
+#include <flexmbd/mesh/physical_names.h>
+#include <flexmbd/time_integration/integration_state.h>
+
+#include <map>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace flexmbd
+{
+  /**
+   * The FE model a .prm describes, which every analysis starts from: the mesh (gmsh when
+   * needed) with its physical names, the amplitudes, the bodies with their materials, the
+   * prescribed motions and dead loads. The couplings that only the FE analyses use — penalty
+   * or Nitsche joints, motion drivers, follower moments on faces — are added on request
+   * (add_couplings()), so a multibody analysis never builds them. Every name is checked
+   * against the mesh here, before any output is written.
+   */
+  class FiniteElementModel
+  {
+  public:
+    FiniteElementModel(const ModelInput &input);
+
+    /** Joints (penalty or Nitsche), their motion drivers and the moment loads on faces. */
+    void
+    add_couplings();
+
+    /** The mesh, elements, DoFs and bodies (with @p joint_kind describing the joints). */
+    void
+    print_summary(std::ostream &out) const;
+
+    /** K of the model linearized at t = 0, over all DoFs, with or without the couplings. */
+    const dealii::SparseMatrix<double> &
+    reference_stiffness(bool with_couplings);
+
+    /** The initial state of the .prm's Initial conditions (u = 0). */
+    IntegrationState
+    initial_state() const;
+
+    /** The amplitude @p name (empty: 1); @p context names the entry for the message. */
+    std::shared_ptr<const Amplitude>
+    amplitude(const std::string &name, const std::string &context) const;
+
+    /** The physical group @p face (dimension 2) of the mesh; @p context names the entry. */
+    unsigned int
+    face_tag(const std::string &face, const std::string &context) const
+    {
+      return names->tag(face, 2, context);
+    }
+
+    const ModelInput &
+    input() const
+    {
+      return prm;
+    }
+    SolidModel &
+    solid()
+    {
+      return *solid_model;
+    }
+    const SolidModel &
+    solid() const
+    {
+      return *solid_model;
+    }
+    const dealii::Triangulation<3> &
+    triangulation() const
+    {
+      return mesh;
+    }
+    const std::string &
+    mesh_file() const
+    {
+      return msh_file;
+    }
+    /** Body names and their material ids, in the order of Bodies. */
+    const std::vector<std::pair<std::string, material_id>> &
+    body_ids() const
+    {
+      return bodies;
+    }
+    material_id
+    body_id(const std::string &name) const;
+    /** The name of the body with material id @p id. */
+    const std::string &
+    body_name(material_id id) const;
+    const std::vector<std::shared_ptr<const RevoluteJoint>> &
+    joints() const
+    {
+      return fe_joints;
+    }
+    const std::vector<std::shared_ptr<const RotationDriver>> &
+    drivers() const
+    {
+      return fe_drivers;
+    }
+    /** Whether the joints are constraints of a multibody model (for the summary). */
+    bool joints_are_constraints = false;
+
+  private:
+    void
+    build_mesh();
+    void
+    build_amplitudes();
+    void
+    build_bodies();
+    void
+    build_prescribed_motions_and_loads();
+    void
+    add_joint(const std::string &name);
+    void
+    add_face_moment(const std::string &name);
+
+    const ModelInput                                       &prm;
+    std::string                                             msh_file;
+    dealii::Triangulation<3>                                mesh;
+    std::unique_ptr<PhysicalNames>                          names;
+    std::map<std::string, std::shared_ptr<const Amplitude>> amplitudes;
+    std::vector<std::pair<std::string, material_id>>        bodies;
+    std::unique_ptr<SolidModel>                             solid_model;
+    std::vector<std::shared_ptr<const RevoluteJoint>>       fe_joints;
+    std::vector<std::shared_ptr<const RotationDriver>>      fe_drivers;
+    /** Faces claimed by joints, with the joint and its axis (a face may serve several joints
+     *  only if they agree on the axis). */
+    std::map<unsigned int, std::pair<std::string, Tensor<1, 3>>> joint_faces;
+  };
+} // namespace flexmbd

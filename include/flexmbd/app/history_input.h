@@ -1,0 +1,33 @@
+#pragma once
+
+#include <flexmbd/app/model_input.h>
+#include <flexmbd/body/solid_model.h>
+#include <flexmbd/postprocessing/model_history.h>
+#include <flexmbd/postprocessing/stress_station.h>
+
+#include <string>
+#include <vector>
+
+namespace flexmbd
+{
+  /** The .prm's output entries that the FE and the multibody analyses read alike. */
+  namespace history_input
+  {
+    /** Probes (with their chords) and stations from the .prm, with the given joints and
+     *  drivers: the columns of history.csv. */
+    HistoryLayout
+    layout(const ModelInput               &input,
+           const std::vector<std::string> &joints,
+           const std::vector<std::string> &drivers);
+
+    /** The stress stations the .prm names (Stations), located on the mesh. */
+    std::vector<StressStation>
+    build_stations(const ModelInput &input, const SolidModel &solid);
+
+    /** The `#` lines above history.csv's header: version, input, mesh, @p extra, units. */
+    std::vector<std::string>
+    provenance(const ModelInput               &input,
+               const std::string              &mesh_file,
+               const std::vector<std::string> &extra);
+  } // namespace history_input
+} // namespace flexmbd

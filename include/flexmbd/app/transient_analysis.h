@@ -1,0 +1,68 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <flexmbd/app/analysis.h>
+#include <flexmbd/app/finite_element_model.h>
+#include <flexmbd/app/model_input.h>
+#include <flexmbd/postprocessing/fe_history_source.h>
+#include <flexmbd/postprocessing/frame_schedule.h>
+#include <flexmbd/postprocessing/model_history.h>
+#include <flexmbd/postprocessing/run_info.h>
+#include <flexmbd/postprocessing/vtu_writer.h>
+#include <flexmbd/time_integration/explicit_integrator.h>
+#include <flexmbd/time_integration/implicit_integrator.h>
+#include <flexmbd/time_integration/time_loop.h>
+
+#include <memory>
+#include <ostream>
+
+namespace flexmbd
+{
+  /**
+   * `Analysis = Transient`: the FE model over time, implicitly (HHT, Newmark, static load
+   * stepping, with Newton) or explicitly (central differences with a lumped mass), on the
+   * shared TimeLoop; writes history.csv, the VTU series and run_info.json.
+   */
+  class TransientAnalysis : public Analysis
+  {
+  public:
+    /** Subsection Explicit. */
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    TransientAnalysis(const ModelInput &input, std::ostream &out);
+
+    void
+    print_summary(std::ostream &out) const override;
+
+    void
+    run() override;
+
+  private:
+    /** The history columns and their source (probes, chords, stations located). */
+    void
+    build_outputs();
+    /** history.csv row and VTU frame (when due) at the current state. */
+    void
+    write_outputs();
+    void
+    run_implicit(RunInfo &info);
+    void
+    run_explicit(RunInfo &info);
+
+    const ModelInput                &input;
+    std::ostream                    &out;
+    FiniteElementModel               model;
+    bool                             explicit_scheme;
+    ImplicitIntegrator::Parameters   implicit_parameters;
+    NewtonSolver::Parameters         newton_parameters;
+    TimeLoop::Parameters             loop_parameters;
+    IntegrationState                 state;
+    EnergyAccount                    energies;
+    std::unique_ptr<FeHistorySource> history_source;
+    std::unique_ptr<ModelHistory>    history;
+    std::unique_ptr<VtuWriter>       vtu;
+    FrameSchedule                    frames;
+  };
+} // namespace flexmbd

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <flexmbd/multibody/multibody_hht.h>
+#include <flexmbd/time_integration/time_stepper.h>
+
+namespace flexmbd
+{
+  /**
+   * The multibody HHT as a TimeStepper with its fixed step @p h: a step whose Newton iteration
+   * fails is reported as a failure with the state left as it was (no cutback offered). The
+   * End time is a whole number of steps (checked with the input), so an increment that the
+   * loop shortened by round-off to land on an output time is taken as the fixed step itself.
+   */
+  class MultibodyHHTStepper : public TimeStepper
+  {
+  public:
+    MultibodyHHTStepper(MultibodyHHT &hht, MultibodyState &state, const double h)
+        : hht(hht)
+        , state(state)
+        , fixed_step(h)
+    {
+    }
+
+    StepReport
+    step(double dt, double wanted) override;
+
+  private:
+    MultibodyHHT   &hht;
+    MultibodyState &state;
+    double          fixed_step;
+  };
+} // namespace flexmbd

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <flexmbd/postprocessing/history_recorder.h>
+#include <flexmbd/postprocessing/history_source.h>
+
+#include <string>
+#include <vector>
+
+namespace flexmbd
+{
+  /**
+   * The names that make up a model's history.csv (doc/outputs.md): its probes (each with a
+   * chord of two other probes, or none), stress stations, joints and motion drivers.
+   */
+  struct HistoryLayout
+  {
+    std::vector<std::string>               probes;
+    std::vector<std::vector<unsigned int>> chords; ///< per probe: two probe indices, or empty
+    std::vector<std::string>               stations;
+    std::vector<std::string>               joints;
+    std::vector<std::string>               drivers;
+  };
+
+  /**
+   * The standard history.csv of every time-dependent analysis, FE or multibody: time, the
+   * energies, per probe u and v, a chord deflection per probe with a chord, per station von
+   * Mises, per joint angle (unwrapped), gap, tilt, reaction force and tilt moment, per driver
+   * its moment. Each column is registered once here, from a HistorySource.
+   */
+  class ModelHistory
+  {
+  public:
+    ModelHistory(const HistoryLayout &layout, const HistorySource &source);
+
+    /** Write the header to @p file. */
+    void
+    open(const std::string &file, const std::vector<std::string> &provenance);
+
+    /** One row at the source's current state. */
+    void
+    write_row();
+
+    /** Time of the last row written (-1 before the first). */
+    double
+    last_row_time() const
+    {
+      return last_time;
+    }
+
+    /** Signed in-plane (x, y) distance of @p x from the line through @p x1 and @p x2. */
+    static double
+    chord_deflection(const Tensor<1, 3> &x, const Tensor<1, 3> &x1, const Tensor<1, 3> &x2);
+
+    const HistoryRecorder &
+    recorder() const
+    {
+      return columns;
+    }
+
+  private:
+    const HistorySource      &source;
+    HistoryRecorder           columns;
+    std::vector<Tensor<1, 3>> positions;    ///< of the probes, in this row
+    std::vector<double>       joint_angles; ///< unwrapped
+    double                    last_time = -1.0;
+  };
+} // namespace flexmbd

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <flexmbd/time_integration/implicit_integrator.h>
+#include <flexmbd/time_integration/time_stepper.h>
+
+namespace flexmbd
+{
+  /**
+   * The implicit integrator (HHT, Newmark, static) as a TimeStepper, with Abaqus-like
+   * automatic increments: an increment is refused when Newton fails or the local error
+   * estimate exceeds the tolerance, and the next one grows or shrinks on the error and the
+   * Newton effort. With fixed increments a failure offers no cutback.
+   */
+  class ImplicitStepper : public TimeStepper
+  {
+  public:
+    struct Parameters
+    {
+      bool   automatic         = false;
+      double minimum_increment = 1e-9; ///< s
+      double maximum_increment = 1e-2; ///< s
+      double error_tolerance   = 1e-3; ///< on the local displacement error (length)
+    };
+
+    ImplicitStepper(ImplicitIntegrator &integrator, IntegrationState &state, const Parameters &p);
+
+    StepReport
+    step(double dt, double wanted) override;
+
+  private:
+    ImplicitIntegrator &integrator;
+    IntegrationState   &state;
+    Parameters          p;
+  };
+} // namespace flexmbd

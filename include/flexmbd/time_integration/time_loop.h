@@ -1,0 +1,93 @@
+#pragma once
+
+#include <flexmbd/time_integration/time_stepper.h>
+
+#include <chrono>
+#include <functional>
+#include <ostream>
+
+namespace flexmbd
+{
+  /**
+   * The time loop every transient analysis shares (doc/architecture.md): it owns simulated
+   * time and the output times (TimeControl), asks a TimeStepper for one increment after the
+   * other, cuts back when an increment fails and the stepper offers a smaller one, stops with
+   * a SolverError when it does not or the increment falls below the minimum, writes the
+   * outputs when they are due and prints the progress lines.
+   */
+  class TimeLoop
+  {
+  public:
+    struct Parameters
+    {
+      double end_time          = 1.0;
+      double initial_increment = 1e-3;
+      double output_interval   = 0.0; ///< 0: output after every increment
+      double minimum_increment = 0.0; ///< a cutback below this ends the run
+      double progress_interval = 0.0; ///< wall seconds between progress lines; 0: every output
+    };
+
+    TimeLoop(const Parameters &parameters, std::ostream &out);
+
+    /**
+     * Integrate to the end time. @p write_output writes the outputs at the stepper's current
+     * state: called once at the start and whenever output is due.
+     */
+    void
+    run(TimeStepper &stepper, const std::function<void()> &write_output);
+
+    /** Simulated time reached (s). */
+    double
+    time() const
+    {
+      return current_time;
+    }
+    unsigned int
+    n_increments() const
+    {
+      return increments;
+    }
+    unsigned int
+    n_cutbacks() const
+    {
+      return cutbacks;
+    }
+    unsigned int
+    n_iterations() const
+    {
+      return total_iterations;
+    }
+    unsigned int
+    max_iterations_per_increment() const
+    {
+      return max_iterations;
+    }
+    /** Wall seconds spent in the outputs and in the whole loop. */
+    double
+    output_seconds() const
+    {
+      return output_wall;
+    }
+    double
+    loop_seconds() const
+    {
+      return loop_wall;
+    }
+
+  private:
+    void
+    report_progress(double dt, const StepReport &report, bool force);
+
+    Parameters                            p;
+    std::ostream                         &out;
+    double                                current_time     = 0.0;
+    unsigned int                          increments       = 0;
+    unsigned int                          cutbacks         = 0;
+    unsigned int                          total_iterations = 0;
+    unsigned int                          max_iterations   = 0;
+    double                                output_wall      = 0.0;
+    double                                loop_wall        = 0.0;
+    double                                last_progress    = 0.0;
+    std::chrono::steady_clock::time_point start;
+  };
+} // namespace flexmbd

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <string>
+
+namespace flexmbd
+{
+  /** What one attempted increment tells the TimeLoop. */
+  struct StepReport
+  {
+    bool         success = true;
+    std::string  failure;        ///< why the increment failed, in terms of the physics
+    unsigned int iterations = 0; ///< Newton iterations of the increment (0: not iterative)
+    /** On success: the increment wanted next (0: unchanged). On failure: the increment to
+     *  retry with (a cutback), or 0 when no smaller increment can help. */
+    double next_increment = 0.0;
+  };
+
+  /**
+   * One time integrator seen by the shared TimeLoop, whatever it integrates (an FE model
+   * implicitly or explicitly, a multibody model): it tries an increment and says whether it
+   * succeeded. A failed increment leaves the state as it was, so the loop can cut back and
+   * retry. A failure that no cutback can cure (an energy blow-up of the explicit scheme)
+   * throws a SolverError.
+   */
+  class TimeStepper
+  {
+  public:
+    virtual ~TimeStepper() = default;
+
+    /**
+     * Advance by @p dt. @p wanted is the increment the loop aimed at (dt is shorter when it
+     * was cut to land on an output time); a stepper that controls its increment compares the
+     * two before growing it.
+     */
+    virtual StepReport
+    step(double dt, double wanted) = 0;
+  };
+} // namespace flexmbd

@@ -1,0 +1,626 @@
+#include <flexmbd/app/body_reduction.h>
+#include <flexmbd/app/history_input.h>
+#include <flexmbd/app/multibody_analysis.h>
+#include <flexmbd/app/multibody_fields.h>
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
+#include <flexmbd/base/wall_clock.h>
+#include <flexmbd/multibody/multibody_bdf.h>
+#include <flexmbd/multibody/multibody_hht.h>
+#include <flexmbd/multibody/multibody_hht_stepper.h>
+#include <flexmbd/multibody/rigid_body_properties.h>
+#include <flexmbd/postprocessing/field_sampler.h>
+#include <flexmbd/postprocessing/frame_schedule.h>
+#include <flexmbd/postprocessing/model_history.h>
+#include <flexmbd/postprocessing/vtu_writer.h>
+#include <flexmbd/rom/interface_coordinates.h>
+#include <flexmbd/time_integration/time_loop.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+
+namespace flexmbd
+{
+  using namespace dealii;
+
+  void
+  MultibodyAnalysis::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Multibody");
+    prm.declare_entry("Relative tolerance",
+                      "1e-8",
+                      Patterns::Double(0),
+                      "Multibody BDF: IDA's relative error tolerance.");
+    prm.declare_entry("Absolute tolerance",
+                      "1e-8",
+                      Patterns::Double(0),
+                      "Multibody BDF: IDA's absolute tolerance on positions (length), Euler "
+                      "parameters and modal coordinates; velocities get 1000 x this.");
+    prm.declare_entry(
+        "Maximum order", "5", Patterns::Integer(1, 5), "Multibody BDF: the highest BDF order.");
+    prm.declare_entry("Newton tolerance",
+                      "1e-9",
+                      Patterns::Double(0),
+                      "Multibody HHT: Newton stops when beta h^2 |da| and the constraint "
+                      "violation are below this (length, rad).");
+    prm.declare_entry("Redundancy tolerance",
+                      "1e-9",
+                      Patterns::Double(0),
+                      "A joint equation whose Jacobian row, less its part in the span of the "
+                      "rows before it, is below this x its norm is redundant and dropped "
+                      "(found once, at t = 0).");
+    prm.leave_subsection();
+  }
+
+  MultibodyAnalysis::MultibodyAnalysis(const ModelInput &input, std::ostream &out)
+      : input(input)
+      , out(out)
+      , model(input)
+  {
+    model.joints_are_constraints = true;
+    const std::string scheme     = input.get("Time integration/Scheme");
+    check_input(scheme == "HHT" || scheme == "BDF",
+                input.file() + ": Time integration/Scheme = " + scheme +
+                    " is not a multibody integrator: Analysis = Multibody takes HHT or BDF");
+    bdf = scheme == "BDF";
+    check_supported();
+    read_joints_and_moments();
+    read_reduced_models();
+    check_outputs();
+  }
+
+  void
+  MultibodyAnalysis::check_outputs() const
+  {
+    history_input::layout(input, {}, {}); // the chords
+    history_input::build_stations(input, model.solid());
+    for (const auto &name : input.get_list("Probes"))
+      {
+        const std::string ctx  = input.file() + ": Probe " + name;
+        const std::string face = input.get("Probe " + name + "/Face");
+        if (face.empty())
+          FieldSampler(
+              model.solid(),
+              Point<3>(text::parse_point(input.get("Probe " + name + "/Point"), ctx + "/Point")),
+              ctx);
+        else
+          model.face_tag(face, ctx + "/Face");
+      }
+  }
+
+  void
+  MultibodyAnalysis::check_supported() const
+  {
+    const std::string file = input.file();
+    check_input(input.get_list("Boundary conditions").empty(),
+                file + ": Boundary conditions are not available in the multibody analysis "
+                       "(attach the bodies to the ground by joints)");
+    check_input(input.get_double("Damping/Mass coefficient") == 0.0 &&
+                    input.get_double("Damping/Stiffness coefficient") == 0.0,
+                file + ": Damping/Mass coefficient and Stiffness coefficient (Rayleigh) are not "
+                       "available in the multibody analysis: reduced bodies take modal damping "
+                       "(Reduction/Modal damping)");
+    check_input(bdf || !input.get_bool("Time integration/Automatic increments"),
+                file + ": Time integration/Automatic increments: multibody HHT takes fixed "
+                       "steps; BDF controls its steps by the error");
+    check_input(input.get("Initial conditions/Velocity field").empty(),
+                file + ": Initial conditions/Velocity field is not available in the "
+                       "multibody analysis (use Velocity and Angular velocity)");
+    const double end_time = input.get_double("Time integration/End time");
+    const double h        = input.get_double("Time integration/Time step size");
+    check_input(end_time > 0.0, file + ": Time integration/End time must be > 0");
+    check_input(h > 0.0, file + ": Time integration/Time step size must be > 0");
+    if (bdf)
+      check_input(input.get_double("Output/Output interval") > 0.0,
+                  file + ": Output/Output interval must be > 0 for Scheme = BDF");
+    else
+      check_input(std::abs(std::lround(end_time / h) * h - end_time) < 1e-9 * end_time,
+                  file + ": Time integration: multibody HHT needs an End time that is a whole "
+                         "number of Time step sizes");
+    BodyReduction::damping_ratio(input);
+  }
+
+  std::string
+  MultibodyAnalysis::use_face(const std::string  &face,
+                              const Tensor<1, 3> &axis,
+                              const std::string  &ctx)
+  {
+    auto attachment        = model.solid().make_attachment(face, model.face_tag(face, ctx), axis);
+    const std::string body = model.body_name(attachment->body());
+    auto             &list = uses[body];
+    bool              seen = false;
+    for (const auto &u : list)
+      seen = seen || u.face == face;
+    if (!seen)
+      list.push_back({face, attachment, ctx});
+    return body;
+  }
+
+  void
+  MultibodyAnalysis::read_joints_and_moments()
+  {
+    const std::string file = input.file();
+    for (const auto &name : input.get_list("Joints"))
+      {
+        const std::string s   = "Joint " + name + "/";
+        const std::string ctx = file + ": Joint " + name;
+        check_input(input.get(s + "Type") == "Revolute",
+                    ctx + "/Type: only Revolute joints are available in the multibody analysis");
+        check_input(input.get(s + "Driver amplitude").empty(),
+                    ctx + "/Driver amplitude: rotation drivers are not available in the "
+                          "multibody analysis (drive by a Moment load)");
+        if (input.get(s + "Enforcement") != "Penalty")
+          out << "  note: " << ctx
+              << "/Enforcement is not used: multibody joints are exact constraints\n";
+        JointInput j;
+        j.name   = name;
+        j.axis   = text::parse_point(input.get(s + "Axis"), ctx + "/Axis");
+        j.face_a = input.get(s + "Face");
+        j.face_b = input.get(s + "Other face");
+        check_input(j.axis.norm() > 0.0, ctx + "/Axis: the axis has zero length");
+        check_input(!j.face_a.empty(), ctx + "/Face: name the face of body a");
+        j.body_a = use_face(j.face_a, j.axis, ctx + "/Face");
+        if (!j.face_b.empty())
+          j.body_b = use_face(j.face_b, j.axis, ctx + "/Other face");
+        check_input(j.body_a != j.body_b,
+                    ctx + ": Face and Other face are on the same body " + j.body_a);
+        joint_inputs.push_back(j);
+      }
+    for (const auto &name : input.get_list("Loads"))
+      {
+        const std::string s   = "Load " + name + "/";
+        const std::string ctx = file + ": Load " + name;
+        check_input(input.get(s + "Type") == "Moment",
+                    ctx +
+                        "/Type: only Moment loads (on an interface face) are available in the "
+                        "multibody analysis (got " +
+                        input.get(s + "Type") + ")");
+        MomentInput m;
+        m.name      = name;
+        m.face      = input.get(s + "Face");
+        m.moment    = text::parse_point(input.get(s + "Vector"), ctx + "/Vector");
+        m.amplitude = model.amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude");
+        check_input(!m.face.empty(), ctx + "/Face: name the face the moment acts on");
+        check_input(m.moment.norm() > 0.0, ctx + "/Vector: the moment must be nonzero");
+        m.body = use_face(m.face, m.moment, ctx + "/Face");
+        moment_inputs.push_back(m);
+      }
+  }
+
+  void
+  MultibodyAnalysis::read_reduced_models()
+  {
+    const std::string file  = input.file();
+    const SolidModel &solid = model.solid();
+    for (const auto &[name, id] : model.body_ids())
+      {
+        const std::string s   = "Body " + name + "/";
+        const std::string ctx = file + ": Body " + name;
+        if (input.get(s + "Multibody model") == "Rigid")
+          {
+            if (!input.get(s + "Reduced model file").empty())
+              out << "  note: " << ctx << "/Reduced model file is not used: the body is Rigid\n";
+            continue;
+          }
+        const auto &faces = uses[name];
+        check_input(!faces.empty(),
+                    ctx + ": a reduced body needs an interface (a joint or a moment on one "
+                          "of its faces)");
+        const std::string rom_file = input.get_path(s + "Reduced model file");
+        if (rom_file.empty())
+          continue; // reduced in the run
+        auto rom = std::make_unique<ReducedModel>();
+        try
+          {
+            *rom = ReducedModel::load(rom_file);
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(ctx + "/Reduced model file: " + e.what());
+          }
+        const std::string where = ctx + "/Reduced model file: " + rom_file;
+        const auto       &mat   = solid.material(id);
+        try
+          {
+            rom->check_matches(name,
+                               solid.n_dofs(),
+                               solid.degree(),
+                               mat.youngs_modulus(),
+                               mat.poissons_ratio(),
+                               mat.density());
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(where + " " + e.what());
+          }
+        const RigidBodyProperties props(model.triangulation(), id, mat);
+        const Tensor<1, 3>        X0 = props.center_of_mass();
+        for (const auto &f : faces)
+          {
+            const int i = rom->find_interface(f.face);
+            check_input(i >= 0,
+                        f.context + ": face " + f.face +
+                            " is not an interface of the reduced body " + name + " (" + rom_file +
+                            " has " + rom->interface_list() + ")");
+            check_input(
+                (Tensor<1, 3>(rom->reference_points[i]) - f.attachment->reference_point()).norm() <=
+                    1e-6 * (1.0 + X0.norm()),
+                where + ": interface " + f.face +
+                    " lies elsewhere on this mesh (another geometry)");
+          }
+        check_input(rom->size() > 6, ctx + ": the reduced model has no flexible modes");
+        files[name] = std::move(rom);
+      }
+  }
+
+  void
+  MultibodyAnalysis::print_summary(std::ostream &o) const
+  {
+    model.print_summary(o);
+  }
+
+  void
+  MultibodyAnalysis::add_rigid_body(const std::string &name)
+  {
+    const material_id         id = model.body_id(name);
+    const RigidBodyProperties props(model.triangulation(), id, model.solid().material(id));
+    const Tensor<1, 3>        X0 = props.center_of_mass();
+    FloatingFrameBody         body(name, props.mass(), X0, Tensor<2, 3>(props.inertia()));
+    for (const auto &f : uses[name])
+      {
+        FloatingFrameBody::Interface face;
+        face.name   = f.face;
+        face.offset = f.attachment->reference_point() - X0;
+        body.add_interface(std::move(face));
+      }
+    index_of[name] = system.add_body(std::move(body));
+    reduced_of.push_back(nullptr);
+    mode_fields.emplace_back();
+    body_summary << "    " << name << ": rigid, m = " << props.mass() << '\n';
+  }
+
+  void
+  MultibodyAnalysis::add_reduced_body(const std::string &name, const std::string &dir)
+  {
+    const SolidModel             &solid = model.solid();
+    const material_id             id    = model.body_id(name);
+    const RigidBodyProperties     props(model.triangulation(), id, solid.material(id));
+    const Tensor<1, 3>            X0       = props.center_of_mass();
+    const std::string             rom_file = input.get_path("Body " + name + "/Reduced model file");
+    std::unique_ptr<ReducedModel> rom;
+    if (files.count(name))
+      rom = std::move(files[name]);
+    else
+      {
+        const auto                               t0 = std::chrono::steady_clock::now();
+        std::vector<std::shared_ptr<Attachment>> attachments;
+        for (const auto &f : uses[name])
+          attachments.push_back(f.attachment);
+        rom = std::make_unique<ReducedModel>(
+            BodyReduction(model,
+                          name,
+                          attachments,
+                          input.get_integer("Body " + name + "/Number of normal modes"),
+                          "Body " + name + "/Number of normal modes")
+                .model);
+        check_input(rom->size() > 6,
+                    input.file() + ": Body " + name + ": the reduced model has no flexible modes");
+        rom->save(dir + "/" + name + ".rom.h5");
+        reduction_seconds += seconds_since(t0);
+      }
+    const auto                 &Q    = rom->modal_transformation;
+    const unsigned int          size = rom->size();
+    std::vector<double>         eigenvalues, damping;
+    std::vector<Vector<double>> modes;
+    for (unsigned int k = 6; k < size; ++k)
+      {
+        Vector<double> phi(solid.n_dofs());
+        for (unsigned int j = 0; j < size; ++j)
+          phi.add(Q(j, k), rom->basis[j]);
+        modes.push_back(std::move(phi));
+        eigenvalues.push_back(rom->modal_eigenvalues[k]);
+        damping.push_back(rom->modal_damping[k]);
+      }
+    std::vector<bool> on_body = solid.dofs_outside(id);
+    on_body.flip();
+    const auto        layout = solid.nodal_layout();
+    FloatingFrameBody body(name,
+                           X0,
+                           solid.mass(),
+                           layout.component,
+                           layout.x_dof,
+                           on_body,
+                           layout.position,
+                           modes,
+                           eigenvalues,
+                           damping);
+    for (unsigned int f = 0; f < rom->interface_names.size(); ++f)
+      body.add_interface(
+          FloatingFrameBody::reduced_interface(rom->interface_names[f],
+                                               Tensor<1, 3>(rom->reference_points[f]) - X0,
+                                               Q,
+                                               f,
+                                               Tensor<1, 3>(rom->axes[f]),
+                                               Tensor<1, 3>(rom->inplane_axes[f])));
+    body_summary << "    " << name << ": reduced, " << size - 6 << " flexible modes ("
+                 << std::setprecision(5) << std::sqrt(eigenvalues.front()) / (2 * M_PI) << " to "
+                 << std::sqrt(eigenvalues.back()) / (2 * M_PI) << " Hz)"
+                 << (rom_file.empty() ? ", reduced in this run" : ", from " + rom_file) << '\n';
+    index_of[name] = system.add_body(std::move(body));
+    reduced_models.push_back(std::move(rom));
+    reduced_of.push_back(reduced_models.back().get());
+    mode_fields.push_back(std::move(modes));
+  }
+
+  void
+  MultibodyAnalysis::build_system(const std::string &dir)
+  {
+    for (const auto &[name, id] : model.body_ids())
+      if (input.get("Body " + name + "/Multibody model") == "Rigid")
+        add_rigid_body(name);
+      else
+        add_reduced_body(name, dir);
+
+    const auto end_of = [&](const std::string &body, const std::string &face) {
+      RevoluteConstraint::End end;
+      end.body = index_of.at(body);
+      end.face = system.bodies()[end.body].find_interface(face);
+      return end;
+    };
+    for (const auto &j : joint_inputs)
+      {
+        const auto              a = end_of(j.body_a, j.face_a);
+        RevoluteConstraint::End b;
+        if (!j.face_b.empty())
+          b = end_of(j.body_b, j.face_b);
+        const Tensor<1, 3> ground =
+            system.bodies()[a.body].origin() + system.bodies()[a.body].interfaces()[a.face].offset;
+        system.add_joint(RevoluteConstraint(j.name, a, b, j.axis, ground));
+      }
+    for (const auto &m : moment_inputs)
+      {
+        const auto e = end_of(m.body, m.face);
+        system.add_moment(
+            {m.name, static_cast<unsigned int>(e.body), e.face, m.moment, m.amplitude});
+      }
+    system.setup(input.get_double("Multibody/Redundancy tolerance"));
+
+    out << "  multibody model: " << system.bodies().size() << " bodies, " << system.n_velocities()
+        << " velocities, " << system.n_constraints() << " constraint equations kept";
+    if (!system.redundant_equations().empty())
+      {
+        out << ", " << system.redundant_equations().size() << " redundant dropped (";
+        for (unsigned int i = 0; i < system.redundant_equations().size(); ++i)
+          out << (i ? ", " : "") << system.redundant_equations()[i];
+        out << ")";
+      }
+    out << '\n' << body_summary.str();
+    if (reduction_seconds > 0.0)
+      out << "  reductions: " << std::setprecision(3) << reduction_seconds << " s\n";
+  }
+
+  std::unique_ptr<MultibodyHistorySource>
+  MultibodyAnalysis::build_history_source() const
+  {
+    const std::string                          file  = input.file();
+    const SolidModel                          &solid = model.solid();
+    std::vector<MultibodyHistorySource::Probe> probes;
+    for (const auto &name : input.get_list("Probes"))
+      {
+        const std::string             s   = "Probe " + name + "/";
+        const std::string             ctx = file + ": Probe " + name;
+        MultibodyHistorySource::Probe p;
+        const std::string             face = input.get(s + "Face");
+        if (!face.empty())
+          {
+            // The face's mean translation, from the modes' face functionals (the face need
+            // not be an interface of the reduced body).
+            const auto attachment = solid.make_attachment(
+                face, model.face_tag(face, ctx + "/Face"), Tensor<1, 3>({0, 0, 1}));
+            const InterfaceCoordinates functionals(*attachment);
+            p.body            = index_of.at(model.body_name(attachment->body()));
+            p.X               = attachment->reference_point();
+            const auto &modes = mode_fields[p.body];
+            p.modes.reinit(3, modes.size());
+            for (unsigned int k = 0; k < modes.size(); ++k)
+              for (unsigned int d = 0; d < 3; ++d)
+                p.modes(d, k) = functionals.value(d, modes[k]);
+          }
+        else
+          {
+            p.X = text::parse_point(input.get(s + "Point"), ctx + "/Point");
+            const FieldSampler sampler(solid, Point<3>(p.X), ctx);
+            p.body            = index_of.at(model.body_name(sampler.body()));
+            const auto &modes = mode_fields[p.body];
+            p.modes.reinit(3, modes.size());
+            for (unsigned int k = 0; k < modes.size(); ++k)
+              {
+                const Tensor<1, 3> value = sampler.value(modes[k]);
+                for (unsigned int d = 0; d < 3; ++d)
+                  p.modes(d, k) = value[d];
+              }
+          }
+        probes.push_back(std::move(p));
+      }
+    std::vector<MultibodyHistorySource::Station> stations;
+    for (const auto &st : history_input::build_stations(input, solid))
+      {
+        MultibodyHistorySource::Station station;
+        const unsigned int b = index_of.at(model.body_name(st.sample_points()[0].body()));
+        if (reduced_of[b])
+          {
+            // Modal stress shapes C_0 : sym(grad Phi_k) at the section's samples, computed
+            // here from the modes (so a station moved after the reduction is still right).
+            const SymmetricTensor<4, 3> C0 =
+                solid.material(model.body_id(system.bodies()[b].name())).linear_elasticity_tensor();
+            station.body  = b;
+            station.modal = st.stress_shapes(mode_fields[b], C0);
+          }
+        stations.push_back(std::move(station));
+      }
+    return std::make_unique<MultibodyHistorySource>(system, std::move(probes), std::move(stations));
+  }
+
+  MultibodyState
+  MultibodyAnalysis::initial_state() const
+  {
+    const std::string file = input.file();
+    MultibodyState    state;
+    state.q = system.reference_configuration();
+    state.v.reinit(system.n_velocities());
+    const Tensor<1, 3> v0 = text::parse_point(input.get("Initial conditions/Velocity"),
+                                              file + ": Initial conditions/Velocity");
+    const Tensor<1, 3> w0 = text::parse_point(input.get("Initial conditions/Angular velocity"),
+                                              file + ": Initial conditions/Angular velocity");
+    const Tensor<1, 3> c0 = text::parse_point(input.get("Initial conditions/Center"),
+                                              file + ": Initial conditions/Center");
+    for (unsigned int b = 0; b < system.bodies().size(); ++b)
+      {
+        const Tensor<1, 3> Rdot = v0 + cross_product_3d(w0, system.bodies()[b].origin() - c0);
+        for (unsigned int d = 0; d < 3; ++d)
+          {
+            state.v[system.offset(b) + d]     = Rdot[d];
+            state.v[system.offset(b) + 3 + d] = w0[d];
+          }
+      }
+    return state;
+  }
+
+  void
+  MultibodyAnalysis::integrate(MultibodyState              &state,
+                               RunInfo                     &info,
+                               const std::function<void()> &write_output)
+  {
+    const double             end_time = input.get_double("Time integration/End time");
+    const double             interval = input.get_double("Output/Output interval");
+    MultibodyHHT::Parameters hp;
+    const double             rho_inf = input.get_double("Time integration/Spectral radius");
+    hp.alpha     = rho_inf >= 0.5 && rho_inf <= 1.0 ? (rho_inf - 1.0) / (rho_inf + 1.0)
+                                                    : input.get_double("Time integration/HHT alpha");
+    hp.tolerance = input.get_double("Multibody/Newton tolerance");
+    MultibodyHHT hht(system, hp);
+    const double misfit = hht.initialize(state);
+    if (misfit > 1e-12 * (1.0 + state.v.linfty_norm()))
+      out << "  note: the initial velocities violate the joints (|B v0| = " << misfit
+          << "); they are replaced by their projection onto the joints' constraints\n";
+    if (bdf)
+      {
+        MultibodyBDF::Parameters bp;
+        bp.relative_tolerance = input.get_double("Multibody/Relative tolerance");
+        bp.absolute_tolerance = input.get_double("Multibody/Absolute tolerance");
+        bp.maximum_order      = input.get_integer("Multibody/Maximum order");
+        bp.initial_step       = std::min(input.get_double("Time integration/Time step size"), 1e-5);
+        bp.output_interval    = interval;
+        MultibodyBDF ida(system, bp);
+        // IDA keeps its own step history, so it runs its own steps and hands back the state
+        // (this same object) at every output time.
+        const unsigned int steps = ida.run(state, end_time, [&](const MultibodyState &s) {
+          if (s.time <= end_time * (1.0 + 1e-9))
+            write_output();
+        });
+        info.set("integrator", "Multibody BDF (SUNDIALS IDA, GGL index 2)");
+        info.set("increments", steps);
+        info.set("jacobians", ida.n_jacobians());
+        return;
+      }
+    TimeLoop::Parameters lp;
+    lp.end_time          = end_time;
+    lp.initial_increment = input.get_double("Time integration/Time step size");
+    lp.output_interval   = interval;
+    lp.progress_interval = input.get_double("Output/Progress interval");
+    MultibodyHHTStepper stepper(hht, state, lp.initial_increment);
+    TimeLoop            loop(lp, out);
+    loop.run(stepper, write_output);
+    info.set("integrator", "Multibody HHT (alpha = " + std::to_string(hp.alpha) + ")");
+    info.set("increments", loop.n_increments());
+    info.set("factorizations", hht.n_factorizations());
+    info.set("newton_iterations", hht.n_iterations());
+  }
+
+  void
+  MultibodyAnalysis::run()
+  {
+    const auto        start = std::chrono::steady_clock::now();
+    const std::string file  = input.file();
+    const std::string dir   = input.get("Output directory");
+    std::filesystem::create_directories(dir);
+    input.write_effective(dir + "/parameters.prm");
+    build_system(dir);
+
+    auto                     source = build_history_source();
+    std::vector<std::string> joint_names;
+    for (const auto &j : system.joints())
+      joint_names.push_back(j.name());
+    ModelHistory history(history_input::layout(input, joint_names, {}), *source);
+    history.open(dir + "/history.csv",
+                 history_input::provenance(
+                     input,
+                     model.mesh_file(),
+                     {std::string("multibody model, ") + (bdf ? "BDF (IDA)" : "HHT")}));
+
+    // VTU frames of the recovered fields, when asked for.
+    const SolidModel         &solid = model.solid();
+    std::vector<unsigned int> body_of_dof(solid.n_dofs(), 0);
+    for (const auto &[name, id] : model.body_ids())
+      {
+        const auto outside = solid.dofs_outside(id);
+        for (unsigned int d = 0; d < outside.size(); ++d)
+          if (!outside[d])
+            body_of_dof[d] = index_of.at(name);
+      }
+    const auto            layout = solid.nodal_layout();
+    const MultibodyFields fields(
+        system, body_of_dof, layout.component, layout.x_dof, layout.position, mode_fields);
+    const double               vtu_interval = input.get_double("Output/VTU interval");
+    std::unique_ptr<VtuWriter> vtu;
+    if (vtu_interval > 0.0)
+      vtu = std::make_unique<VtuWriter>(solid, dir);
+    FrameSchedule frames(vtu_interval);
+
+    MultibodyState state = initial_state();
+    source->set_state(state);
+    const auto write_output = [&]() {
+      history.write_row();
+      if (vtu && frames.take(state.time))
+        {
+          Vector<double> u, v;
+          fields.evaluate(state, u, v);
+          vtu->write(state.time, u, v);
+        }
+    };
+
+    RunInfo info(dir + "/run_info.json");
+    info.set("model", file);
+    info.set("mesh", model.mesh_file());
+    info.set("analysis", "multibody");
+    info.set("bodies", static_cast<unsigned int>(system.bodies().size()));
+    info.set("velocities", system.n_velocities());
+    info.set("constraints", system.n_constraints());
+    info.set("redundant_equations", static_cast<unsigned int>(system.redundant_equations().size()));
+    info.write("running");
+    double     setup_seconds = 0.0;
+    const auto t0            = std::chrono::steady_clock::now();
+    try
+      {
+        setup_seconds = seconds_since(start);
+        integrate(state, info, write_output);
+      }
+    catch (const SolverError &e)
+      {
+        info.set("time_reached", state.time);
+        info.write("failed", e.what());
+        throw SolverError(file + ": " + e.what());
+      }
+    const double integration_seconds = seconds_since(t0);
+    info.set("end_time", state.time);
+    info.set("reduction_seconds", reduction_seconds);
+    info.set("setup_seconds", setup_seconds);
+    info.set("integration_seconds", integration_seconds);
+    info.set("wall_seconds", seconds_since(start));
+    info.write("completed");
+    out << "  done: integration " << std::setprecision(4) << integration_seconds << " s, "
+        << seconds_since(start) << " s wall\n";
+  }
+} // namespace flexmbd

@@ -1,0 +1,380 @@
+#include <flexmbd/app/history_input.h>
+#include <flexmbd/app/transient_analysis.h>
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
+#include <flexmbd/base/wall_clock.h>
+#include <flexmbd/time_integration/explicit_stepper.h>
+#include <flexmbd/time_integration/implicit_stepper.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iomanip>
+
+namespace flexmbd
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** A stepper that keeps the energies of the last accepted state for the history. */
+    template <typename Integrator>
+    class EnergyRecorder : public TimeStepper
+    {
+    public:
+      EnergyRecorder(TimeStepper &stepper, const Integrator &integrator, EnergyAccount &energies)
+          : stepper(stepper)
+          , integrator(integrator)
+          , energies(energies)
+      {
+      }
+      StepReport
+      step(const double dt, const double wanted) override
+      {
+        const StepReport report = stepper.step(dt, wanted);
+        if (report.success)
+          energies = integrator.energies();
+        return report;
+      }
+
+    private:
+      TimeStepper      &stepper;
+      const Integrator &integrator;
+      EnergyAccount    &energies;
+    };
+  } // namespace
+
+  void
+  TransientAnalysis::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Explicit");
+    prm.declare_entry("Increment",
+                      "Automatic",
+                      Patterns::Selection("Automatic|Fixed"),
+                      "Central difference: Automatic takes Safety factor x the stable increment "
+                      "dt_crit, re-estimated every Refresh interval increments; Fixed takes Time "
+                      "integration/Time step size, refused when above dt_crit.");
+    prm.declare_entry("Safety factor",
+                      "0.9",
+                      Patterns::Double(0),
+                      "dt = safety factor x dt_crit. Above 1 the scheme is unstable: the run "
+                      "goes on with a warning until the energy guard stops it.");
+    prm.declare_entry("Stable increment estimate",
+                      "Global",
+                      Patterns::Selection("Global|Element"),
+                      "How omega_max of M_L^-1 K is estimated: Global, a Lanczos upper bound on "
+                      "the assembled operator at the current configuration (joint penalties "
+                      "included); Element, the largest of the elements' own and the "
+                      "couplings' own (more conservative).");
+    prm.declare_entry("Refresh interval",
+                      "5000",
+                      Patterns::Integer(0),
+                      "Increments between estimates of dt_crit as the configuration changes; "
+                      "0: estimate once at the start.");
+    prm.declare_entry("Linear bulk viscosity",
+                      "0.06",
+                      Patterns::Double(0),
+                      "b1 of the bulk-viscosity pressure q = rho L_e eps_vol_dot (b1 c_d - "
+                      "b2^2 L_e min(0, eps_vol_dot)) (Abaqus/Explicit's default 0.06); its "
+                      "dissipation is E_visc.");
+    prm.declare_entry("Quadratic bulk viscosity",
+                      "1.2",
+                      Patterns::Double(0),
+                      "b2 of the bulk-viscosity pressure (Abaqus/Explicit's default 1.2); acts "
+                      "in compression only.");
+    prm.declare_entry("Mass scaling target increment",
+                      "0",
+                      Patterns::Double(0),
+                      "If > 0: fixed mass scaling; every element whose own stable increment is "
+                      "below this (s) gets its lumped mass scaled so that it reaches it. The "
+                      "added mass is printed and written to run_info.json. 0: off.");
+    prm.declare_entry(
+        "Energy guard",
+        "0.1",
+        Patterns::Double(0),
+        "Stop the run (exit 3, outputs kept) when |E_total - E_total(0)| exceeds this fraction "
+        "of the largest energy put in (initial energy, max |W_ext|): the signature "
+        "of an unstable increment.");
+    prm.leave_subsection();
+  }
+
+  TransientAnalysis::TransientAnalysis(const ModelInput &input, std::ostream &out)
+      : input(input)
+      , out(out)
+      , model(input)
+  {
+    const std::string file   = input.file();
+    const std::string scheme = input.get("Time integration/Scheme");
+    check_input(scheme != "BDF",
+                file + ": Time integration/Scheme = BDF is for Analysis = Multibody; a "
+                       "transient FE analysis takes HHT, Newmark, Static or Central difference");
+    explicit_scheme = scheme == "Central difference";
+    model.add_couplings();
+
+    implicit_parameters.scheme             = scheme;
+    implicit_parameters.alpha              = input.get_double("Time integration/HHT alpha");
+    implicit_parameters.spectral_radius    = input.get_double("Time integration/Spectral radius");
+    implicit_parameters.beta               = input.get_double("Time integration/Newmark beta");
+    implicit_parameters.gamma              = input.get_double("Time integration/Newmark gamma");
+    newton_parameters.residual_tolerance   = input.get_double("Newton/Residual tolerance");
+    newton_parameters.correction_tolerance = input.get_double("Newton/Correction tolerance");
+    newton_parameters.max_iterations       = input.get_integer("Newton/Maximum iterations");
+    newton_parameters.verbose              = input.get_bool("Newton/Verbose");
+    newton_parameters.full_newton = input.get("Newton/Tangent update") == "Every iteration";
+    newton_parameters.contraction_for_reuse = input.get_double("Newton/Contraction factor");
+
+    loop_parameters.end_time          = input.get_double("Time integration/End time");
+    loop_parameters.initial_increment = input.get_double("Time integration/Time step size");
+    loop_parameters.output_interval   = input.get_double("Output/Output interval");
+    loop_parameters.progress_interval = input.get_double("Output/Progress interval");
+    loop_parameters.minimum_increment = input.get_double("Time integration/Minimum increment");
+    check_input(loop_parameters.end_time > 0.0, file + ": Time integration/End time must be > 0");
+    check_input(loop_parameters.initial_increment > 0.0,
+                file + ": Time integration/Time step size must be > 0");
+    const bool automatic = input.get_bool("Time integration/Automatic increments");
+    check_input(explicit_scheme || !automatic ||
+                    (loop_parameters.minimum_increment > 0.0 &&
+                     loop_parameters.minimum_increment <= loop_parameters.initial_increment &&
+                     loop_parameters.initial_increment <=
+                         input.get_double("Time integration/Maximum increment")),
+                file + ": Time integration: automatic increments need 0 < Minimum increment <= "
+                       "Time step size <= Maximum increment");
+    state = model.initial_state();
+    build_outputs();
+  }
+
+  void
+  TransientAnalysis::print_summary(std::ostream &o) const
+  {
+    model.print_summary(o);
+  }
+
+  void
+  TransientAnalysis::build_outputs()
+  {
+    const SolidModel        &solid = model.solid();
+    std::vector<std::string> joint_names, driver_names;
+    for (const auto &j : model.joints())
+      joint_names.push_back(j->name());
+    for (const auto &d : model.drivers())
+      driver_names.push_back(d->name());
+    const HistoryLayout layout = history_input::layout(input, joint_names, driver_names);
+
+    std::vector<FeHistorySource::Probe> probes;
+    for (const auto &name : layout.probes)
+      {
+        const std::string      s   = "Probe " + name + "/";
+        const std::string      ctx = input.file() + ": Probe " + name;
+        FeHistorySource::Probe p;
+        const std::string      face = input.get(s + "Face");
+        if (face.empty())
+          {
+            p.X     = text::parse_point(input.get(s + "Point"), ctx + "/Point");
+            p.point = std::make_shared<FieldSampler>(solid, Point<3>(p.X), ctx);
+          }
+        else
+          {
+            p.face = solid.make_attachment(
+                face, model.face_tag(face, ctx + "/Face"), Tensor<1, 3>({0, 0, 1}));
+            p.X = p.face->reference_point();
+          }
+        probes.push_back(std::move(p));
+      }
+    history_source = std::make_unique<FeHistorySource>(std::move(probes),
+                                                       history_input::build_stations(input, solid),
+                                                       model.joints(),
+                                                       model.drivers());
+    history_source->set_state(state, energies);
+    history = std::make_unique<ModelHistory>(layout, *history_source);
+  }
+
+  void
+  TransientAnalysis::write_outputs()
+  {
+    history->write_row();
+    if (vtu && frames.take(state.time))
+      vtu->write(state.time, state.u, state.v);
+  }
+
+  void
+  TransientAnalysis::run()
+  {
+    const auto         wall_start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start  = std::clock();
+    const std::string  file       = input.file();
+    const std::string  dir        = input.get("Output directory");
+    std::filesystem::create_directories(dir);
+    input.write_effective(dir + "/parameters.prm");
+    history->open(dir + "/history.csv", history_input::provenance(input, model.mesh_file(), {}));
+    frames = FrameSchedule(input.get_double("Output/VTU interval"));
+    if (input.get_double("Output/VTU interval") > 0.0)
+      vtu = std::make_unique<VtuWriter>(model.solid(), dir);
+
+    const SolidModel &solid = model.solid();
+    RunInfo           info(dir + "/run_info.json");
+    info.set("model", file);
+    info.set("mesh", model.mesh_file());
+    info.set("cells", model.triangulation().n_active_cells());
+    info.set("element", "FE_Q(" + std::to_string(solid.degree()) + ")^3");
+    info.set("formulation", to_string(solid.kinematic_formulation()));
+    info.set("dofs", solid.n_dofs());
+    info.write("running");
+    try
+      {
+        if (explicit_scheme)
+          run_explicit(info);
+        else
+          run_implicit(info);
+      }
+    catch (const SolverError &e)
+      {
+        if (history && state.time > history->last_row_time())
+          history->write_row(); // the last accepted state
+        info.set("time_reached", state.time);
+        info.write("failed", e.what());
+        throw;
+      }
+    const double wall = seconds_since(wall_start);
+    info.set("wall_seconds", wall);
+    info.set("cpu_seconds", double(std::clock() - cpu_start) / CLOCKS_PER_SEC);
+    info.set("assembly_seconds", solid.assembly_seconds);
+    info.set("solver_seconds", solid.solver_seconds);
+    info.write("completed");
+    out << "  done: " << state.time << " s" << std::setprecision(4) << ", " << wall << " s wall\n";
+  }
+
+  void
+  TransientAnalysis::run_implicit(RunInfo &info)
+  {
+    ImplicitIntegrator integrator(implicit_parameters, newton_parameters, model.solid(), out);
+    info.set("integrator", integrator.describe());
+    info.set("linear_solver", input.get("Linear solver/Type"));
+    out << "  integrator  " << integrator.describe() << '\n';
+    if (integrator.is_static())
+      state.v = 0.0;
+    integrator.initialize(state);
+    energies = integrator.energies();
+
+    ImplicitStepper::Parameters sp;
+    sp.automatic         = input.get_bool("Time integration/Automatic increments");
+    sp.minimum_increment = input.get_double("Time integration/Minimum increment");
+    sp.maximum_increment = input.get_double("Time integration/Maximum increment");
+    sp.error_tolerance   = input.get_double("Time integration/Displacement error tolerance");
+    ImplicitStepper                    stepper(integrator, state, sp);
+    EnergyRecorder<ImplicitIntegrator> recording(stepper, integrator, energies);
+
+    TimeLoop loop(loop_parameters, out);
+    try
+      {
+        loop.run(recording, [this]() { write_outputs(); });
+      }
+    catch (const SolverError &e)
+      {
+        throw SolverError(input.file() + ": " + e.what() +
+                          (sp.automatic
+                               ? " (Time integration/Minimum increment)"
+                               : "; reduce Time integration/Time step size or set Automatic "
+                                 "increments = true"));
+      }
+    info.set("end_time", state.time);
+    info.set("increments", loop.n_increments());
+    info.set("newton_iterations", loop.n_iterations());
+    info.set("max_newton_iterations_per_increment", loop.max_iterations_per_increment());
+    info.set("cutbacks", loop.n_cutbacks());
+    info.set("factorizations", model.solid().linear_solver().n_factorizations());
+    info.set("output_seconds", loop.output_seconds());
+    out << "  done: " << loop.n_increments() << " increments, " << loop.n_iterations()
+        << " Newton iterations, " << loop.n_cutbacks() << " cutbacks\n";
+  }
+
+  void
+  TransientAnalysis::run_explicit(RunInfo &info)
+  {
+    const std::string                    file  = input.file();
+    SolidModel                          &solid = model.solid();
+    InternalForceOperator::BulkViscosity bulk;
+    bulk.linear    = input.get_double("Explicit/Linear bulk viscosity");
+    bulk.quadratic = input.get_double("Explicit/Quadratic bulk viscosity");
+    try
+      {
+        solid.setup_explicit(bulk);
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(file + ": " + e.what());
+      }
+    const double target     = input.get_double("Explicit/Mass scaling target increment");
+    double       added_mass = 0.0;
+    if (target > 0.0)
+      {
+        added_mass   = solid.scale_mass_to_increment(target);
+        double total = 0.0;
+        for (const auto &b : solid.bodies())
+          total += solid.mass_of(b.id);
+        out << "  mass scaling to dt = " << target << " s adds " << added_mass << " ("
+            << 100.0 * added_mass / total << " % of the model's mass)\n";
+      }
+
+    ExplicitIntegrator::Parameters ep;
+    ep.safety_factor   = input.get_double("Explicit/Safety factor");
+    ep.global_estimate = input.get("Explicit/Stable increment estimate") == "Global";
+    ep.energy_guard    = input.get_double("Explicit/Energy guard");
+    ExplicitIntegrator integrator(ep, solid, out);
+    integrator.initialize(state);
+    info.set("integrator", integrator.describe());
+    info.set("linear_solver", "none");
+    out << "  integrator  " << integrator.describe() << '\n';
+    if (integrator.frequencies().couplings >= 0.99 * integrator.frequencies().element)
+      out << "  note: the joint penalties set the stable increment (their own omega is the "
+             "largest); their penalty factor scales dt_crit as 1/sqrt(gamma) — about 3 keeps "
+             "it at the elements' own on the three-bar (doc/benchmarks.md)\n";
+
+    ExplicitStepper::Parameters sp;
+    sp.fixed            = input.get("Explicit/Increment") == "Fixed";
+    sp.fixed_increment  = loop_parameters.initial_increment;
+    sp.refresh_interval = input.get_integer("Explicit/Refresh interval");
+    if (sp.fixed && sp.fixed_increment > integrator.critical_increment())
+      {
+        std::ostringstream why;
+        why << file << ": Time integration/Time step size = " << sp.fixed_increment
+            << " s exceeds the stable increment dt_crit = " << integrator.critical_increment()
+            << " s of central differences; choose a smaller one or set Explicit/Increment = "
+               "Automatic";
+        throw InputError(why.str());
+      }
+    energies = integrator.energies();
+    ExplicitStepper                    stepper(integrator, state, sp);
+    EnergyRecorder<ExplicitIntegrator> recording(stepper, integrator, energies);
+
+    TimeLoop::Parameters lp = loop_parameters;
+    lp.initial_increment    = sp.fixed ? sp.fixed_increment : integrator.stable_increment();
+    lp.minimum_increment    = 0.0;
+    TimeLoop loop(lp, out);
+    try
+      {
+        loop.run(recording, [this]() { write_outputs(); });
+      }
+    catch (const SolverError &e)
+      {
+        throw SolverError(file + ": " + e.what() +
+                          (sp.fixed ? " (Time integration/Time step size)" : ""));
+      }
+    const double stepping = loop.loop_seconds() - loop.output_seconds() - stepper.refresh_seconds();
+    const double per_dof_step =
+        1e9 * stepping / (double(std::max(loop.n_increments(), 1u)) * solid.n_dofs());
+    info.set("end_time", state.time);
+    info.set("increments", loop.n_increments());
+    info.set("critical_increment_initial", integrator.critical_increment());
+    info.set("critical_increment_min", stepper.smallest_critical_increment());
+    info.set("stable_increment_refreshes", stepper.n_refreshes());
+    info.set("refresh_seconds", stepper.refresh_seconds());
+    info.set("added_mass", added_mass);
+    info.set("ns_per_dof_per_step", per_dof_step);
+    info.set("output_seconds", loop.output_seconds());
+    out << "  explicit: " << per_dof_step << " ns per DoF per increment, smallest dt_crit "
+        << stepper.smallest_critical_increment() << " s, " << stepper.n_refreshes()
+        << " refreshes (" << stepper.refresh_seconds() << " s)\n"
+        << "  done: " << loop.n_increments() << " increments\n";
+  }
+} // namespace flexmbd

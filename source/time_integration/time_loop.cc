@@ -1,0 +1,80 @@
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/time_control.h>
+#include <flexmbd/base/wall_clock.h>
+#include <flexmbd/time_integration/time_loop.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <string>
+
+namespace flexmbd
+{
+  TimeLoop::TimeLoop(const Parameters &parameters, std::ostream &out)
+      : p(parameters)
+      , out(out)
+  {
+  }
+
+  void
+  TimeLoop::run(TimeStepper &stepper, const std::function<void()> &write_output)
+  {
+    start                   = std::chrono::steady_clock::now();
+    const auto timed_output = [&]() {
+      const auto t0 = std::chrono::steady_clock::now();
+      write_output();
+      output_wall += seconds_since(t0);
+    };
+    timed_output();
+    TimeControl time_control(p.end_time, p.initial_increment, p.output_interval);
+    while (!time_control.is_finished())
+      {
+        const double     dt     = time_control.next_increment();
+        const StepReport report = stepper.step(dt, time_control.wanted());
+        if (!report.success)
+          {
+            const std::string at = "at t = " + std::to_string(time_control.time()) + " s";
+            if (report.next_increment <= 0.0)
+              throw SolverError(at + ", " + report.failure + " with an increment of " +
+                                std::to_string(dt) + " s");
+            ++cutbacks;
+            out << "  cutback at t = " << time_control.time() << " s: " << report.failure << "; dt "
+                << dt << " -> " << report.next_increment << " s\n";
+            if (report.next_increment < p.minimum_increment)
+              throw SolverError(at + " the increment fell below the minimum increment (" +
+                                std::to_string(p.minimum_increment) + " s): " + report.failure);
+            time_control.set_wanted_increment(report.next_increment);
+            continue;
+          }
+        total_iterations += report.iterations;
+        max_iterations = std::max(max_iterations, report.iterations);
+        const bool due = time_control.advance(dt);
+        current_time   = time_control.time();
+        increments     = time_control.n_increments();
+        if (report.next_increment > 0.0)
+          time_control.set_wanted_increment(report.next_increment);
+        if (due)
+          {
+            timed_output();
+            report_progress(dt, report, time_control.is_finished());
+          }
+      }
+    current_time = time_control.time();
+    loop_wall    = seconds_since(start);
+  }
+
+  void
+  TimeLoop::report_progress(const double dt, const StepReport &report, const bool force)
+  {
+    const double wall = seconds_since(start);
+    if (!force && p.progress_interval > 0.0 && wall - last_progress < p.progress_interval)
+      return;
+    last_progress    = wall;
+    const double eta = wall * (p.end_time - current_time) / std::max(current_time, 1e-300);
+    out << "  t = " << std::setw(10) << std::setprecision(5) << current_time
+        << " s  dt = " << std::setw(10) << dt << "  incr " << std::setw(7) << increments;
+    if (report.iterations > 0)
+      out << "  Newton " << report.iterations;
+    out << "  ETA " << std::setprecision(3) << eta << " s\n";
+  }
+} // namespace flexmbd
