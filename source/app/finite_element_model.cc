@@ -53,6 +53,10 @@ namespace flexmbd
   FiniteElementModel::FiniteElementModel(const ModelInput &input)
       : prm(input)
   {
+    mesh_parameters.parse(input);
+    discretization.parse(input);
+    linear_solver.parse(input);
+    initial_conditions.parse(input);
     build_mesh();
     build_amplitudes();
     build_bodies();
@@ -63,25 +67,13 @@ namespace flexmbd
   FiniteElementModel::build_mesh()
   {
     const std::string where = prm.file() + ": Mesh";
-    msh_file                = prm.get_path("Mesh/Mesh file");
+    msh_file                = mesh_parameters.mesh_file;
     if (msh_file.empty())
       {
-        const std::string geo = prm.get_path("Mesh/Geometry file");
-        check_input(!geo.empty(), where + ": give a Geometry file or a Mesh file");
+        const std::string &geo = mesh_parameters.geometry_file;
         check_input(std::filesystem::exists(geo),
                     where + "/Geometry file: '" + geo + "' does not exist");
-        std::map<std::string, double> parameters;
-        parameters["n_along"]  = prm.get_integer("Mesh/Elements along");
-        parameters["n_across"] = prm.get_integer("Mesh/Elements across");
-        for (const auto &pair : prm.get_list("Mesh/Geometry parameters"))
-          {
-            const auto eq = pair.find('=');
-            check_input(eq != std::string::npos,
-                        where + "/Geometry parameters: expected name=value, got '" + pair + "'");
-            parameters[text::trim(pair.substr(0, eq))] =
-                text::parse_double(pair.substr(eq + 1), where + "/Geometry parameters");
-          }
-        msh_file = GmshMesher::mesh(geo, parameters);
+        msh_file = GmshMesher::mesh(geo, mesh_parameters.geometry_parameters);
       }
     check_input(std::filesystem::exists(msh_file),
                 where + "/Mesh file: '" + msh_file + "' does not exist");
@@ -204,20 +196,12 @@ namespace flexmbd
                   file + ": Bodies: the mesh's volume group '" + group +
                       "' belongs to no body (list it in Bodies)");
 
-    SolidModel::Damping damping;
-    damping.mass_coefficient      = prm.get_double("Damping/Mass coefficient");
-    damping.stiffness_coefficient = prm.get_double("Damping/Stiffness coefficient");
-    LinearSolver::Parameters linear;
-    linear.type               = prm.get("Linear solver/Type");
-    linear.relative_tolerance = prm.get_double("Linear solver/Relative tolerance");
-    linear.max_iterations     = prm.get_integer("Linear solver/Maximum iterations");
-    solid_model =
-        std::make_unique<SolidModel>(mesh,
-                                     solid_bodies,
-                                     prm.get_integer("Discretization/Polynomial degree"),
-                                     parse_formulation(prm.get("Discretization/Formulation")),
-                                     damping,
-                                     linear);
+    solid_model = std::make_unique<SolidModel>(mesh,
+                                               solid_bodies,
+                                               discretization.degree,
+                                               discretization.formulation,
+                                               discretization.damping,
+                                               linear_solver.solver);
   }
 
   void
@@ -440,15 +424,11 @@ namespace flexmbd
     const std::string file = prm.file();
     IntegrationState  state;
     state.u.reinit(solid_model->n_dofs());
-    solid_model->interpolate_rigid_velocity(
-        text::parse_point(prm.get("Initial conditions/Velocity"),
-                          file + ": Initial conditions/Velocity"),
-        text::parse_point(prm.get("Initial conditions/Angular velocity"),
-                          file + ": Initial conditions/Angular velocity"),
-        text::parse_point(prm.get("Initial conditions/Center"),
-                          file + ": Initial conditions/Center"),
-        state.v);
-    const std::string field = prm.get("Initial conditions/Velocity field");
+    solid_model->interpolate_rigid_velocity(initial_conditions.velocity,
+                                            initial_conditions.angular_velocity,
+                                            initial_conditions.center,
+                                            state.v);
+    const std::string &field = initial_conditions.velocity_field;
     if (!field.empty())
       {
         Vector<double> extra(solid_model->n_dofs());

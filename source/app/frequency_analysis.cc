@@ -1,4 +1,5 @@
 #include <flexmbd/app/frequency_analysis.h>
+#include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/postprocessing/run_info.h>
@@ -62,9 +63,11 @@ namespace flexmbd
   void
   FrequencyAnalysis::run()
   {
-    const std::string file  = input.file();
-    const std::string dir   = input.get("Output directory");
-    const auto        start = std::chrono::steady_clock::now();
+    const std::string file = input.file();
+    OutputParameters  output;
+    output.parse(input);
+    const std::string &dir   = output.directory;
+    const auto         start = std::chrono::steady_clock::now();
     std::filesystem::create_directories(dir);
     input.write_effective(dir + "/parameters.prm");
     SolidModel                    &solid = model.solid();

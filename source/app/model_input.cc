@@ -2,6 +2,13 @@
 
 #include <flexmbd/app/analysis_registry.h>
 #include <flexmbd/app/model_input.h>
+#include <flexmbd/app/parameters/discretization_parameters.h>
+#include <flexmbd/app/parameters/initial_conditions_parameters.h>
+#include <flexmbd/app/parameters/linear_solver_parameters.h>
+#include <flexmbd/app/parameters/mesh_parameters.h>
+#include <flexmbd/app/parameters/newton_parameters.h>
+#include <flexmbd/app/parameters/output_parameters.h>
+#include <flexmbd/app/parameters/time_integration_parameters.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
 
@@ -316,11 +323,6 @@ namespace flexmbd
         "Analysis", "Transient", Patterns::Selection(analyses), "What to compute." + analyses_doc);
     for (const auto &type : analysis_types())
       type.declare_parameters(prm);
-    prm.declare_entry("Output directory",
-                      "output",
-                      Patterns::Anything(),
-                      "Folder for history.csv, run_info.json, solution.pvd and the VTU files, "
-                      "relative to the working directory. Created if missing.");
     prm.declare_entry("Bodies",
                       "",
                       Patterns::Anything(),
@@ -348,168 +350,19 @@ namespace flexmbd
     prm.declare_entry(
         "Joints", "", Patterns::Anything(), "Names of joints; each has a 'subsection Joint NAME'.");
 
-    prm.enter_subsection("Mesh");
-    prm.declare_entry("Geometry file",
-                      "",
-                      Patterns::Anything(),
-                      "gmsh .geo script, relative to the .prm file; meshed with gmsh when its "
-                      ".msh is missing, older than the .geo or made with other parameters.");
-    prm.declare_entry("Mesh file",
-                      "",
-                      Patterns::Anything(),
-                      "A ready ASCII .msh (4.1 or 2.2) used instead of the Geometry file.");
-    prm.declare_entry("Elements along",
-                      "16",
-                      Patterns::Integer(1),
-                      "Passed to the .geo as n_along: elements along each bar.");
-    prm.declare_entry("Elements across",
-                      "1",
-                      Patterns::Integer(1),
-                      "Passed to the .geo as n_across: elements across each bar, both ways.");
-    prm.declare_entry("Geometry parameters",
-                      "",
-                      Patterns::Anything(),
-                      "Further .geo parameters as 'name=value' pairs, comma-separated "
-                      "(e.g. 'L=400, a=10').");
-    prm.leave_subsection();
+    MeshParameters::declare(prm);
 
-    prm.enter_subsection("Discretization");
-    prm.declare_entry("Polynomial degree",
-                      "2",
-                      Patterns::Integer(1, 2),
-                      "k of FE_Q(k)^3 on the linear hexahedra: 1 or 2.");
-    prm.declare_entry(
-        "Formulation",
-        "Total Lagrangian",
-        Patterns::Selection("Total Lagrangian|Updated Lagrangian|Geometrically linear"),
-        "Kinematics (doc/theory.md, Sec. 2). Geometrically linear cannot carry "
-        "large rotations.");
-    prm.leave_subsection();
+    DiscretizationParameters::declare(prm);
 
-    prm.enter_subsection("Damping");
-    prm.declare_entry("Mass coefficient",
-                      "0",
-                      Patterns::Double(0),
-                      "Rayleigh alpha_R (1/s): damping force alpha_R M v.");
-    prm.declare_entry("Stiffness coefficient",
-                      "0",
-                      Patterns::Double(0),
-                      "Rayleigh beta_R (s): viscous stress beta_R C : (objective strain rate).");
-    prm.leave_subsection();
+    TimeIntegrationParameters::declare(prm);
 
-    prm.enter_subsection("Time integration");
-    prm.declare_entry("Scheme",
-                      "HHT",
-                      Patterns::Selection("HHT|Newmark|Static|Central difference|BDF"),
-                      "Analysis = Transient: HHT-alpha (Abaqus' convention), Newmark (beta, "
-                      "gamma), static load stepping over the same time axis, or explicit "
-                      "central differences with a lumped mass (subsection Explicit). Analysis "
-                      "= Multibody: HHT-alpha (HHT alpha, Time step size) or SUNDIALS IDA's "
-                      "variable-order BDF (subsection Multibody).");
-    prm.declare_entry("End time", "1", Patterns::Double(0), "Simulated end time (s), > 0.");
-    prm.declare_entry(
-        "Time step size", "1e-3", Patterns::Double(0), "The (initial) increment (s), > 0.");
-    prm.declare_entry("HHT alpha",
-                      "-0.05",
-                      Patterns::Double(-1.0 / 3.0 - 1e-12, 0),
-                      "alpha in [-1/3, 0]; beta = (1-alpha)^2/4, gamma = 1/2-alpha.");
-    prm.declare_entry("Spectral radius",
-                      "-1",
-                      Patterns::Double(),
-                      "If in [0.5, 1]: the high-frequency spectral radius rho_inf, which sets "
-                      "alpha = (rho_inf - 1)/(rho_inf + 1) and overrides HHT alpha.");
-    prm.declare_entry(
-        "Newmark beta", "0.25", Patterns::Double(0), "Newmark only: beta >= (1/2 + gamma)^2/4.");
-    prm.declare_entry("Newmark gamma", "0.5", Patterns::Double(0), "Newmark only: gamma >= 1/2.");
-    prm.declare_entry("Automatic increments",
-                      "false",
-                      Patterns::Bool(),
-                      "Grow and cut the increment on Newton behaviour and the local error "
-                      "estimate, within the minimum and maximum increments.");
-    prm.declare_entry("Minimum increment",
-                      "1e-9",
-                      Patterns::Double(0),
-                      "Automatic increments: below this the run stops with an error (s).");
-    prm.declare_entry(
-        "Maximum increment", "1e-2", Patterns::Double(0), "Automatic increments: upper bound (s).");
-    prm.declare_entry("Displacement error tolerance",
-                      "1e-3",
-                      Patterns::Double(0),
-                      "Automatic increments: bound on the local error estimate "
-                      "dt^2 |beta - 1/6| |a_{n+1} - a_n| (max norm, length).");
-    prm.leave_subsection();
+    NewtonParameters::declare(prm);
 
-    prm.enter_subsection("Newton");
-    prm.declare_entry("Residual tolerance",
-                      "1e-6",
-                      Patterns::Double(0),
-                      "Bound on |R| / force scale (largest of |M a|, |f_int|, |f_ext|, |f_d|).");
-    prm.declare_entry(
-        "Correction tolerance", "1e-6", Patterns::Double(0), "Bound on |du| / |u_{n+1} - u_n|.");
-    prm.declare_entry("Maximum iterations",
-                      "15",
-                      Patterns::Integer(1),
-                      "Iterations before the increment is cut back.");
-    prm.declare_entry("Verbose", "false", Patterns::Bool(), "Print the iteration table.");
-    prm.declare_entry("Tangent update",
-                      "Every iteration",
-                      Patterns::Selection("Every iteration|Adaptive"),
-                      "Every iteration: full Newton-Raphson (quadratic). Adaptive: keep the "
-                      "factorized tangent, also over increments of equal size, while each "
-                      "iteration reduces the residual by at least the contraction factor; renew "
-                      "it when not (modified Newton: same tolerances, fewer factorizations).");
-    prm.declare_entry("Contraction factor",
-                      "0.25",
-                      Patterns::Double(0, 1),
-                      "Adaptive: the residual reduction per iteration below which the kept "
-                      "tangent is renewed.");
-    prm.leave_subsection();
+    LinearSolverParameters::declare(prm);
 
-    prm.enter_subsection("Linear solver");
-    prm.declare_entry("Type",
-                      "KLU",
-                      Patterns::Selection("KLU|UMFPACK|CG+AMG"),
-                      "KLU: sparse direct (Trilinos Amesos KLU), factors kept for repeated "
-                      "solves (fastest here). UMFPACK: sparse direct through deal.II. Both keep "
-                      "their factors while the tangent is constant or kept (modified Newton). "
-                      "CG+AMG: conjugate gradients with Trilinos ML.");
-    prm.declare_entry("Relative tolerance", "1e-10", Patterns::Double(0), "CG+AMG only.");
-    prm.declare_entry("Maximum iterations", "5000", Patterns::Integer(1), "CG+AMG only.");
-    prm.leave_subsection();
+    InitialConditionParameters::declare(prm);
 
-    prm.enter_subsection("Initial conditions");
-    prm.declare_entry("Velocity",
-                      "0, 0, 0",
-                      Patterns::Anything(),
-                      "Rigid initial velocity: translation v_0 (length/s) ...");
-    prm.declare_entry("Angular velocity",
-                      "0, 0, 0",
-                      Patterns::Anything(),
-                      "... plus omega x (X - Center), omega in rad/s.");
-    prm.declare_entry("Center", "0, 0, 0", Patterns::Anything(), "Centre of the rigid spin.");
-    prm.declare_entry("Velocity field",
-                      "",
-                      Patterns::Anything(),
-                      "Optional: three expressions in x, y, z separated by ';', added to the "
-                      "rigid velocity (e.g. a mode shape for a free vibration).");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Output");
-    prm.declare_entry("Output interval",
-                      "0",
-                      Patterns::Double(0),
-                      "Time between history rows (s); 0: every increment. Increments are cut "
-                      "to land on these times.");
-    prm.declare_entry("VTU interval",
-                      "0",
-                      Patterns::Double(0),
-                      "Time between VTU frames (s), a multiple of the output interval; 0: no "
-                      "VTU output.");
-    prm.declare_entry("Progress interval",
-                      "0",
-                      Patterns::Double(0),
-                      "Wall seconds between progress lines; 0: one line per output row.");
-    prm.leave_subsection();
+    OutputParameters::declare(prm);
 
     const std::vector<void (*)(ParameterHandler &)> declarers = {&declare_body,
                                                                  &declare_amplitude,

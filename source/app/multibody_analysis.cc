@@ -60,7 +60,9 @@ namespace flexmbd
       , model(input)
   {
     model.joints_are_constraints = true;
-    const std::string scheme     = input.get("Time integration/Scheme");
+    time.parse(input);
+    output.parse(input);
+    const std::string &scheme = time.scheme;
     check_input(scheme == "HHT" || scheme == "BDF",
                 input.file() + ": Time integration/Scheme = " + scheme +
                     " is not a multibody integrator: Analysis = Multibody takes HHT or BDF");
@@ -102,18 +104,16 @@ namespace flexmbd
                 file + ": Damping/Mass coefficient and Stiffness coefficient (Rayleigh) are not "
                        "available in the multibody analysis: reduced bodies take modal damping "
                        "(Reduction/Modal damping)");
-    check_input(bdf || !input.get_bool("Time integration/Automatic increments"),
+    check_input(bdf || !time.automatic_increments,
                 file + ": Time integration/Automatic increments: multibody HHT takes fixed "
                        "steps; BDF controls its steps by the error");
-    check_input(input.get("Initial conditions/Velocity field").empty(),
+    check_input(model.initial_condition_parameters().velocity_field.empty(),
                 file + ": Initial conditions/Velocity field is not available in the "
                        "multibody analysis (use Velocity and Angular velocity)");
-    const double end_time = input.get_double("Time integration/End time");
-    const double h        = input.get_double("Time integration/Time step size");
-    check_input(end_time > 0.0, file + ": Time integration/End time must be > 0");
-    check_input(h > 0.0, file + ": Time integration/Time step size must be > 0");
+    const double end_time = time.end_time;
+    const double h        = time.time_step_size;
     if (bdf)
-      check_input(input.get_double("Output/Output interval") > 0.0,
+      check_input(output.output_interval > 0.0,
                   file + ": Output/Output interval must be > 0 for Scheme = BDF");
     else
       check_input(std::abs(std::lround(end_time / h) * h - end_time) < 1e-9 * end_time,
@@ -470,12 +470,8 @@ namespace flexmbd
     MultibodyState    state;
     state.q = system.reference_configuration();
     state.v.reinit(system.n_velocities());
-    const Tensor<1, 3> v0 = text::parse_point(input.get("Initial conditions/Velocity"),
-                                              file + ": Initial conditions/Velocity");
-    const Tensor<1, 3> w0 = text::parse_point(input.get("Initial conditions/Angular velocity"),
-                                              file + ": Initial conditions/Angular velocity");
-    const Tensor<1, 3> c0 = text::parse_point(input.get("Initial conditions/Center"),
-                                              file + ": Initial conditions/Center");
+    const auto        &ic = model.initial_condition_parameters();
+    const Tensor<1, 3> v0 = ic.velocity, w0 = ic.angular_velocity, c0 = ic.center;
     for (unsigned int b = 0; b < system.bodies().size(); ++b)
       {
         const Tensor<1, 3> Rdot = v0 + cross_product_3d(w0, system.bodies()[b].origin() - c0);
@@ -493,12 +489,10 @@ namespace flexmbd
                                RunInfo                     &info,
                                const std::function<void()> &write_output)
   {
-    const double             end_time = input.get_double("Time integration/End time");
-    const double             interval = input.get_double("Output/Output interval");
+    const double             end_time = time.end_time;
+    const double             interval = output.output_interval;
     MultibodyHHT::Parameters hp;
-    const double             rho_inf = input.get_double("Time integration/Spectral radius");
-    hp.alpha     = rho_inf >= 0.5 && rho_inf <= 1.0 ? (rho_inf - 1.0) / (rho_inf + 1.0)
-                                                    : input.get_double("Time integration/HHT alpha");
+    hp.alpha     = time.effective_alpha();
     hp.tolerance = input.get_double("Multibody/Newton tolerance");
     MultibodyHHT hht(system, hp);
     const double misfit = hht.initialize(state);
@@ -511,7 +505,7 @@ namespace flexmbd
         bp.relative_tolerance = input.get_double("Multibody/Relative tolerance");
         bp.absolute_tolerance = input.get_double("Multibody/Absolute tolerance");
         bp.maximum_order      = input.get_integer("Multibody/Maximum order");
-        bp.initial_step       = std::min(input.get_double("Time integration/Time step size"), 1e-5);
+        bp.initial_step       = std::min(time.time_step_size, 1e-5);
         bp.output_interval    = interval;
         MultibodyBDF ida(system, bp);
         // IDA keeps its own step history, so it runs its own steps and hands back the state
@@ -527,9 +521,9 @@ namespace flexmbd
       }
     TimeLoop::Parameters lp;
     lp.end_time          = end_time;
-    lp.initial_increment = input.get_double("Time integration/Time step size");
+    lp.initial_increment = time.time_step_size;
     lp.output_interval   = interval;
-    lp.progress_interval = input.get_double("Output/Progress interval");
+    lp.progress_interval = output.progress_interval;
     MultibodyHHTStepper stepper(hht, state, lp.initial_increment);
     TimeLoop            loop(lp, out);
     loop.run(stepper, write_output);
@@ -542,9 +536,9 @@ namespace flexmbd
   void
   MultibodyAnalysis::run()
   {
-    const auto        start = std::chrono::steady_clock::now();
-    const std::string file  = input.file();
-    const std::string dir   = input.get("Output directory");
+    const auto         start = std::chrono::steady_clock::now();
+    const std::string  file  = input.file();
+    const std::string &dir   = output.directory;
     std::filesystem::create_directories(dir);
     input.write_effective(dir + "/parameters.prm");
     build_system(dir);
@@ -573,7 +567,7 @@ namespace flexmbd
     const auto            layout = solid.nodal_layout();
     const MultibodyFields fields(
         system, body_of_dof, layout.component, layout.x_dof, layout.position, mode_fields);
-    const double               vtu_interval = input.get_double("Output/VTU interval");
+    const double               vtu_interval = output.vtu_interval;
     std::unique_ptr<VtuWriter> vtu;
     if (vtu_interval > 0.0)
       vtu = std::make_unique<VtuWriter>(solid, dir);

@@ -1,4 +1,5 @@
 #include <flexmbd/app/body_reduction.h>
+#include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/app/reduction_analysis.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
@@ -95,9 +96,11 @@ namespace flexmbd
   void
   ReductionAnalysis::run()
   {
-    const std::string file  = input.file();
-    const std::string dir   = input.get("Output directory");
-    const auto        start = std::chrono::steady_clock::now();
+    const std::string file = input.file();
+    OutputParameters  output;
+    output.parse(input);
+    const std::string &dir   = output.directory;
+    const auto         start = std::chrono::steady_clock::now();
     std::filesystem::create_directories(dir);
     input.write_effective(dir + "/parameters.prm");
     BodyReduction reduction(model,

@@ -104,44 +104,53 @@ namespace flexmbd
       , out(out)
       , model(input)
   {
-    const std::string file   = input.file();
-    const std::string scheme = input.get("Time integration/Scheme");
-    check_input(scheme != "BDF",
+    const std::string file = input.file();
+    time.parse(input);
+    newton.parse(input);
+    output.parse(input);
+    check_input(time.scheme != "BDF",
                 file + ": Time integration/Scheme = BDF is for Analysis = Multibody; a "
                        "transient FE analysis takes HHT, Newmark, Static or Central difference");
-    explicit_scheme = scheme == "Central difference";
-    model.add_couplings();
-
-    implicit_parameters.scheme             = scheme;
-    implicit_parameters.alpha              = input.get_double("Time integration/HHT alpha");
-    implicit_parameters.spectral_radius    = input.get_double("Time integration/Spectral radius");
-    implicit_parameters.beta               = input.get_double("Time integration/Newmark beta");
-    implicit_parameters.gamma              = input.get_double("Time integration/Newmark gamma");
-    newton_parameters.residual_tolerance   = input.get_double("Newton/Residual tolerance");
-    newton_parameters.correction_tolerance = input.get_double("Newton/Correction tolerance");
-    newton_parameters.max_iterations       = input.get_integer("Newton/Maximum iterations");
-    newton_parameters.verbose              = input.get_bool("Newton/Verbose");
-    newton_parameters.full_newton = input.get("Newton/Tangent update") == "Every iteration";
-    newton_parameters.contraction_for_reuse = input.get_double("Newton/Contraction factor");
-
-    loop_parameters.end_time          = input.get_double("Time integration/End time");
-    loop_parameters.initial_increment = input.get_double("Time integration/Time step size");
-    loop_parameters.output_interval   = input.get_double("Output/Output interval");
-    loop_parameters.progress_interval = input.get_double("Output/Progress interval");
-    loop_parameters.minimum_increment = input.get_double("Time integration/Minimum increment");
-    check_input(loop_parameters.end_time > 0.0, file + ": Time integration/End time must be > 0");
-    check_input(loop_parameters.initial_increment > 0.0,
-                file + ": Time integration/Time step size must be > 0");
-    const bool automatic = input.get_bool("Time integration/Automatic increments");
-    check_input(explicit_scheme || !automatic ||
-                    (loop_parameters.minimum_increment > 0.0 &&
-                     loop_parameters.minimum_increment <= loop_parameters.initial_increment &&
-                     loop_parameters.initial_increment <=
-                         input.get_double("Time integration/Maximum increment")),
+    explicit_scheme = time.scheme == "Central difference";
+    check_input(explicit_scheme || !time.automatic_increments ||
+                    (time.minimum_increment > 0.0 &&
+                     time.minimum_increment <= time.time_step_size &&
+                     time.time_step_size <= time.maximum_increment),
                 file + ": Time integration: automatic increments need 0 < Minimum increment <= "
                        "Time step size <= Maximum increment");
+    parse_explicit();
+    model.add_couplings();
     state = model.initial_state();
     build_outputs();
+  }
+
+  void
+  TransientAnalysis::parse_explicit()
+  {
+    const std::string s                   = "Explicit/";
+    explicit_settings.bulk.linear         = input.get_double(s + "Linear bulk viscosity");
+    explicit_settings.bulk.quadratic      = input.get_double(s + "Quadratic bulk viscosity");
+    explicit_settings.mass_scaling_target = input.get_double(s + "Mass scaling target increment");
+    explicit_settings.integrator.safety_factor = input.get_double(s + "Safety factor");
+    explicit_settings.integrator.global_estimate =
+        input.get(s + "Stable increment estimate") == "Global";
+    explicit_settings.integrator.energy_guard  = input.get_double(s + "Energy guard");
+    explicit_settings.stepper.fixed            = input.get(s + "Increment") == "Fixed";
+    explicit_settings.stepper.fixed_increment  = time.time_step_size;
+    explicit_settings.stepper.refresh_interval = input.get_integer(s + "Refresh interval");
+  }
+
+  TimeLoop::Parameters
+  TransientAnalysis::loop_parameters(const double initial_increment,
+                                     const double minimum_increment) const
+  {
+    TimeLoop::Parameters lp;
+    lp.end_time          = time.end_time;
+    lp.initial_increment = initial_increment;
+    lp.output_interval   = output.output_interval;
+    lp.progress_interval = output.progress_interval;
+    lp.minimum_increment = minimum_increment;
+    return lp;
   }
 
   void
@@ -203,12 +212,12 @@ namespace flexmbd
     const auto         wall_start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start  = std::clock();
     const std::string  file       = input.file();
-    const std::string  dir        = input.get("Output directory");
+    const std::string  dir        = output.directory;
     std::filesystem::create_directories(dir);
     input.write_effective(dir + "/parameters.prm");
     history->open(dir + "/history.csv", history_input::provenance(input, model.mesh_file(), {}));
-    frames = FrameSchedule(input.get_double("Output/VTU interval"));
-    if (input.get_double("Output/VTU interval") > 0.0)
+    frames = FrameSchedule(output.vtu_interval);
+    if (output.vtu_interval > 0.0)
       vtu = std::make_unique<VtuWriter>(model.solid(), dir);
 
     const SolidModel &solid = model.solid();
@@ -247,9 +256,15 @@ namespace flexmbd
   void
   TransientAnalysis::run_implicit(RunInfo &info)
   {
-    ImplicitIntegrator integrator(implicit_parameters, newton_parameters, model.solid(), out);
+    ImplicitIntegrator::Parameters ip;
+    ip.scheme          = time.scheme;
+    ip.alpha           = time.hht_alpha;
+    ip.spectral_radius = time.spectral_radius;
+    ip.beta            = time.newmark_beta;
+    ip.gamma           = time.newmark_gamma;
+    ImplicitIntegrator integrator(ip, newton.solver, model.solid(), out);
     info.set("integrator", integrator.describe());
-    info.set("linear_solver", input.get("Linear solver/Type"));
+    info.set("linear_solver", model.linear_solver_parameters().solver.type);
     out << "  integrator  " << integrator.describe() << '\n';
     if (integrator.is_static())
       state.v = 0.0;
@@ -257,14 +272,14 @@ namespace flexmbd
     energies = integrator.energies();
 
     ImplicitStepper::Parameters sp;
-    sp.automatic         = input.get_bool("Time integration/Automatic increments");
-    sp.minimum_increment = input.get_double("Time integration/Minimum increment");
-    sp.maximum_increment = input.get_double("Time integration/Maximum increment");
-    sp.error_tolerance   = input.get_double("Time integration/Displacement error tolerance");
+    sp.automatic         = time.automatic_increments;
+    sp.minimum_increment = time.minimum_increment;
+    sp.maximum_increment = time.maximum_increment;
+    sp.error_tolerance   = time.error_tolerance;
     ImplicitStepper                    stepper(integrator, state, sp);
     EnergyRecorder<ImplicitIntegrator> recording(stepper, integrator, energies);
 
-    TimeLoop loop(loop_parameters, out);
+    TimeLoop loop(loop_parameters(time.time_step_size, time.minimum_increment), out);
     try
       {
         loop.run(recording, [this]() { write_outputs(); });
@@ -291,20 +306,17 @@ namespace flexmbd
   void
   TransientAnalysis::run_explicit(RunInfo &info)
   {
-    const std::string                    file  = input.file();
-    SolidModel                          &solid = model.solid();
-    InternalForceOperator::BulkViscosity bulk;
-    bulk.linear    = input.get_double("Explicit/Linear bulk viscosity");
-    bulk.quadratic = input.get_double("Explicit/Quadratic bulk viscosity");
+    const std::string file  = input.file();
+    SolidModel       &solid = model.solid();
     try
       {
-        solid.setup_explicit(bulk);
+        solid.setup_explicit(explicit_settings.bulk);
       }
     catch (const InputError &e)
       {
         throw InputError(file + ": " + e.what());
       }
-    const double target     = input.get_double("Explicit/Mass scaling target increment");
+    const double target     = explicit_settings.mass_scaling_target;
     double       added_mass = 0.0;
     if (target > 0.0)
       {
@@ -315,12 +327,7 @@ namespace flexmbd
         out << "  mass scaling to dt = " << target << " s adds " << added_mass << " ("
             << 100.0 * added_mass / total << " % of the model's mass)\n";
       }
-
-    ExplicitIntegrator::Parameters ep;
-    ep.safety_factor   = input.get_double("Explicit/Safety factor");
-    ep.global_estimate = input.get("Explicit/Stable increment estimate") == "Global";
-    ep.energy_guard    = input.get_double("Explicit/Energy guard");
-    ExplicitIntegrator integrator(ep, solid, out);
+    ExplicitIntegrator integrator(explicit_settings.integrator, solid, out);
     integrator.initialize(state);
     info.set("integrator", integrator.describe());
     info.set("linear_solver", "none");
@@ -330,10 +337,7 @@ namespace flexmbd
              "largest); their penalty factor scales dt_crit as 1/sqrt(gamma) — about 3 keeps "
              "it at the elements' own on the three-bar (doc/benchmarks.md)\n";
 
-    ExplicitStepper::Parameters sp;
-    sp.fixed            = input.get("Explicit/Increment") == "Fixed";
-    sp.fixed_increment  = loop_parameters.initial_increment;
-    sp.refresh_interval = input.get_integer("Explicit/Refresh interval");
+    const ExplicitStepper::Parameters &sp = explicit_settings.stepper;
     if (sp.fixed && sp.fixed_increment > integrator.critical_increment())
       {
         std::ostringstream why;
@@ -347,10 +351,8 @@ namespace flexmbd
     ExplicitStepper                    stepper(integrator, state, sp);
     EnergyRecorder<ExplicitIntegrator> recording(stepper, integrator, energies);
 
-    TimeLoop::Parameters lp = loop_parameters;
-    lp.initial_increment    = sp.fixed ? sp.fixed_increment : integrator.stable_increment();
-    lp.minimum_increment    = 0.0;
-    TimeLoop loop(lp, out);
+    TimeLoop loop(
+        loop_parameters(sp.fixed ? sp.fixed_increment : integrator.stable_increment(), 0.0), out);
     try
       {
         loop.run(recording, [this]() { write_outputs(); });

@@ -3,6 +3,10 @@
 #include <deal.II/grid/tria.h>
 
 #include <flexmbd/app/model_input.h>
+#include <flexmbd/app/parameters/discretization_parameters.h>
+#include <flexmbd/app/parameters/initial_conditions_parameters.h>
+#include <flexmbd/app/parameters/linear_solver_parameters.h>
+#include <flexmbd/app/parameters/mesh_parameters.h>
 #include <flexmbd/body/solid_model.h>
 #include <flexmbd/joints/revolute_joint.h>
 #include <flexmbd/loads/amplitude.h>
@@ -104,6 +108,21 @@ namespace flexmbd
     {
       return fe_drivers;
     }
+    const DiscretizationParameters &
+    discretization_parameters() const
+    {
+      return discretization;
+    }
+    const LinearSolverParameters &
+    linear_solver_parameters() const
+    {
+      return linear_solver;
+    }
+    const InitialConditionParameters &
+    initial_condition_parameters() const
+    {
+      return initial_conditions;
+    }
     /** Whether the joints are constraints of a multibody model (for the summary). */
     bool joints_are_constraints = false;
 
@@ -122,6 +141,10 @@ namespace flexmbd
     add_face_moment(const std::string &name);
 
     const ModelInput                                       &prm;
+    MeshParameters                                          mesh_parameters;
+    DiscretizationParameters                                discretization;
+    LinearSolverParameters                                  linear_solver;
+    InitialConditionParameters                              initial_conditions;
     std::string                                             msh_file;
     dealii::Triangulation<3>                                mesh;
     std::unique_ptr<PhysicalNames>                          names;

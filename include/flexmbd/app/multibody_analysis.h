@@ -5,6 +5,8 @@
 #include <flexmbd/app/analysis.h>
 #include <flexmbd/app/finite_element_model.h>
 #include <flexmbd/app/model_input.h>
+#include <flexmbd/app/parameters/output_parameters.h>
+#include <flexmbd/app/parameters/time_integration_parameters.h>
 #include <flexmbd/joints/attachment.h>
 #include <flexmbd/multibody/multibody_state.h>
 #include <flexmbd/multibody/multibody_system.h>
@@ -96,6 +98,8 @@ namespace flexmbd
     const ModelInput                                    &input;
     std::ostream                                        &out;
     FiniteElementModel                                   model;
+    TimeIntegrationParameters                            time;
+    OutputParameters                                     output;
     bool                                                 bdf;
     std::map<std::string, std::vector<FaceUse>>          uses;
     std::vector<JointInput>                              joint_inputs;

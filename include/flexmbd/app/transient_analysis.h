@@ -5,12 +5,17 @@
 #include <flexmbd/app/analysis.h>
 #include <flexmbd/app/finite_element_model.h>
 #include <flexmbd/app/model_input.h>
+#include <flexmbd/app/parameters/newton_parameters.h>
+#include <flexmbd/app/parameters/output_parameters.h>
+#include <flexmbd/app/parameters/time_integration_parameters.h>
+#include <flexmbd/body/internal_force_operator.h>
 #include <flexmbd/postprocessing/fe_history_source.h>
 #include <flexmbd/postprocessing/frame_schedule.h>
 #include <flexmbd/postprocessing/model_history.h>
 #include <flexmbd/postprocessing/run_info.h>
 #include <flexmbd/postprocessing/vtu_writer.h>
 #include <flexmbd/time_integration/explicit_integrator.h>
+#include <flexmbd/time_integration/explicit_stepper.h>
 #include <flexmbd/time_integration/implicit_integrator.h>
 #include <flexmbd/time_integration/time_loop.h>
 
@@ -46,18 +51,31 @@ namespace flexmbd
     /** history.csv row and VTU frame (when due) at the current state. */
     void
     write_outputs();
+    /** Subsection Explicit, read whatever the scheme (so every entry is checked). */
+    void
+    parse_explicit();
+    TimeLoop::Parameters
+    loop_parameters(double initial_increment, double minimum_increment) const;
     void
     run_implicit(RunInfo &info);
     void
     run_explicit(RunInfo &info);
 
-    const ModelInput                &input;
-    std::ostream                    &out;
-    FiniteElementModel               model;
+    const ModelInput         &input;
+    std::ostream             &out;
+    FiniteElementModel        model;
+    TimeIntegrationParameters time;
+    NewtonParameters          newton;
+    OutputParameters          output;
+    /** Subsection Explicit. */
+    struct ExplicitSettings
+    {
+      InternalForceOperator::BulkViscosity bulk;
+      double                               mass_scaling_target = 0.0;
+      ExplicitIntegrator::Parameters       integrator;
+      ExplicitStepper::Parameters          stepper;
+    } explicit_settings;
     bool                             explicit_scheme;
-    ImplicitIntegrator::Parameters   implicit_parameters;
-    NewtonSolver::Parameters         newton_parameters;
-    TimeLoop::Parameters             loop_parameters;
     IntegrationState                 state;
     EnergyAccount                    energies;
     std::unique_ptr<FeHistorySource> history_source;
