@@ -216,12 +216,8 @@ namespace flexmbd
         std::array<bool, 3> mask{{false, false, false}};
         const auto          components = prm.get_list(s + "Components");
         check_input(!components.empty(), ctx + "/Components: give at least one of x, y, z");
-        for (const auto &c : components)
-          {
-            check_input(c == "x" || c == "y" || c == "z",
-                        ctx + "/Components: '" + c + "' is not one of x, y, z");
-            mask[c[0] - 'x'] = true;
-          }
+        for (const auto &c : components) // x, y or z (the entry's pattern)
+          mask[c[0] - 'x'] = true;
         solid_model->add_prescribed_motion(
             face,
             mask,

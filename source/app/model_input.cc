@@ -9,6 +9,7 @@
 #include <flexmbd/app/parameters/newton_parameters.h>
 #include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/app/parameters/time_integration_parameters.h>
+#include <flexmbd/app/parameters/vector_pattern.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
 
@@ -107,11 +108,11 @@ namespace flexmbd
                         Patterns::Selection("St. Venant-Kirchhoff|Neo-Hookean"),
                         "Hyperelastic law (doc/theory.md, Eqs. 4-5).");
       prm.declare_entry(
-          "Young's modulus", "70000", Patterns::Double(), "E (MPa in the mm-t-s system), > 0.");
-      prm.declare_entry("Poisson's ratio", "0.29", Patterns::Double(), "nu, in (-1, 0.5).");
+          "Young's modulus", "70000", Patterns::Double(0), "E (MPa in the mm-t-s system), > 0.");
+      prm.declare_entry("Poisson's ratio", "0.29", Patterns::Double(-1, 0.5), "nu, in (-1, 0.5).");
       prm.declare_entry("Density",
                         "7.8e-9",
-                        Patterns::Double(),
+                        Patterns::Double(0),
                         "Mass density (t/mm^3 in the mm-t-s system), > 0.");
       prm.declare_entry("Multibody model",
                         "Reduced",
@@ -171,7 +172,7 @@ namespace flexmbd
                         "Surface physical group where the displacement is prescribed.");
       prm.declare_entry("Components",
                         "x, y, z",
-                        Patterns::Anything(),
+                        Patterns::MultipleSelection("x|y|z"),
                         "Which displacement components are prescribed (subset of x, y, z).");
       prm.declare_entry("Values",
                         "0; 0; 0",
@@ -200,7 +201,7 @@ namespace flexmbd
                         "",
                         Patterns::Anything(),
                         "Body force, Gravity: the body's name; empty: every body.");
-      prm.declare_entry("Vector", "0, 0, 0", Patterns::Anything(), "The load vector, x, y, z.");
+      prm.declare_entry("Vector", "0, 0, 0", vector_pattern(), "The load vector, x, y, z.");
       prm.declare_entry("Amplitude",
                         "",
                         Patterns::Anything(),
@@ -212,7 +213,7 @@ namespace flexmbd
     {
       prm.declare_entry("Point",
                         "0, 0, 0",
-                        Patterns::Anything(),
+                        vector_pattern(),
                         "Reference coordinates of the material point (length). history.csv gets "
                         "NAME_ux, NAME_uy, NAME_uz, NAME_vx, NAME_vy, NAME_vz.");
       prm.declare_entry("Face",
@@ -242,7 +243,7 @@ namespace flexmbd
                         "",
                         Patterns::Anything(),
                         "Surface physical group of body b; empty: the ground.");
-      prm.declare_entry("Axis", "0, 0, 1", Patterns::Anything(), "Hinge axis direction.");
+      prm.declare_entry("Axis", "0, 0, 1", vector_pattern(), "Hinge axis direction.");
       prm.declare_entry("Enforcement",
                         "Penalty",
                         Patterns::Selection("Penalty|Nitsche"),
@@ -274,12 +275,12 @@ namespace flexmbd
     {
       prm.declare_entry("Point",
                         "0, 0, 0",
-                        Patterns::Anything(),
+                        vector_pattern(),
                         "Centre of the cross-section (reference coordinates).");
-      prm.declare_entry("Axis", "1, 0, 0", Patterns::Anything(), "Bar axis: the section's normal.");
+      prm.declare_entry("Axis", "1, 0, 0", vector_pattern(), "Bar axis: the section's normal.");
       prm.declare_entry("Up",
                         "0, 0, 1",
-                        Patterns::Anything(),
+                        vector_pattern(),
                         "A direction in the section giving its second side (not parallel to "
                         "Axis).");
       prm.declare_entry("Half width",
@@ -409,19 +410,40 @@ namespace flexmbd
           const auto [sections, entry] = split_path(path);
           if (lists_only && !sections.empty())
             continue;
+          const std::string what    = file + ": --set \"" + path + "=" + value + "\": ";
+          std::size_t       entered = 0;
           try
             {
-              enter(handler, sections);
-              handler.set(entry, value);
-              leave(handler, sections.size());
+              for (const auto &section : sections)
+                {
+                  handler.enter_subsection(section);
+                  ++entered;
+                }
+              bool declared = true;
+              try
+                {
+                  handler.get(entry);
+                }
+              catch (const std::exception &)
+                {
+                  declared = false;
+                }
+              if (declared)
+                handler.set(entry, value);
+              leave(handler, entered);
+              if (!declared && !lists_only)
+                throw InputError(what + "no such entry" + migration_hint(path + " " + value));
+            }
+          catch (const InputError &)
+            {
+              throw;
             }
           catch (const std::exception &e)
             {
-              if (lists_only)
-                continue;
-              throw InputError(file + ": --set \"" + path + "=" + value +
-                               "\": no such entry, or the value does not fit it (" +
-                               user_message(e) + ")" + migration_hint(path + " " + value));
+              leave(handler, entered);
+              if (!lists_only)
+                throw InputError(what + "the value does not fit the entry (" + user_message(e) +
+                                 ")" + migration_hint(path + " " + value));
             }
         }
     };

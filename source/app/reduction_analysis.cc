@@ -1,5 +1,6 @@
 #include <flexmbd/app/body_reduction.h>
 #include <flexmbd/app/parameters/output_parameters.h>
+#include <flexmbd/app/parameters/vector_pattern.h>
 #include <flexmbd/app/reduction_analysis.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
@@ -29,7 +30,7 @@ namespace flexmbd
                       "separated: six boundary coordinates each (mean translation and rotation).");
     prm.declare_entry("Interface axis",
                       "0, 0, 1",
-                      Patterns::Anything(),
+                      vector_pattern(),
                       "The axis e of the interfaces' frames (the joint axis the body will be "
                       "hinged about).");
     prm.declare_entry("Number of normal modes",

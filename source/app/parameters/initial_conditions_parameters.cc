@@ -1,4 +1,5 @@
 #include <flexmbd/app/parameters/initial_conditions_parameters.h>
+#include <flexmbd/app/parameters/vector_pattern.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
 
@@ -13,13 +14,13 @@ namespace flexmbd
     prm.enter_subsection("Initial conditions");
     prm.declare_entry("Velocity",
                       "0, 0, 0",
-                      Patterns::Anything(),
+                      vector_pattern(),
                       "Rigid initial velocity: translation v_0 (length/s) ...");
     prm.declare_entry("Angular velocity",
                       "0, 0, 0",
-                      Patterns::Anything(),
+                      vector_pattern(),
                       "... plus omega x (X - Center), omega in rad/s.");
-    prm.declare_entry("Center", "0, 0, 0", Patterns::Anything(), "Centre of the rigid spin.");
+    prm.declare_entry("Center", "0, 0, 0", vector_pattern(), "Centre of the rigid spin.");
     prm.declare_entry("Velocity field",
                       "",
                       Patterns::Anything(),
