@@ -9,25 +9,12 @@ namespace flexmbd
 {
   using namespace dealii;
 
-  double
-  BodyReduction::damping_ratio(const ModelInput &input)
-  {
-    const std::string damping = input.get("Reduction/Modal damping");
-    if (damping == "Adams")
-      return -1.0;
-    const double ratio = text::parse_double(damping, input.file() + ": Reduction/Modal damping");
-    check_input(ratio >= 0.0 && ratio <= 1.0,
-                input.file() +
-                    ": Reduction/Modal damping must be Adams or a ratio in [0, 1] (got " + damping +
-                    ")");
-    return ratio;
-  }
-
   BodyReduction::BodyReduction(FiniteElementModel                             &fe_model,
                                const std::string                              &body,
                                const std::vector<std::shared_ptr<Attachment>> &faces,
                                const unsigned int                              n_normal_modes,
-                               const std::string                              &modes_entry)
+                               const std::string                              &modes_entry,
+                               const ReductionParameters                      &settings)
   {
     const ModelInput                 &input = fe_model.input();
     const SolidModel                 &solid = fe_model.solid();
@@ -42,15 +29,15 @@ namespace flexmbd
       excluded[i] = excluded[i] || solid.is_prescribed(i);
     CraigBampton::Parameters cp;
     cp.n_normal_modes  = n_normal_modes;
-    cp.shift_frequency = input.get_double("Reduction/Shift frequency");
-    cp.modes_entry     = modes_entry;
+    cp.shift_frequency = settings.shift_frequency;
     try
       {
         rom = std::make_unique<CraigBampton>(K, solid.mass(), excluded, interfaces, cp);
       }
     catch (const InputError &e)
       {
-        throw InputError(input.file() + ": " + e.what());
+        // The reduction's input errors are about the number of modes.
+        throw InputError(input.file() + ": " + modes_entry + ": " + e.what());
       }
     ReducedModel &r   = model;
     const auto   &mat = solid.material(id);
@@ -79,12 +66,13 @@ namespace flexmbd
     std::vector<double> frequencies;
     for (unsigned int k = 0; k < rom->size(); ++k)
       frequencies.push_back(rom->modal_frequency(k));
-    r.modal_damping = modal_damping_ratios(frequencies, 6, damping_ratio(input));
+    r.modal_damping = modal_damping_ratios(frequencies, 6, settings.modal_damping);
 
     // Small-strain stress shapes of the basis at the stations on this body (modal stress
     // recovery: the body-frame stress is sum_k q_k sigma_k).
     const SymmetricTensor<4, 3> C0 = mat.linear_elasticity_tensor();
-    for (const auto &station : history_input::build_stations(input, solid))
+    for (const auto &station :
+         history_input::build_stations(input.file(), fe_model.components(), solid))
       {
         const auto &samples = station.sample_points();
         if (samples.empty() || samples[0].body() != id)

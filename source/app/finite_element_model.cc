@@ -57,6 +57,7 @@ namespace flexmbd
     discretization.parse(input);
     linear_solver.parse(input);
     initial_conditions.parse(input);
+    parts.parse(input);
     build_mesh();
     build_amplitudes();
     build_bodies();
@@ -106,51 +107,31 @@ namespace flexmbd
   void
   FiniteElementModel::build_amplitudes()
   {
-    const auto list = prm.get_list("Amplitudes");
     // Sums refer to other amplitudes: build the plain ones first, then the sums, in order.
     for (const bool sums : {false, true})
-      for (const auto &name : list)
+      for (const auto &a : parts.amplitudes)
         {
-          const std::string s    = "Amplitude " + name + "/";
-          const std::string ctx  = prm.file() + ": Amplitude " + name;
-          const std::string type = prm.get(s + "Type");
-          if ((type == "Sum") != sums)
+          const std::string ctx = prm.file() + ": Amplitude " + a.name;
+          if ((a.type == "Sum") != sums)
             continue;
-          if (type == "Constant")
-            amplitudes[name] = std::make_shared<ConstantAmplitude>(prm.get_double(s + "Value"));
-          else if (type == "Step" || type == "Smooth step")
-            {
-              const double t0 = prm.get_double(s + "Start time");
-              const double t1 = prm.get_double(s + "End time");
-              check_input(t1 > t0, ctx + ": End time must be greater than Start time");
-              amplitudes[name] = std::make_shared<RampAmplitude>(
-                  type == "Step" ? RampAmplitude::Shape::cubic_step
+          if (a.type == "Constant")
+            amplitudes[a.name] = std::make_shared<ConstantAmplitude>(a.value);
+          else if (a.type == "Step" || a.type == "Smooth step")
+            amplitudes[a.name] = std::make_shared<RampAmplitude>(
+                a.type == "Step" ? RampAmplitude::Shape::cubic_step
                                  : RampAmplitude::Shape::smooth_step,
-                  t0,
-                  t1,
-                  prm.get_double(s + "Start value"),
-                  prm.get_double(s + "End value"));
-            }
-          else if (type == "Table")
-            {
-              const std::string table = prm.get_path(s + "Table file");
-              check_input(!table.empty(), ctx + "/Table file: empty");
-              amplitudes[name] = TableAmplitude::from_csv(table, ctx + "/Table file");
-            }
+                a.start_time,
+                a.end_time,
+                a.start_value,
+                a.end_value);
+          else if (a.type == "Table")
+            amplitudes[a.name] = TableAmplitude::from_csv(a.table_file, ctx + "/Table file");
           else
             {
               auto sum = std::make_shared<SumAmplitude>();
-              for (const auto &term : prm.get_list(s + "Terms"))
-                {
-                  const auto star = term.find('*');
-                  check_input(star != std::string::npos,
-                              ctx + "/Terms: expected 'coefficient*NAME', got '" + term + "'");
-                  const std::string other = text::trim(term.substr(star + 1));
-                  check_input(other != name, ctx + "/Terms: an amplitude cannot contain itself");
-                  sum->add_term(text::parse_double(term.substr(0, star), ctx + "/Terms"),
-                                amplitude(other, ctx + "/Terms"));
-                }
-              amplitudes[name] = sum;
+              for (const auto &[coefficient, other] : a.terms)
+                sum->add_term(coefficient, amplitude(other, ctx + "/Terms"));
+              amplitudes[a.name] = sum;
             }
         }
   }
@@ -160,36 +141,30 @@ namespace flexmbd
   {
     const std::string             file = prm.file();
     std::vector<SolidModel::Body> solid_bodies;
-    const auto                    body_names = prm.get_list("Bodies");
-    check_input(!body_names.empty(), file + ": Bodies: list at least one body");
+    check_input(!parts.bodies.empty(), file + ": Bodies: list at least one body");
     std::set<unsigned int> claimed;
-    for (const auto &name : body_names)
+    for (const auto &b : parts.bodies)
       {
-        const std::string s     = "Body " + name + "/";
-        const std::string ctx   = file + ": Body " + name;
-        std::string       group = prm.get(s + "Physical group");
-        if (group.empty())
-          group = name;
-        const unsigned int tag = names->tag(group, 3, ctx + "/Physical group");
+        const std::string  ctx = file + ": Body " + b.name;
+        const unsigned int tag = names->tag(b.physical_group, 3, ctx + "/Physical group");
         check_input(claimed.insert(tag).second,
-                    ctx + ": physical group '" + group + "' already belongs to another body");
-        const double                    E   = prm.get_double(s + "Young's modulus");
-        const double                    nu  = prm.get_double(s + "Poisson's ratio");
-        const double                    rho = prm.get_double(s + "Density");
+                    ctx + ": physical group '" + b.physical_group +
+                        "' already belongs to another body");
         std::shared_ptr<const Material> material;
         try
           {
-            if (prm.get(s + "Material model") == "Neo-Hookean")
-              material = std::make_shared<NeoHooke>(E, nu, rho);
+            if (b.material_model == "Neo-Hookean")
+              material = std::make_shared<NeoHooke>(b.youngs_modulus, b.poissons_ratio, b.density);
             else
-              material = std::make_shared<StVenantKirchhoff>(E, nu, rho);
+              material = std::make_shared<StVenantKirchhoff>(
+                  b.youngs_modulus, b.poissons_ratio, b.density);
           }
         catch (const InputError &e)
           {
             throw InputError(ctx + ": " + e.what());
           }
-        solid_bodies.push_back({name, static_cast<material_id>(tag), material});
-        bodies.emplace_back(name, static_cast<material_id>(tag));
+        solid_bodies.push_back({b.name, static_cast<material_id>(tag), material});
+        bodies.emplace_back(b.name, static_cast<material_id>(tag));
       }
     for (const auto &[group, tag] : names->names(3))
       check_input(claimed.count(tag) > 0,
@@ -208,46 +183,37 @@ namespace flexmbd
   FiniteElementModel::build_prescribed_motions_and_loads()
   {
     const std::string file = prm.file();
-    for (const auto &name : prm.get_list("Boundary conditions"))
+    for (const auto &bc : parts.boundary_conditions)
       {
-        const std::string   s    = "Boundary condition " + name + "/";
-        const std::string   ctx  = file + ": Boundary condition " + name;
-        const unsigned int  face = names->tag(prm.get(s + "Face"), 2, ctx + "/Face");
-        std::array<bool, 3> mask{{false, false, false}};
-        const auto          components = prm.get_list(s + "Components");
-        check_input(!components.empty(), ctx + "/Components: give at least one of x, y, z");
-        for (const auto &c : components) // x, y or z (the entry's pattern)
-          mask[c[0] - 'x'] = true;
-        solid_model->add_prescribed_motion(
-            face,
-            mask,
-            vector_expression(prm.get(s + "Values"), true, ctx + "/Values"),
-            amplitude(prm.get(s + "Amplitude"), ctx + "/Amplitude"));
+        const std::string  ctx  = file + ": Boundary condition " + bc.name;
+        const unsigned int face = names->tag(bc.face, 2, ctx + "/Face");
+        solid_model->add_prescribed_motion(face,
+                                           bc.components,
+                                           vector_expression(bc.values, true, ctx + "/Values"),
+                                           amplitude(bc.amplitude, ctx + "/Amplitude"));
       }
 
-    for (const auto &name : prm.get_list("Loads"))
+    for (const auto &load : parts.loads)
       {
-        const std::string  s    = "Load " + name + "/";
-        const std::string  ctx  = file + ": Load " + name;
-        const std::string  type = prm.get(s + "Type");
-        const Tensor<1, 3> vec  = text::parse_point(prm.get(s + "Vector"), ctx + "/Vector");
-        const auto         ampl = amplitude(prm.get(s + "Amplitude"), ctx + "/Amplitude");
-        if (type == "Moment")
+        const std::string ctx  = file + ": Load " + load.name;
+        const auto        ampl = amplitude(load.amplitude, ctx + "/Amplitude");
+        if (load.type == "Moment")
           continue; // attached to a face after setup(), with the couplings
-        if (type == "Traction")
-          solid_model->add_traction(names->tag(prm.get(s + "Face"), 2, ctx + "/Face"), vec, ampl);
+        if (load.type == "Traction")
+          solid_model->add_traction(names->tag(load.face, 2, ctx + "/Face"), load.vector, ampl);
         else
           {
-            const std::string             body = prm.get(s + "Body");
             std::vector<SolidModel::Body> targets;
             for (const auto &b : solid_model->bodies())
-              if (body.empty() || b.name == body)
+              if (load.body.empty() || b.name == load.body)
                 targets.push_back(b);
             check_input(!targets.empty(),
-                        ctx + "/Body: unknown body '" + body + "' (not listed in Bodies)");
+                        ctx + "/Body: unknown body '" + load.body + "' (not listed in Bodies)");
             for (const auto &b : targets)
               solid_model->add_body_force(
-                  b.id, type == "Gravity" ? b.material->density() * vec : vec, ampl);
+                  b.id,
+                  load.type == "Gravity" ? b.material->density() * load.vector : load.vector,
+                  ampl);
           }
       }
     solid_model->setup();
@@ -256,141 +222,118 @@ namespace flexmbd
   void
   FiniteElementModel::add_couplings()
   {
-    for (const auto &name : prm.get_list("Joints"))
-      add_joint(name);
-    for (const auto &name : prm.get_list("Loads"))
-      if (prm.get("Load " + name + "/Type") == "Moment")
-        add_face_moment(name);
+    for (const auto &joint : parts.joints)
+      add_joint(joint);
+    for (const auto &load : parts.loads)
+      if (load.type == "Moment")
+        add_face_moment(load);
   }
 
   void
-  FiniteElementModel::add_joint(const std::string &name)
+  FiniteElementModel::add_joint(const JointParameters &j)
   {
-    const std::string file = prm.file();
-    {
-      const std::string  s    = "Joint " + name + "/";
-      const std::string  ctx  = file + ": Joint " + name;
-      const Tensor<1, 3> axis = text::parse_point(prm.get(s + "Axis"), ctx + "/Axis");
-      check_input(axis.norm() > 0.0, ctx + "/Axis: the axis has zero length");
-      const double gamma = prm.get_double(s + "Penalty factor");
-      check_input(gamma > 0.0,
-                  ctx + "/Penalty factor must be > 0 (got " + prm.get(s + "Penalty factor") + ")");
-      const std::string face_a = prm.get(s + "Face");
-      const std::string face_b = prm.get(s + "Other face");
-      check_input(!face_a.empty(), ctx + "/Face: name the face of body a");
-      check_input(face_a != face_b, ctx + ": Face and Other face are the same face");
-      for (const auto &face : {face_a, face_b})
-        if (!face.empty())
+    const std::string   file = prm.file();
+    const std::string   ctx  = file + ": Joint " + j.name;
+    const Tensor<1, 3> &axis = j.axis;
+    for (const auto &face : {j.face, j.other_face})
+      if (!face.empty())
+        {
+          const unsigned int tag =
+              names->tag(face, 2, ctx + (face == j.face ? "/Face" : "/Other face"));
+          const auto it = joint_faces.find(tag);
+          check_input(it == joint_faces.end() ||
+                          std::abs(std::abs(it->second.second * axis) / axis.norm() /
+                                       it->second.second.norm() -
+                                   1.0) < 1e-12,
+                      ctx + ": face " + face + " is also used by Joint " +
+                          (it == joint_faces.end() ? std::string() : it->second.first) +
+                          " with another axis");
+          joint_faces[tag] = {j.name, axis};
+        }
+    std::shared_ptr<Attachment> a, b;
+    try
+      {
+        a = solid_model->make_attachment(j.face, names->tag(j.face, 2, ctx + "/Face"), axis);
+        if (!j.other_face.empty())
+          b = solid_model->make_attachment(j.other_face,
+                                           names->tag(j.other_face, 2, ctx + "/Other face"),
+                                           axis,
+                                           a->inplane_axis());
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(ctx + ": " + e.what());
+      }
+    double E = solid_model->material(a->body()).youngs_modulus();
+    if (b)
+      E = std::max(E, solid_model->material(b->body()).youngs_modulus());
+    const double kappa = j.penalty_factor * E * a->area() / a->element_size();
+    const auto   type  = j.fixed ? RevoluteJoint::Type::fixed : RevoluteJoint::Type::revolute;
+    try
+      {
+        std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
+        if (j.nitsche)
           {
-            const unsigned int tag =
-                names->tag(face, 2, ctx + (face == face_a ? "/Face" : "/Other face"));
-            const auto it = joint_faces.find(tag);
-            check_input(it == joint_faces.end() ||
-                            std::abs(std::abs(it->second.second * axis) / axis.norm() /
-                                         it->second.second.norm() -
-                                     1.0) < 1e-12,
-                        ctx + ": face " + face + " is also used by Joint " +
-                            (it == joint_faces.end() ? std::string() : it->second.first) +
-                            " with another axis");
-            joint_faces[tag] = {name, axis};
+            const auto material_of = [this](const material_id id) -> const Material & {
+              return solid_model->material(id);
+            };
+            const bool linear =
+                solid_model->kinematic_formulation() == Formulation::geometrically_linear;
+            const auto resultant = [&](const std::string                 &face,
+                                       const std::string                 &entry,
+                                       const std::shared_ptr<Attachment> &attachment) {
+              return std::make_shared<FaceStressResultant>(solid_model->dof_handler(),
+                                                           solid_model->reference_mapping(),
+                                                           names->tag(face, 2, ctx + entry),
+                                                           attachment->reference_point(),
+                                                           axis,
+                                                           material_of,
+                                                           linear);
+            };
+            resultant_a = resultant(j.face, "/Face", a);
+            if (b)
+              resultant_b = resultant(j.other_face, "/Other face", b);
           }
-      std::shared_ptr<Attachment> a, b;
-      try
-        {
-          a = solid_model->make_attachment(face_a, names->tag(face_a, 2, ctx + "/Face"), axis);
-          if (!face_b.empty())
-            b = solid_model->make_attachment(
-                face_b, names->tag(face_b, 2, ctx + "/Other face"), axis, a->inplane_axis());
-        }
-      catch (const InputError &e)
-        {
-          throw InputError(ctx + ": " + e.what());
-        }
-      double E = solid_model->material(a->body()).youngs_modulus();
-      if (b)
-        E = std::max(E, solid_model->material(b->body()).youngs_modulus());
-      const double kappa = gamma * E * a->area() / a->element_size();
-      const auto   type  = prm.get(s + "Type") == "Fixed" ? RevoluteJoint::Type::fixed
-                                                          : RevoluteJoint::Type::revolute;
-      try
-        {
-          std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
-          if (prm.get(s + "Enforcement") == "Nitsche")
-            {
-              const auto material_of = [this](const material_id id) -> const Material & {
-                return solid_model->material(id);
-              };
-              const bool linear =
-                  solid_model->kinematic_formulation() == Formulation::geometrically_linear;
-              resultant_a =
-                  std::make_shared<FaceStressResultant>(solid_model->dof_handler(),
-                                                        solid_model->reference_mapping(),
-                                                        names->tag(face_a, 2, ctx + "/Face"),
-                                                        a->reference_point(),
-                                                        axis,
-                                                        material_of,
-                                                        linear);
-              if (b)
-                resultant_b = std::make_shared<FaceStressResultant>(
-                    solid_model->dof_handler(),
-                    solid_model->reference_mapping(),
-                    names->tag(face_b, 2, ctx + "/Other face"),
-                    b->reference_point(),
-                    axis,
-                    material_of,
-                    linear);
-            }
-          auto joint =
-              std::make_shared<RevoluteJoint>(name, type, a, b, kappa, resultant_a, resultant_b);
-          solid_model->add_joint(joint);
-          fe_joints.push_back(joint);
-          const std::string driver_amplitude = prm.get(s + "Driver amplitude");
-          if (!driver_amplitude.empty())
-            {
-              check_input(type == RevoluteJoint::Type::revolute,
-                          ctx + ": only a Revolute joint can be driven");
-              // The rotational penalty matches the director term of the joint (Eq. 22).
-              auto driver = std::make_shared<RotationDriver>(
-                  name,
-                  a,
-                  b,
-                  prm.get_double(s + "Driven rotation"),
-                  amplitude(driver_amplitude, ctx + "/Driver amplitude"),
-                  kappa * a->axial_inertia());
-              solid_model->add_rotation_driver(driver);
-              fe_drivers.push_back(driver);
-            }
-        }
-      catch (const InputError &e)
-        {
-          throw InputError(file + ": " + e.what());
-        }
-    }
+        auto joint =
+            std::make_shared<RevoluteJoint>(j.name, type, a, b, kappa, resultant_a, resultant_b);
+        solid_model->add_joint(joint);
+        fe_joints.push_back(joint);
+        if (!j.driver_amplitude.empty())
+          {
+            // The rotational penalty matches the director term of the joint (Eq. 22).
+            auto driver = std::make_shared<RotationDriver>(
+                j.name,
+                a,
+                b,
+                j.driven_rotation,
+                amplitude(j.driver_amplitude, ctx + "/Driver amplitude"),
+                kappa * a->axial_inertia());
+            solid_model->add_rotation_driver(driver);
+            fe_drivers.push_back(driver);
+          }
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(file + ": " + e.what());
+      }
   }
 
   void
-  FiniteElementModel::add_face_moment(const std::string &name)
+  FiniteElementModel::add_face_moment(const LoadParameters &load)
   {
-    {
-      const std::string  s   = "Load " + name + "/";
-      const std::string  ctx = prm.file() + ": Load " + name;
-      const Tensor<1, 3> vec = text::parse_point(prm.get(s + "Vector"), ctx + "/Vector");
-      check_input(vec.norm() > 0.0,
-                  ctx + "/Vector: a moment needs a nonzero vector (its "
-                        "direction is the axis)");
-      const std::string           face = prm.get(s + "Face");
-      std::shared_ptr<Attachment> attachment;
-      try
-        {
-          attachment = solid_model->make_attachment(face, names->tag(face, 2, ctx + "/Face"), vec);
-        }
-      catch (const InputError &e)
-        {
-          throw InputError(ctx + ": " + e.what());
-        }
-      solid_model->add_face_moment(std::make_shared<FaceMoment>(
-          attachment, vec.norm(), amplitude(prm.get(s + "Amplitude"), ctx + "/Amplitude")));
-    }
+    const std::string           ctx = prm.file() + ": Load " + load.name;
+    std::shared_ptr<Attachment> attachment;
+    try
+      {
+        attachment = solid_model->make_attachment(
+            load.face, names->tag(load.face, 2, ctx + "/Face"), load.vector);
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(ctx + ": " + e.what());
+      }
+    solid_model->add_face_moment(std::make_shared<FaceMoment>(
+        attachment, load.vector.norm(), amplitude(load.amplitude, ctx + "/Amplitude")));
   }
 
   void
@@ -406,8 +349,8 @@ namespace flexmbd
           << std::setprecision(10) << solid_model->mass_of(b.id) << " (" << b.material->name()
           << ", E = " << b.material->youngs_modulus() << ")\n";
     if (joints_are_constraints)
-      for (const auto &name : prm.get_list("Joints"))
-        out << "  joint " << std::setw(5) << std::left << name << std::right
+      for (const auto &j : parts.joints)
+        out << "  joint " << std::setw(5) << std::left << j.name << std::right
             << " constraint (Lagrange multipliers)\n";
     for (const auto &j : fe_joints)
       out << "  joint " << std::setw(5) << std::left << j->name() << std::right

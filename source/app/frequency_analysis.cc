@@ -23,7 +23,7 @@ namespace flexmbd
     prm.declare_entry("Number of modes",
                       "10",
                       Patterns::Integer(1),
-                      "Scheme = Frequency: how many modes, the nearest to the shift (rigid-body "
+                      "Analysis = Frequency: how many modes, the nearest to the shift (rigid-body "
                       "and mechanism modes included, at about 0 Hz).");
     prm.declare_entry("Shift frequency",
                       "0",
@@ -52,6 +52,7 @@ namespace flexmbd
                                "is not symmetric); set Enforcement = Penalty");
     parameters.n_modes         = input.get_integer("Frequency/Number of modes");
     parameters.shift_frequency = input.get_double("Frequency/Shift frequency");
+    mode_shape_vtu             = input.get_bool("Frequency/Mode shape VTU");
   }
 
   void
@@ -80,7 +81,7 @@ namespace flexmbd
       }
     catch (const InputError &e)
       {
-        throw InputError(file + ": " + e.what());
+        throw InputError(file + ": Frequency/Number of modes: " + e.what());
       }
 
     // The table: frequencies and effective masses (phi^T M r_d)^2 for rigid translations r_d.
@@ -103,7 +104,7 @@ namespace flexmbd
     table << "mode,frequency_Hz,omega_squared,effective_mass_x,effective_mass_y,effective_mass_z\n";
     table << std::setprecision(10);
     std::unique_ptr<VtuWriter> vtu;
-    if (input.get_bool("Frequency/Mode shape VTU"))
+    if (mode_shape_vtu)
       vtu = std::make_unique<VtuWriter>(solid, dir, "modes");
     out << "  largest relative eigen-residual " << modes->residual()
         << "\n  mode   frequency (Hz)\n";

@@ -1,6 +1,5 @@
 #include <flexmbd/app/history_input.h>
 #include <flexmbd/base/input_error.h>
-#include <flexmbd/base/text.h>
 
 #include <algorithm>
 
@@ -10,17 +9,18 @@ namespace flexmbd
   {
     namespace
     {
-      /** Probe @p name's Chord: the indices of its two other probes (or none). */
+      /** Probe @p probe's Chord: the indices of its two other probes (or none). */
       std::vector<unsigned int>
-      chord_of(const ModelInput &input, const std::string &name)
+      chord_of(const std::string              &file,
+               const std::vector<std::string> &probe_names,
+               const ProbeParameters          &probe)
       {
-        const auto                probe_names = input.get_list("Probes");
-        const std::string         ctx         = input.file() + ": Probe " + name;
+        const std::string         ctx = file + ": Probe " + probe.name;
         std::vector<unsigned int> chord;
-        for (const auto &other : input.get_list("Probe " + name + "/Chord"))
+        for (const auto &other : probe.chord)
           {
             const auto it = std::find(probe_names.begin(), probe_names.end(), other);
-            check_input(it != probe_names.end() && other != name,
+            check_input(it != probe_names.end() && other != probe.name,
                         ctx + "/Chord: '" + other + "' is not another probe");
             chord.push_back(it - probe_names.begin());
           }
@@ -31,46 +31,42 @@ namespace flexmbd
     } // namespace
 
     HistoryLayout
-    layout(const ModelInput               &input,
+    layout(const std::string              &file,
+           const ModelComponents          &parts,
            const std::vector<std::string> &joints,
            const std::vector<std::string> &drivers)
     {
       HistoryLayout l;
-      l.probes = input.get_list("Probes");
-      for (const auto &p : l.probes)
-        l.chords.push_back(chord_of(input, p));
-      l.stations = input.get_list("Stations");
-      l.joints   = joints;
-      l.drivers  = drivers;
+      l.probes = parts.probe_names();
+      for (const auto &p : parts.probes)
+        l.chords.push_back(chord_of(file, l.probes, p));
+      for (const auto &s : parts.stations)
+        l.stations.push_back(s.name);
+      l.joints  = joints;
+      l.drivers = drivers;
       return l;
     }
 
     std::vector<StressStation>
-    build_stations(const ModelInput &input, const SolidModel &solid)
+    build_stations(const std::string &file, const ModelComponents &parts, const SolidModel &solid)
     {
-      const std::string          file = input.file();
       std::vector<StressStation> stations;
-      for (const auto &name : input.get_list("Stations"))
-        {
-          const std::string s   = "Station " + name + "/";
-          const std::string ctx = file + ": Station " + name;
-          try
-            {
-              stations.emplace_back(
-                  solid,
-                  name,
-                  dealii::Point<3>(text::parse_point(input.get(s + "Point"), ctx + "/Point")),
-                  text::parse_point(input.get(s + "Axis"), ctx + "/Axis"),
-                  text::parse_point(input.get(s + "Up"), ctx + "/Up"),
-                  input.get_double(s + "Half width"),
-                  input.get_double(s + "Half height"),
-                  input.get_integer(s + "Samples per side"));
-            }
-          catch (const InputError &e)
-            {
-              throw InputError(file + ": " + e.what());
-            }
-        }
+      for (const auto &s : parts.stations)
+        try
+          {
+            stations.emplace_back(solid,
+                                  s.name,
+                                  dealii::Point<3>(s.point),
+                                  s.axis,
+                                  s.up,
+                                  s.half_width,
+                                  s.half_height,
+                                  s.samples_per_side);
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(file + ": " + e.what());
+          }
       return stations;
     }
 

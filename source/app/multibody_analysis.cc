@@ -67,7 +67,13 @@ namespace flexmbd
                 input.file() + ": Time integration/Scheme = " + scheme +
                     " is not a multibody integrator: Analysis = Multibody takes HHT or BDF");
     bdf = scheme == "BDF";
+    reduction.parse(input);
     check_supported();
+    redundancy_tolerance              = input.get_double("Multibody/Redundancy tolerance");
+    hht_tolerance                     = input.get_double("Multibody/Newton tolerance");
+    bdf_parameters.relative_tolerance = input.get_double("Multibody/Relative tolerance");
+    bdf_parameters.absolute_tolerance = input.get_double("Multibody/Absolute tolerance");
+    bdf_parameters.maximum_order      = input.get_integer("Multibody/Maximum order");
     read_joints_and_moments();
     read_reduced_models();
     check_outputs();
@@ -76,19 +82,16 @@ namespace flexmbd
   void
   MultibodyAnalysis::check_outputs() const
   {
-    history_input::layout(input, {}, {}); // the chords
-    history_input::build_stations(input, model.solid());
-    for (const auto &name : input.get_list("Probes"))
+    const auto &parts = model.components();
+    history_input::layout(input.file(), parts, {}, {}); // the chords
+    history_input::build_stations(input.file(), parts, model.solid());
+    for (const auto &probe : parts.probes)
       {
-        const std::string ctx  = input.file() + ": Probe " + name;
-        const std::string face = input.get("Probe " + name + "/Face");
-        if (face.empty())
-          FieldSampler(
-              model.solid(),
-              Point<3>(text::parse_point(input.get("Probe " + name + "/Point"), ctx + "/Point")),
-              ctx);
+        const std::string ctx = input.file() + ": Probe " + probe.name;
+        if (probe.face.empty())
+          FieldSampler(model.solid(), Point<3>(probe.point), ctx);
         else
-          model.face_tag(face, ctx + "/Face");
+          model.face_tag(probe.face, ctx + "/Face");
       }
   }
 
@@ -96,11 +99,11 @@ namespace flexmbd
   MultibodyAnalysis::check_supported() const
   {
     const std::string file = input.file();
-    check_input(input.get_list("Boundary conditions").empty(),
+    check_input(model.components().boundary_conditions.empty(),
                 file + ": Boundary conditions are not available in the multibody analysis "
                        "(attach the bodies to the ground by joints)");
-    check_input(input.get_double("Damping/Mass coefficient") == 0.0 &&
-                    input.get_double("Damping/Stiffness coefficient") == 0.0,
+    const auto &damping = model.discretization_parameters().damping;
+    check_input(damping.mass_coefficient == 0.0 && damping.stiffness_coefficient == 0.0,
                 file + ": Damping/Mass coefficient and Stiffness coefficient (Rayleigh) are not "
                        "available in the multibody analysis: reduced bodies take modal damping "
                        "(Reduction/Modal damping)");
@@ -119,7 +122,6 @@ namespace flexmbd
       check_input(std::abs(std::lround(end_time / h) * h - end_time) < 1e-9 * end_time,
                   file + ": Time integration: multibody HHT needs an End time that is a whole "
                          "number of Time step sizes");
-    BodyReduction::damping_ratio(input);
   }
 
   std::string
@@ -142,25 +144,22 @@ namespace flexmbd
   MultibodyAnalysis::read_joints_and_moments()
   {
     const std::string file = input.file();
-    for (const auto &name : input.get_list("Joints"))
+    for (const auto &joint : model.components().joints)
       {
-        const std::string s   = "Joint " + name + "/";
-        const std::string ctx = file + ": Joint " + name;
-        check_input(input.get(s + "Type") == "Revolute",
+        const std::string ctx = file + ": Joint " + joint.name;
+        check_input(!joint.fixed,
                     ctx + "/Type: only Revolute joints are available in the multibody analysis");
-        check_input(input.get(s + "Driver amplitude").empty(),
+        check_input(joint.driver_amplitude.empty(),
                     ctx + "/Driver amplitude: rotation drivers are not available in the "
                           "multibody analysis (drive by a Moment load)");
-        if (input.get(s + "Enforcement") != "Penalty")
+        if (joint.nitsche)
           out << "  note: " << ctx
               << "/Enforcement is not used: multibody joints are exact constraints\n";
         JointInput j;
-        j.name   = name;
-        j.axis   = text::parse_point(input.get(s + "Axis"), ctx + "/Axis");
-        j.face_a = input.get(s + "Face");
-        j.face_b = input.get(s + "Other face");
-        check_input(j.axis.norm() > 0.0, ctx + "/Axis: the axis has zero length");
-        check_input(!j.face_a.empty(), ctx + "/Face: name the face of body a");
+        j.name   = joint.name;
+        j.axis   = joint.axis;
+        j.face_a = joint.face;
+        j.face_b = joint.other_face;
         j.body_a = use_face(j.face_a, j.axis, ctx + "/Face");
         if (!j.face_b.empty())
           j.body_b = use_face(j.face_b, j.axis, ctx + "/Other face");
@@ -168,23 +167,20 @@ namespace flexmbd
                     ctx + ": Face and Other face are on the same body " + j.body_a);
         joint_inputs.push_back(j);
       }
-    for (const auto &name : input.get_list("Loads"))
+    for (const auto &load : model.components().loads)
       {
-        const std::string s   = "Load " + name + "/";
-        const std::string ctx = file + ": Load " + name;
-        check_input(input.get(s + "Type") == "Moment",
+        const std::string ctx = file + ": Load " + load.name;
+        check_input(load.type == "Moment",
                     ctx +
                         "/Type: only Moment loads (on an interface face) are available in the "
                         "multibody analysis (got " +
-                        input.get(s + "Type") + ")");
+                        load.type + ")");
         MomentInput m;
-        m.name      = name;
-        m.face      = input.get(s + "Face");
-        m.moment    = text::parse_point(input.get(s + "Vector"), ctx + "/Vector");
-        m.amplitude = model.amplitude(input.get(s + "Amplitude"), ctx + "/Amplitude");
-        check_input(!m.face.empty(), ctx + "/Face: name the face the moment acts on");
-        check_input(m.moment.norm() > 0.0, ctx + "/Vector: the moment must be nonzero");
-        m.body = use_face(m.face, m.moment, ctx + "/Face");
+        m.name      = load.name;
+        m.face      = load.face;
+        m.moment    = load.vector;
+        m.amplitude = model.amplitude(load.amplitude, ctx + "/Amplitude");
+        m.body      = use_face(m.face, m.moment, ctx + "/Face");
         moment_inputs.push_back(m);
       }
   }
@@ -194,13 +190,14 @@ namespace flexmbd
   {
     const std::string file  = input.file();
     const SolidModel &solid = model.solid();
-    for (const auto &[name, id] : model.body_ids())
+    for (const auto &body : model.components().bodies)
       {
-        const std::string s   = "Body " + name + "/";
-        const std::string ctx = file + ": Body " + name;
-        if (input.get(s + "Multibody model") == "Rigid")
+        const std::string &name = body.name;
+        const material_id  id   = model.body_id(name);
+        const std::string  ctx  = file + ": Body " + name;
+        if (body.rigid)
           {
-            if (!input.get(s + "Reduced model file").empty())
+            if (!body.reduced_model_file.empty())
               out << "  note: " << ctx << "/Reduced model file is not used: the body is Rigid\n";
             continue;
           }
@@ -208,7 +205,7 @@ namespace flexmbd
         check_input(!faces.empty(),
                     ctx + ": a reduced body needs an interface (a joint or a moment on one "
                           "of its faces)");
-        const std::string rom_file = input.get_path(s + "Reduced model file");
+        const std::string &rom_file = body.reduced_model_file;
         if (rom_file.empty())
           continue; // reduced in the run
         auto rom = std::make_unique<ReducedModel>();
@@ -282,13 +279,14 @@ namespace flexmbd
   }
 
   void
-  MultibodyAnalysis::add_reduced_body(const std::string &name, const std::string &dir)
+  MultibodyAnalysis::add_reduced_body(const BodyParameters &body_parameters, const std::string &dir)
   {
+    const std::string            &name  = body_parameters.name;
     const SolidModel             &solid = model.solid();
     const material_id             id    = model.body_id(name);
     const RigidBodyProperties     props(model.triangulation(), id, solid.material(id));
     const Tensor<1, 3>            X0       = props.center_of_mass();
-    const std::string             rom_file = input.get_path("Body " + name + "/Reduced model file");
+    const std::string            &rom_file = body_parameters.reduced_model_file;
     std::unique_ptr<ReducedModel> rom;
     if (files.count(name))
       rom = std::move(files[name]);
@@ -298,13 +296,14 @@ namespace flexmbd
         std::vector<std::shared_ptr<Attachment>> attachments;
         for (const auto &f : uses[name])
           attachments.push_back(f.attachment);
-        rom = std::make_unique<ReducedModel>(
-            BodyReduction(model,
-                          name,
-                          attachments,
-                          input.get_integer("Body " + name + "/Number of normal modes"),
-                          "Body " + name + "/Number of normal modes")
-                .model);
+        rom =
+            std::make_unique<ReducedModel>(BodyReduction(model,
+                                                         name,
+                                                         attachments,
+                                                         body_parameters.n_normal_modes,
+                                                         "Body " + name + "/Number of normal modes",
+                                                         reduction)
+                                               .model);
         check_input(rom->size() > 6,
                     input.file() + ": Body " + name + ": the reduced model has no flexible modes");
         rom->save(dir + "/" + name + ".rom.h5");
@@ -357,11 +356,11 @@ namespace flexmbd
   void
   MultibodyAnalysis::build_system(const std::string &dir)
   {
-    for (const auto &[name, id] : model.body_ids())
-      if (input.get("Body " + name + "/Multibody model") == "Rigid")
-        add_rigid_body(name);
+    for (const auto &body : model.components().bodies)
+      if (body.rigid)
+        add_rigid_body(body.name);
       else
-        add_reduced_body(name, dir);
+        add_reduced_body(body, dir);
 
     const auto end_of = [&](const std::string &body, const std::string &face) {
       RevoluteConstraint::End end;
@@ -385,7 +384,7 @@ namespace flexmbd
         system.add_moment(
             {m.name, static_cast<unsigned int>(e.body), e.face, m.moment, m.amplitude});
       }
-    system.setup(input.get_double("Multibody/Redundancy tolerance"));
+    system.setup(redundancy_tolerance);
 
     out << "  multibody model: " << system.bodies().size() << " bodies, " << system.n_velocities()
         << " velocities, " << system.n_constraints() << " constraint equations kept";
@@ -407,12 +406,11 @@ namespace flexmbd
     const std::string                          file  = input.file();
     const SolidModel                          &solid = model.solid();
     std::vector<MultibodyHistorySource::Probe> probes;
-    for (const auto &name : input.get_list("Probes"))
+    for (const auto &probe : model.components().probes)
       {
-        const std::string             s   = "Probe " + name + "/";
-        const std::string             ctx = file + ": Probe " + name;
+        const std::string             ctx = file + ": Probe " + probe.name;
         MultibodyHistorySource::Probe p;
-        const std::string             face = input.get(s + "Face");
+        const std::string            &face = probe.face;
         if (!face.empty())
           {
             // The face's mean translation, from the modes' face functionals (the face need
@@ -430,7 +428,7 @@ namespace flexmbd
           }
         else
           {
-            p.X = text::parse_point(input.get(s + "Point"), ctx + "/Point");
+            p.X = probe.point;
             const FieldSampler sampler(solid, Point<3>(p.X), ctx);
             p.body            = index_of.at(model.body_name(sampler.body()));
             const auto &modes = mode_fields[p.body];
@@ -445,7 +443,7 @@ namespace flexmbd
         probes.push_back(std::move(p));
       }
     std::vector<MultibodyHistorySource::Station> stations;
-    for (const auto &st : history_input::build_stations(input, solid))
+    for (const auto &st : history_input::build_stations(file, model.components(), solid))
       {
         MultibodyHistorySource::Station station;
         const unsigned int b = index_of.at(model.body_name(st.sample_points()[0].body()));
@@ -493,7 +491,7 @@ namespace flexmbd
     const double             interval = output.output_interval;
     MultibodyHHT::Parameters hp;
     hp.alpha     = time.effective_alpha();
-    hp.tolerance = input.get_double("Multibody/Newton tolerance");
+    hp.tolerance = hht_tolerance;
     MultibodyHHT hht(system, hp);
     const double misfit = hht.initialize(state);
     if (misfit > 1e-12 * (1.0 + state.v.linfty_norm()))
@@ -501,12 +499,9 @@ namespace flexmbd
           << "); they are replaced by their projection onto the joints' constraints\n";
     if (bdf)
       {
-        MultibodyBDF::Parameters bp;
-        bp.relative_tolerance = input.get_double("Multibody/Relative tolerance");
-        bp.absolute_tolerance = input.get_double("Multibody/Absolute tolerance");
-        bp.maximum_order      = input.get_integer("Multibody/Maximum order");
-        bp.initial_step       = std::min(time.time_step_size, 1e-5);
-        bp.output_interval    = interval;
+        MultibodyBDF::Parameters bp = bdf_parameters;
+        bp.initial_step             = std::min(time.time_step_size, 1e-5);
+        bp.output_interval          = interval;
         MultibodyBDF ida(system, bp);
         // IDA keeps its own step history, so it runs its own steps and hands back the state
         // (this same object) at every output time.
@@ -547,7 +542,7 @@ namespace flexmbd
     std::vector<std::string> joint_names;
     for (const auto &j : system.joints())
       joint_names.push_back(j.name());
-    ModelHistory history(history_input::layout(input, joint_names, {}), *source);
+    ModelHistory history(history_input::layout(file, model.components(), joint_names, {}), *source);
     history.open(dir + "/history.csv",
                  history_input::provenance(
                      input,

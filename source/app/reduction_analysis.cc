@@ -21,44 +21,7 @@ namespace flexmbd
   void
   ReductionAnalysis::declare_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Reduction");
-    prm.declare_entry("Body", "", Patterns::Anything(), "Scheme = Reduction: the body to reduce.");
-    prm.declare_entry("Interfaces",
-                      "",
-                      Patterns::Anything(),
-                      "Its interface faces (surface physical groups of that body), comma "
-                      "separated: six boundary coordinates each (mean translation and rotation).");
-    prm.declare_entry("Interface axis",
-                      "0, 0, 1",
-                      vector_pattern(),
-                      "The axis e of the interfaces' frames (the joint axis the body will be "
-                      "hinged about).");
-    prm.declare_entry("Number of normal modes",
-                      "10",
-                      Patterns::Integer(0),
-                      "N fixed-interface normal modes kept besides the 6 x interfaces "
-                      "constraint modes.");
-    prm.declare_entry("Shift frequency",
-                      "0",
-                      Patterns::Double(0),
-                      "f_s (Hz) of the fixed-interface eigensolver's shift -(2 pi f_s)^2; 0: "
-                      "automatic, as in Frequency.");
-    prm.declare_entry("Output file",
-                      "",
-                      Patterns::Anything(),
-                      "The reduced-model file (HDF5, doc/formats.md); empty: BODY.rom.h5 in the "
-                      "output directory.");
-    prm.declare_entry("Modal damping",
-                      "Adams",
-                      Patterns::Anything(),
-                      "Damping ratio of the flexible modes: Adams (Adams/Flex's default: 0.01 "
-                      "below 100 Hz, 0.1 up to 1000 Hz, 1 above) or a number in [0, 1] for all; "
-                      "rigid modes get 0.");
-    prm.declare_entry("Mode shape VTU",
-                      "true",
-                      Patterns::Bool(),
-                      "Write the orthonormalized modes' shapes to reduced_modes.pvd.");
-    prm.leave_subsection();
+    ReductionParameters::declare(prm);
   }
 
   ReductionAnalysis::ReductionAnalysis(const ModelInput &input, std::ostream &out)
@@ -67,25 +30,23 @@ namespace flexmbd
       , model(input)
   {
     const std::string file = input.file();
-    body                   = input.get("Reduction/Body");
-    const auto &bodies     = model.body_ids();
+    reduction.parse(input);
+    const std::string &body   = reduction.body;
+    const auto        &bodies = model.body_ids();
     check_input(
         std::any_of(bodies.begin(), bodies.end(), [&](const auto &b) { return b.first == body; }),
         file + ": Reduction/Body: '" + body + "' is not one of the Bodies");
-    const material_id  id   = model.body_id(body);
-    const Tensor<1, 3> axis = text::parse_point(input.get("Reduction/Interface axis"),
-                                                file + ": Reduction/Interface axis");
-    check_input(axis.norm() > 0.0, file + ": Reduction/Interface axis has zero length");
-    const auto names_list = input.get_list("Reduction/Interfaces");
-    check_input(!names_list.empty(), file + ": Reduction/Interfaces: name at least one face");
-    for (const auto &face : names_list)
+    const material_id id = model.body_id(body);
+    check_input(!reduction.interfaces.empty(),
+                file + ": Reduction/Interfaces: name at least one face");
+    for (const auto &face : reduction.interfaces)
       {
         const std::string ctx = file + ": Reduction/Interfaces";
-        interfaces.push_back(model.solid().make_attachment(face, model.face_tag(face, ctx), axis));
+        interfaces.push_back(model.solid().make_attachment(
+            face, model.face_tag(face, ctx), reduction.interface_axis));
         check_input(interfaces.back()->body() == id,
                     ctx + ": face '" + face + "' is not on body " + body);
       }
-    BodyReduction::damping_ratio(input); // checked before the reduction
   }
 
   void
@@ -104,14 +65,16 @@ namespace flexmbd
     const auto         start = std::chrono::steady_clock::now();
     std::filesystem::create_directories(dir);
     input.write_effective(dir + "/parameters.prm");
-    BodyReduction reduction(model,
-                            body,
-                            interfaces,
-                            input.get_integer("Reduction/Number of normal modes"),
-                            "Reduction/Number of normal modes");
-    const auto   &rom      = reduction.rom;
-    ReducedModel &r        = reduction.model;
-    std::string   rom_file = input.get_path("Reduction/Output file");
+    const std::string &body = reduction.body;
+    BodyReduction      result(model,
+                         body,
+                         interfaces,
+                         reduction.n_normal_modes,
+                         "Reduction/Number of normal modes",
+                         reduction);
+    const auto        &rom      = result.rom;
+    ReducedModel      &r        = result.model;
+    std::string        rom_file = reduction.output_file;
     if (rom_file.empty())
       rom_file = dir + "/" + body + ".rom.h5";
     r.save(rom_file);
@@ -130,7 +93,7 @@ namespace flexmbd
           table << rom->fixed_interface_frequencies()[k];
         table << '\n';
       }
-    if (input.get_bool("Reduction/Mode shape VTU"))
+    if (reduction.mode_shape_vtu)
       {
         VtuWriter vtu(model.solid(), dir, "reduced_modes");
         for (unsigned int k = 0; k < rom->size(); ++k)

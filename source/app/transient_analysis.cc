@@ -138,6 +138,12 @@ namespace flexmbd
     explicit_settings.stepper.fixed            = input.get(s + "Increment") == "Fixed";
     explicit_settings.stepper.fixed_increment  = time.time_step_size;
     explicit_settings.stepper.refresh_interval = input.get_integer(s + "Refresh interval");
+    check_input(explicit_settings.integrator.safety_factor > 0.0,
+                input.file() + ": Explicit/Safety factor must be > 0 (got " +
+                    input.get(s + "Safety factor") + ")");
+    check_input(explicit_settings.integrator.energy_guard > 0.0,
+                input.file() + ": Explicit/Energy guard must be > 0 (got " +
+                    input.get(s + "Energy guard") + ")");
   }
 
   TimeLoop::Parameters
@@ -168,32 +174,32 @@ namespace flexmbd
       joint_names.push_back(j->name());
     for (const auto &d : model.drivers())
       driver_names.push_back(d->name());
-    const HistoryLayout layout = history_input::layout(input, joint_names, driver_names);
+    const HistoryLayout layout =
+        history_input::layout(input.file(), model.components(), joint_names, driver_names);
 
     std::vector<FeHistorySource::Probe> probes;
-    for (const auto &name : layout.probes)
+    for (const auto &probe : model.components().probes)
       {
-        const std::string      s   = "Probe " + name + "/";
-        const std::string      ctx = input.file() + ": Probe " + name;
+        const std::string      ctx = input.file() + ": Probe " + probe.name;
         FeHistorySource::Probe p;
-        const std::string      face = input.get(s + "Face");
-        if (face.empty())
+        if (probe.face.empty())
           {
-            p.X     = text::parse_point(input.get(s + "Point"), ctx + "/Point");
+            p.X     = probe.point;
             p.point = std::make_shared<FieldSampler>(solid, Point<3>(p.X), ctx);
           }
         else
           {
             p.face = solid.make_attachment(
-                face, model.face_tag(face, ctx + "/Face"), Tensor<1, 3>({0, 0, 1}));
+                probe.face, model.face_tag(probe.face, ctx + "/Face"), Tensor<1, 3>({0, 0, 1}));
             p.X = p.face->reference_point();
           }
         probes.push_back(std::move(p));
       }
-    history_source = std::make_unique<FeHistorySource>(std::move(probes),
-                                                       history_input::build_stations(input, solid),
-                                                       model.joints(),
-                                                       model.drivers());
+    history_source = std::make_unique<FeHistorySource>(
+        std::move(probes),
+        history_input::build_stations(input.file(), model.components(), solid),
+        model.joints(),
+        model.drivers());
     history_source->set_state(state, energies);
     history = std::make_unique<ModelHistory>(layout, *history_source);
   }
@@ -360,7 +366,9 @@ namespace flexmbd
     catch (const SolverError &e)
       {
         throw SolverError(file + ": " + e.what() +
-                          (sp.fixed ? " (Time integration/Time step size)" : ""));
+                          (sp.fixed ? " (Time integration/Time step size)"
+                                    : "; lower Explicit/Safety factor (Explicit/Energy guard "
+                                      "stopped the run)"));
       }
     const double stepping = loop.loop_seconds() - loop.output_seconds() - stepper.refresh_seconds();
     const double per_dof_step =

@@ -19,7 +19,7 @@ namespace flexmbd
                              const std::vector<InterfaceCoordinates> &interfaces,
                              const Parameters                        &p)
   {
-    check_input(!interfaces.empty(), "Reduction: a reduced body needs at least one interface");
+    check_input(!interfaces.empty(), "a reduced body needs at least one interface");
     std::vector<SparseRow> rows;
     for (const auto &face : interfaces)
       for (unsigned int k = 0; k < 6; ++k)
@@ -42,8 +42,6 @@ namespace flexmbd
         ModalAnalysis::Parameters mp;
         mp.n_modes         = p.n_normal_modes;
         mp.shift_frequency = p.shift_frequency;
-        mp.modes_entry     = p.modes_entry;
-        mp.shift_entry     = "Reduction/Shift frequency";
         const ModalAnalysis fixed(K, M, excluded, mp, rows);
         for (unsigned int k = 0; k < fixed.n_modes(); ++k)
           {

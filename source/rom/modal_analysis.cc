@@ -24,10 +24,10 @@ namespace flexmbd
     const unsigned int n_free =
         std::count(constrained.begin(), constrained.end(), false) - constraints.size();
     check_input(p.n_modes >= 1 && p.n_modes < n_free / 2,
-                p.modes_entry + " must be at least 1 and below half the free DoFs (" +
+                "the number of modes must be at least 1 and below half the free DoFs (" +
                     std::to_string(n_free / 2) + ") (got " + std::to_string(p.n_modes) + ")");
     check_input(p.shift_frequency >= 0.0,
-                p.shift_entry + " must be >= 0 (got " + std::to_string(p.shift_frequency) + ")");
+                "the shift frequency must be >= 0 (got " + std::to_string(p.shift_frequency) + ")");
 
     // Excluded DoFs removed: zero rows and columns in M (infinite eigenvalues), a scaled
     // identity in K - sigma M (SaddlePointSolver), which also carries the constraints C phi = 0.

@@ -22,12 +22,10 @@ namespace flexmbd
       , use_global(p.global_estimate)
       , guard(p.energy_guard)
   {
-    check_input(safety > 0.0,
-                "Explicit/Safety factor must be > 0 (got " + std::to_string(safety) + ")");
-    check_input(guard > 0.0,
-                "Explicit/Energy guard must be > 0 (got " + std::to_string(guard) + ")");
+    check_input(safety > 0.0, "the safety factor must be > 0 (got " + std::to_string(safety) + ")");
+    check_input(guard > 0.0, "the energy guard must be > 0 (got " + std::to_string(guard) + ")");
     if (safety > 1.0)
-      out << "  warning: Explicit/Safety factor = " << safety
+      out << "  warning: safety factor " << safety
           << " > 1: increments above the stable one; expect the energy guard to stop the run\n";
   }
 
@@ -143,8 +141,7 @@ namespace flexmbd
         std::ostringstream why;
         why << "at t = " << t_new << " s: " << e.what() << ". The increment " << dt
             << " s against the stable increment " << dt_critical
-            << " s: an unstable run inverts elements within a few dozen increments; lower "
-               "Explicit/Safety factor or the time step size";
+            << " s: an unstable run inverts elements within a few dozen increments";
         throw SolverError(why.str());
       }
     const Vector<double> &m  = system.lumped_mass();
@@ -192,10 +189,9 @@ namespace flexmbd
         std::ostringstream why;
         why << "at t = " << t_new
             << " s the energy balance is lost: |E_total - E_total(0)| = " << error << " is "
-            << error / scale << " of the largest energy " << scale
-            << " (Explicit/Energy guard = " << guard << "). The increment " << dt
-            << " s against the stable increment " << dt_critical
-            << " s: the run is unstable; lower Explicit/Safety factor or the time step size";
+            << error / scale << " of the largest energy " << scale << " (guard " << guard
+            << "). The increment " << dt << " s against the stable increment " << dt_critical
+            << " s: the run is unstable";
         throw SolverError(why.str());
       }
 

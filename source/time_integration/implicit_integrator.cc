@@ -16,20 +16,19 @@ namespace flexmbd
       , static_analysis(p.scheme == "Static")
   {
     check_input(p.scheme == "HHT" || p.scheme == "Newmark" || p.scheme == "Static",
-                "Time integration/Scheme: unknown '" + p.scheme + "' (use HHT, Newmark or Static)");
+                "unknown implicit scheme '" + p.scheme + "' (HHT, Newmark or Static)");
     if (p.scheme == "HHT")
       {
         alpha_hht = p.alpha;
         if (p.spectral_radius >= 0.0)
           {
             check_input(p.spectral_radius >= 0.5 && p.spectral_radius <= 1.0,
-                        "Time integration/Spectral radius must lie in [0.5, 1] (got " +
+                        "the spectral radius must lie in [0.5, 1] (got " +
                             std::to_string(p.spectral_radius) + ")");
             alpha_hht = (p.spectral_radius - 1.0) / (p.spectral_radius + 1.0);
           }
         check_input(alpha_hht >= -1.0 / 3.0 - 1e-12 && alpha_hht <= 0.0,
-                    "Time integration/HHT alpha must lie in [-1/3, 0] (got " +
-                        std::to_string(alpha_hht) + ")");
+                    "HHT's alpha must lie in [-1/3, 0] (got " + std::to_string(alpha_hht) + ")");
         beta_nm  = 0.25 * (1.0 - alpha_hht) * (1.0 - alpha_hht);
         gamma_nm = 0.5 - alpha_hht;
       }
@@ -39,7 +38,7 @@ namespace flexmbd
         gamma_nm = p.gamma;
         check_input(gamma_nm >= 0.5 &&
                         beta_nm >= 0.25 * (0.5 + gamma_nm) * (0.5 + gamma_nm) - 1e-14,
-                    "Time integration: Newmark needs gamma >= 1/2 and beta >= (1/2 + gamma)^2/4 "
+                    "Newmark needs gamma >= 1/2 and beta >= (1/2 + gamma)^2/4 "
                     "for unconditional stability (got beta = " +
                         std::to_string(beta_nm) + ", gamma = " + std::to_string(gamma_nm) + ")");
       }

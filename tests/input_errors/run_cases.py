@@ -128,6 +128,15 @@ cases += [
      ['three_bar.prm', 'Reduction/Interfaces', "'Q_B' is not on body P"]),
     ('negative safety factor', wave, coarse + ['--set', 'Explicit/Safety factor=-0.9'], 2,
      ['Safety factor', '-0.9']),
+    ('zero safety factor', wave, coarse + ['--set', 'Explicit/Safety factor=0'], 2,
+     ['three_bar_wave.prm', 'Explicit/Safety factor must be > 0']),
+    ('spectral radius out of range', three_bar, coarse + ['--set', 'Time integration/Spectral radius=0.3'], 2,
+     ['three_bar.prm', 'Time integration/Spectral radius must lie in [0.5, 1]']),
+    ('spectral radius out of range, multibody', three_bar, coarse + ['--set', 'Analysis=Multibody',
+                                                                    '--set', 'Time integration/Spectral radius=0.3'], 2,
+     ['three_bar.prm', 'Time integration/Spectral radius must lie in [0.5, 1]']),
+    ('unstable Newmark parameters', base, ['--set', 'Time integration/Scheme=Newmark', '--set', 'Time integration/Newmark beta=0.1'], 2,
+     ['cantilever_dynamic.prm', 'Time integration/', 'Newmark beta', 'unconditional stability']),
 ]
 
 # Multibody: the driven pendulum as a reduced body; a reduced-model file of it with only its

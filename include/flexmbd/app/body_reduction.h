@@ -1,6 +1,7 @@
 #pragma once
 
 #include <flexmbd/app/finite_element_model.h>
+#include <flexmbd/app/parameters/reduction_parameters.h>
 #include <flexmbd/joints/attachment.h>
 #include <flexmbd/rom/craig_bampton.h>
 #include <flexmbd/rom/reduced_model.h>
@@ -23,15 +24,13 @@ namespace flexmbd
     ReducedModel                  model;
     std::unique_ptr<CraigBampton> rom;
 
-    /** @p modes_entry names the entry of @p n_normal_modes for messages. */
+    /** @p modes_entry names the entry of @p n_normal_modes for messages; @p settings gives
+     *  the eigen shift and the modal damping. */
     BodyReduction(FiniteElementModel                             &fe_model,
                   const std::string                              &body,
                   const std::vector<std::shared_ptr<Attachment>> &interfaces,
                   unsigned int                                    n_normal_modes,
-                  const std::string                              &modes_entry);
-
-    /** The Reduction/Modal damping entry as a ratio (< 0: Adams' table); checked. */
-    static double
-    damping_ratio(const ModelInput &input);
+                  const std::string                              &modes_entry,
+                  const ReductionParameters                      &settings);
   };
 } // namespace flexmbd

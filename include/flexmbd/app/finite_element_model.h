@@ -2,6 +2,7 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <flexmbd/app/model_components.h>
 #include <flexmbd/app/model_input.h>
 #include <flexmbd/app/parameters/discretization_parameters.h>
 #include <flexmbd/app/parameters/initial_conditions_parameters.h>
@@ -108,6 +109,12 @@ namespace flexmbd
     {
       return fe_drivers;
     }
+    /** The named parts of the .prm (bodies, amplitudes, loads, probes, ...), as parsed. */
+    const ModelComponents &
+    components() const
+    {
+      return parts;
+    }
     const DiscretizationParameters &
     discretization_parameters() const
     {
@@ -136,15 +143,16 @@ namespace flexmbd
     void
     build_prescribed_motions_and_loads();
     void
-    add_joint(const std::string &name);
+    add_joint(const JointParameters &joint);
     void
-    add_face_moment(const std::string &name);
+    add_face_moment(const LoadParameters &load);
 
     const ModelInput                                       &prm;
     MeshParameters                                          mesh_parameters;
     DiscretizationParameters                                discretization;
     LinearSolverParameters                                  linear_solver;
     InitialConditionParameters                              initial_conditions;
+    ModelComponents                                         parts;
     std::string                                             msh_file;
     dealii::Triangulation<3>                                mesh;
     std::unique_ptr<PhysicalNames>                          names;

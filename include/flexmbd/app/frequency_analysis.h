@@ -36,5 +36,6 @@ namespace flexmbd
     std::ostream             &out;
     FiniteElementModel        model;
     ModalAnalysis::Parameters parameters;
+    bool                      mode_shape_vtu = true;
   };
 } // namespace flexmbd

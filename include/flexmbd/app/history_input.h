@@ -1,5 +1,6 @@
 #pragma once
 
+#include <flexmbd/app/model_components.h>
 #include <flexmbd/app/model_input.h>
 #include <flexmbd/body/solid_model.h>
 #include <flexmbd/postprocessing/model_history.h>
@@ -10,19 +11,21 @@
 
 namespace flexmbd
 {
-  /** The .prm's output entries that the FE and the multibody analyses read alike. */
+  /** The history layout and stations from the .prm's probes and stations, the same for the
+   *  FE and the multibody analyses; @p file names the .prm in messages. */
   namespace history_input
   {
     /** Probes (with their chords) and stations from the .prm, with the given joints and
      *  drivers: the columns of history.csv. */
     HistoryLayout
-    layout(const ModelInput               &input,
+    layout(const std::string              &file,
+           const ModelComponents          &parts,
            const std::vector<std::string> &joints,
            const std::vector<std::string> &drivers);
 
     /** The stress stations the .prm names (Stations), located on the mesh. */
     std::vector<StressStation>
-    build_stations(const ModelInput &input, const SolidModel &solid);
+    build_stations(const std::string &file, const ModelComponents &parts, const SolidModel &solid);
 
     /** The `#` lines above history.csv's header: version, input, mesh, @p extra, units. */
     std::vector<std::string>

@@ -6,8 +6,10 @@
 #include <flexmbd/app/finite_element_model.h>
 #include <flexmbd/app/model_input.h>
 #include <flexmbd/app/parameters/output_parameters.h>
+#include <flexmbd/app/parameters/reduction_parameters.h>
 #include <flexmbd/app/parameters/time_integration_parameters.h>
 #include <flexmbd/joints/attachment.h>
+#include <flexmbd/multibody/multibody_bdf.h>
 #include <flexmbd/multibody/multibody_state.h>
 #include <flexmbd/multibody/multibody_system.h>
 #include <flexmbd/postprocessing/multibody_history_source.h>
@@ -81,7 +83,7 @@ namespace flexmbd
     void
     add_rigid_body(const std::string &name);
     void
-    add_reduced_body(const std::string &name, const std::string &directory);
+    add_reduced_body(const BodyParameters &body, const std::string &directory);
     /** Locate the probes and stations on the mesh and check the chords (before the run). */
     void
     check_outputs() const;
@@ -95,12 +97,16 @@ namespace flexmbd
     void
     integrate(MultibodyState &state, RunInfo &info, const std::function<void()> &write_output);
 
-    const ModelInput                                    &input;
-    std::ostream                                        &out;
-    FiniteElementModel                                   model;
-    TimeIntegrationParameters                            time;
-    OutputParameters                                     output;
-    bool                                                 bdf;
+    const ModelInput         &input;
+    std::ostream             &out;
+    FiniteElementModel        model;
+    TimeIntegrationParameters time;
+    ReductionParameters       reduction; ///< shift and modal damping of the bodies reduced here
+    double                    redundancy_tolerance = 1e-9; ///< Multibody/Redundancy tolerance
+    double                    hht_tolerance        = 1e-9; ///< Multibody/Newton tolerance
+    MultibodyBDF::Parameters  bdf_parameters;              ///< subsection Multibody
+    OutputParameters          output;
+    bool                      bdf;
     std::map<std::string, std::vector<FaceUse>>          uses;
     std::vector<JointInput>                              joint_inputs;
     std::vector<MomentInput>                             moment_inputs;

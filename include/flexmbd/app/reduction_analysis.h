@@ -5,6 +5,7 @@
 #include <flexmbd/app/analysis.h>
 #include <flexmbd/app/finite_element_model.h>
 #include <flexmbd/app/model_input.h>
+#include <flexmbd/app/parameters/reduction_parameters.h>
 #include <flexmbd/joints/attachment.h>
 
 #include <memory>
@@ -37,7 +38,7 @@ namespace flexmbd
     const ModelInput                        &input;
     std::ostream                            &out;
     FiniteElementModel                       model;
-    std::string                              body;
+    ReductionParameters                      reduction;
     std::vector<std::shared_ptr<Attachment>> interfaces;
   };
 } // namespace flexmbd

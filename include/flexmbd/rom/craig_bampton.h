@@ -32,7 +32,6 @@ namespace flexmbd
     {
       unsigned int n_normal_modes  = 10;
       double       shift_frequency = 0.0; ///< of the fixed-interface eigensolver (Hz); 0: auto
-      std::string  modes_entry     = "Reduction/Number of normal modes"; ///< for messages
     };
 
     CraigBampton(const dealii::SparseMatrix<double>      &stiffness,

@@ -28,9 +28,6 @@ namespace flexmbd
       unsigned int n_modes         = 10;
       double       shift_frequency = 0.0;   ///< sigma = -(2 pi f_s)^2 (Hz); 0: automatic
       double       tolerance       = 1e-10; ///< ARPACK's relative tolerance
-      /** Where the .prm sets the two entries, for messages. */
-      std::string modes_entry = "Frequency/Number of modes";
-      std::string shift_entry = "Frequency/Shift frequency";
     };
 
     /**

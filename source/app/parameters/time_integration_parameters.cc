@@ -70,6 +70,19 @@ namespace flexmbd
     error_tolerance      = input.get_double(s + "Displacement error tolerance");
     check_input(end_time > 0.0, input.file() + ": " + s + "End time must be > 0");
     check_input(time_step_size > 0.0, input.file() + ": " + s + "Time step size must be > 0");
+    check_input(spectral_radius < 0.0 || (spectral_radius >= 0.5 && spectral_radius <= 1.0),
+                input.file() + ": " + s +
+                    "Spectral radius must lie in [0.5, 1], or be negative "
+                    "for none (got " +
+                    input.get(s + "Spectral radius") + ")");
+    check_input(scheme != "Newmark" ||
+                    (newmark_gamma >= 0.5 &&
+                     newmark_beta >= 0.25 * (0.5 + newmark_gamma) * (0.5 + newmark_gamma) - 1e-14),
+                input.file() + ": " + s +
+                    "Newmark needs Newmark gamma >= 1/2 and Newmark beta "
+                    "= (1/2 + gamma)^2/4 or more for unconditional stability (got beta = " +
+                    input.get(s + "Newmark beta") + ", gamma = " + input.get(s + "Newmark gamma") +
+                    ")");
   }
 
   double

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <flexmbd/app/model_input.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace flexmbd
+{
+  /**
+   * An amplitude curve (`subsection Amplitude NAME`).
+   * Declared with its patterns, read once and checked (doc/parameters.md).
+   */
+  struct AmplitudeParameters
+  {
+    std::string name;
+    std::string type; ///< Constant | Step | Smooth step | Table | Sum
+    double      value = 1.0, start_time = 0.0, end_time = 1.0, start_value = 0.0, end_value = 1.0;
+    std::string table_file;                            ///< path resolved against the .prm
+    std::vector<std::pair<double, std::string>> terms; ///< Sum: coefficient x amplitude
+
+    /** The entries of one such subsection (the caller enters it). */
+    static void
+    declare(dealii::ParameterHandler &prm);
+
+    /** Read and check the subsection of @p name; an InputError names the file and entry. */
+    void
+    parse(const ModelInput &input, const std::string &name);
+  };
+} // namespace flexmbd

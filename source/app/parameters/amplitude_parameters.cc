@@ -1,0 +1,66 @@
+#include <flexmbd/app/parameters/amplitude_parameters.h>
+#include <flexmbd/app/parameters/vector_pattern.h>
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
+
+namespace flexmbd
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  void
+  AmplitudeParameters::declare(ParameterHandler &prm)
+  {
+    prm.declare_entry("Type",
+                      "Constant",
+                      Patterns::Selection("Constant|Step|Smooth step|Table|Sum"),
+                      "Constant: A = Value. Step: 3x^2 - 2x^3 and Smooth step: "
+                      "10x^3 - 15x^4 + 6x^5, with x = (t - Start time)/(End time - Start "
+                      "time), from Start value to End value. Table: piecewise linear from a "
+                      "CSV file of 'time, value' rows. Sum: a linear combination of other "
+                      "amplitudes (Terms).");
+    prm.declare_entry("Value", "1", Patterns::Double(), "Constant: the value.");
+    prm.declare_entry("Start time", "0", Patterns::Double(), "Step, Smooth step: t0 (s).");
+    prm.declare_entry("End time", "1", Patterns::Double(), "Step, Smooth step: t1 > t0 (s).");
+    prm.declare_entry("Start value", "0", Patterns::Double(), "Step, Smooth step: A(t <= t0).");
+    prm.declare_entry("End value", "1", Patterns::Double(), "Step, Smooth step: A(t >= t1).");
+    prm.declare_entry("Table file",
+                      "",
+                      Patterns::Anything(),
+                      "Table: CSV file of 'time, value' rows, times increasing; relative to "
+                      "the .prm file. '#' lines and one header row are skipped.");
+    prm.declare_entry("Terms",
+                      "",
+                      Patterns::Anything(),
+                      "Sum: comma-separated 'coefficient*NAME' terms, e.g. '1*UP, -1*DOWN'.");
+  }
+
+  void
+  AmplitudeParameters::parse(const ModelInput &input, const std::string &item)
+  {
+    name                    = item;
+    const std::string s     = "Amplitude " + name + "/";
+    const std::string where = input.file() + ": Amplitude " + name;
+    type                    = input.get(s + "Type");
+    value                   = input.get_double(s + "Value");
+    start_time              = input.get_double(s + "Start time");
+    end_time                = input.get_double(s + "End time");
+    start_value             = input.get_double(s + "Start value");
+    end_value               = input.get_double(s + "End value");
+    table_file              = input.get_path(s + "Table file");
+    if ((type == "Step" || type == "Smooth step"))
+      check_input(end_time > start_time, where + ": End time must be greater than Start time");
+    if (type == "Table")
+      check_input(!table_file.empty(), where + "/Table file: empty");
+    if (type == "Sum")
+      for (const auto &term : input.get_list(s + "Terms"))
+        {
+          const auto star = term.find('*');
+          check_input(star != std::string::npos,
+                      where + "/Terms: expected 'coefficient*NAME', got '" + term + "'");
+          const std::string other = text::trim(term.substr(star + 1));
+          check_input(other != name, where + "/Terms: an amplitude cannot contain itself");
+          terms.emplace_back(text::parse_double(term.substr(0, star), where + "/Terms"), other);
+        }
+  }
+} // namespace flexmbd

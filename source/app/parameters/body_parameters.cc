@@ -1,0 +1,69 @@
+#include <flexmbd/app/parameters/body_parameters.h>
+#include <flexmbd/app/parameters/vector_pattern.h>
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
+
+namespace flexmbd
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  void
+  BodyParameters::declare(ParameterHandler &prm)
+  {
+    prm.declare_entry("Physical group",
+                      "",
+                      Patterns::Anything(),
+                      "Name of the volume physical group in the mesh that is this body; "
+                      "empty: the body's own name.");
+    prm.declare_entry("Material model",
+                      "St. Venant-Kirchhoff",
+                      Patterns::Selection("St. Venant-Kirchhoff|Neo-Hookean"),
+                      "Hyperelastic law (doc/theory.md, Eqs. 4-5).");
+    prm.declare_entry(
+        "Young's modulus", "70000", Patterns::Double(0), "E (MPa in the mm-t-s system), > 0.");
+    prm.declare_entry("Poisson's ratio", "0.29", Patterns::Double(-1, 0.5), "nu, in (-1, 0.5).");
+    prm.declare_entry("Density",
+                      "7.8e-9",
+                      Patterns::Double(0),
+                      "Mass density (t/mm^3 in the mm-t-s system), > 0.");
+    prm.declare_entry("Multibody model",
+                      "Reduced",
+                      Patterns::Selection("Reduced|Rigid"),
+                      "Multibody schemes: Reduced, a Craig-Bampton body in a floating frame; "
+                      "Rigid, mass, centre and inertia integrated from its mesh.");
+    prm.declare_entry("Reduced model file",
+                      "",
+                      Patterns::Anything(),
+                      "Reduced: the body's reduced-model file (doc/formats.md), relative to "
+                      "the .prm; it must have been reduced from the same mesh and material "
+                      "with every face the joints, moments and face probes use as an "
+                      "interface. Empty: reduce the body at the start of the run (subsection "
+                      "Reduction's shift and modal damping) and write BODY.rom.h5 in the "
+                      "output directory.");
+    prm.declare_entry("Number of normal modes",
+                      "4",
+                      Patterns::Integer(0),
+                      "Reduced, when reduced in the run: N fixed-interface modes besides the "
+                      "6 per interface constraint modes (6 of those become the frame's rigid "
+                      "motion; 6 x interfaces - 6 + N flexible modes).");
+  }
+
+  void
+  BodyParameters::parse(const ModelInput &input, const std::string &item)
+  {
+    name                = item;
+    const std::string s = "Body " + name + "/";
+
+    physical_group = input.get(s + "Physical group");
+    if (physical_group.empty())
+      physical_group = name;
+    material_model     = input.get(s + "Material model");
+    youngs_modulus     = input.get_double(s + "Young's modulus");
+    poissons_ratio     = input.get_double(s + "Poisson's ratio");
+    density            = input.get_double(s + "Density");
+    rigid              = input.get(s + "Multibody model") == "Rigid";
+    reduced_model_file = input.get_path(s + "Reduced model file");
+    n_normal_modes     = input.get_integer(s + "Number of normal modes");
+  }
+} // namespace flexmbd
