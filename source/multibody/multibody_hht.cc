@@ -1,7 +1,9 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/multibody/multibody_hht.h>
+#include <flexmbd/solvers/newton_solver.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <sstream>
 
@@ -182,8 +184,12 @@ namespace flexmbd
     eval.B.Tvmult(F_n, s.lambda);
     F_n -= eval.Q;
 
-    Vector<double>        r, x(n + m), v;
+    NewtonSolver::Parameters np;
+    np.max_iterations = p.max_iterations;
+    np.full_newton    = false; // the iteration matrix is kept (modified Newton)
+    const NewtonSolver    newton(np, std::cout);
     std::vector<BodyPose> q;
+    Vector<double>        v;
     for (unsigned int attempt = 0; attempt < 2; ++attempt)
       {
         Vector<double> a(s.a), lambda(s.lambda);
@@ -191,44 +197,55 @@ namespace flexmbd
                            last_iterations > 3;
         if (fresh)
           build_matrix(s, h, a, lambda);
-        // Modified Newton: converged when the estimated error of a, rho/(1 - rho) x the last
-        // correction (rho its contraction; at least the correction itself), and the constraint
-        // violation at the updated iterate are below the tolerance.
-        double previous = 0.0, estimate = std::numeric_limits<double>::infinity();
-        bool   ok = false;
-        for (unsigned int it = 0; it <= p.max_iterations; ++it)
-          {
-            residual(s, h, a, lambda, r, q, v);
-            const double violation = eval.phi.size() ? eval.phi.linfty_norm() : 0.0;
-            if (estimate <= p.tolerance && violation <= p.tolerance)
-              {
-                last_iterations = it;
-                ok              = true;
-                break;
-              }
-            if (it == p.max_iterations)
-              break;
-            x = r;
-            S.solve(x);
-            double da = 0.0;
-            for (unsigned int i = 0; i < n; ++i)
-              {
-                a[i] -= x[i];
-                da = std::max(da, std::abs(x[i]));
-              }
-            for (unsigned int j = 0; j < m; ++j)
-              lambda[j] -= x[n + j];
-            ++iterations;
-            const double correction = beta * h * h * da;
-            if (!std::isfinite(correction))
-              break;
-            const double rho = it > 0 && previous > 0.0 ? correction / previous : 0.0;
-            if (it > 1 && rho > 0.9)
-              break; // not contracting: a fresh matrix, or give up
-            estimate = correction * std::max(1.0, rho < 1.0 ? rho / (1.0 - rho) : 1e300);
-            previous = correction;
-          }
-        if (ok)
+        // Converged when the estimated error of a, rho/(1 - rho) x the last correction (rho
+        // its contraction; at least the correction itself), and the constraint violation at
+        // the updated iterate are below the tolerance; failed when the corrections stop
+        // contracting (a fresh matrix, or give up).
+        double                correction = 0.0, previous = 0.0;
+        double                estimate = std::numeric_limits<double>::infinity();
+        NewtonSolver::Problem problem;
+        problem.renew_kept_tangent = false;
+        problem.residual           = [&](Vector<double> &r, bool) {
+          residual(s, h, a, lambda, r, q, v);
+          return 1.0;
+        };
+        problem.solve = [&](Vector<double> &x, const Vector<double> &r) {
+          x = r;
+          S.solve(x);
+        };
+        problem.update = [&](const Vector<double> &x) {
+          double da = 0.0;
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              a[i] -= x[i];
+              da = std::max(da, std::abs(x[i]));
+            }
+          for (unsigned int j = 0; j < m; ++j)
+            lambda[j] -= x[n + j];
+          ++iterations;
+          correction = beta * h * h * da;
+        };
+        problem.increment_norm = []() { return 1.0; };
+        problem.test = [&](const unsigned int it, const Vector<double> &, const Vector<double> &) {
+          if (it > 0) // the correction of iteration it - 1
+            {
+              if (!std::isfinite(correction))
+                return NewtonSolver::Verdict::failed;
+              const double rho = it > 1 && previous > 0.0 ? correction / previous : 0.0;
+              if (it > 2 && rho > 0.9)
+                return NewtonSolver::Verdict::failed;
+              estimate = correction * std::max(1.0, rho < 1.0 ? rho / (1.0 - rho) : 1e300);
+              previous = correction;
+            }
+          const double violation = eval.phi.size() ? eval.phi.linfty_norm() : 0.0;
+          if (estimate <= p.tolerance && violation <= p.tolerance)
+            {
+              last_iterations = it;
+              return NewtonSolver::Verdict::converged;
+            }
+          return NewtonSolver::Verdict::iterate;
+        };
+        if (newton.solve(problem, n + m, true).converged)
           {
             const double P0 = system.external_power(s.time, s.q, s.v);
             const double D0 = system.damping_power(s.v);
@@ -247,7 +264,7 @@ namespace flexmbd
     last_iterations = p.max_iterations;
     std::ostringstream msg;
     msg << "Multibody HHT: Newton did not converge at t = " << s.time + h << " s (step " << h
-        << " s); try a smaller Time step size";
+        << " s)";
     throw SolverError(msg.str());
   }
 } // namespace flexmbd

@@ -53,9 +53,16 @@ namespace flexmbd
               << std::defaultfloat;
         if (!std::isfinite(r))
           return result;
+        if (problem.test)
+          {
+            const Verdict verdict = problem.test(it, residual, du);
+            result.converged      = verdict == Verdict::converged;
+            if (verdict != Verdict::iterate || !may_iterate)
+              return result;
+          }
         const bool residual_ok   = r <= parameters.residual_tolerance;
         const bool correction_ok = it > 0 && correction <= parameters.correction_tolerance;
-        if (it >= problem.min_iterations &&
+        if (!problem.test && it >= problem.min_iterations &&
             ((residual_ok && (correction_ok || it == 0)) || r <= round_off_residual ||
              (it > 0 && correction <= round_off_correction &&
               r <= round_off_residual_factor * parameters.residual_tolerance) ||
@@ -71,7 +78,7 @@ namespace flexmbd
         // contract poorly (the predictor's error in rotating stiff bars is removed by the
         // second one); it must only not make things worse.
         const double allowed = it == 1 ? 1.0 : parameters.contraction_for_reuse;
-        if (!refresh && it > 0 && r > allowed * previous)
+        if (problem.renew_kept_tangent && !refresh && it > 0 && r > allowed * previous)
           {
             scale = problem.residual(residual, true);
             ++result.tangents;

@@ -29,6 +29,14 @@ namespace flexmbd
       double contraction_for_reuse = 0.25;
     };
 
+    /** What a caller's own convergence test decides after a residual evaluation. */
+    enum class Verdict
+    {
+      converged,
+      iterate,
+      failed
+    };
+
     /** What the caller provides for one solve. */
     struct Problem
     {
@@ -43,6 +51,19 @@ namespace flexmbd
       std::function<double()> increment_norm;
       /** Corrections to make before convergence may be declared (1: a prescribed jump). */
       unsigned int min_iterations = 0;
+      /**
+       * Optional: the caller's convergence test in place of the normalized residual and
+       * correction tests (an integrator with its own, such as the multibody HHT's error
+       * estimate). Called after each residual evaluation with the iteration number, the
+       * residual and the last correction (zero at iteration 0).
+       */
+      std::function<Verdict(unsigned int                  iteration,
+                            const dealii::Vector<double> &residual,
+                            const dealii::Vector<double> &correction)>
+          test;
+      /** Modified Newton: renew a kept tangent when the residual contracts poorly. false: keep
+       *  it for the whole solve (the caller renews it between solves). */
+      bool renew_kept_tangent = true;
     };
 
     struct Result
