@@ -2,6 +2,9 @@
 #include <flexmbd/base/input_error.h>
 
 #include <algorithm>
+#include <ctime>
+
+#include <unistd.h>
 
 namespace flexmbd
 {
@@ -78,6 +81,12 @@ namespace flexmbd
       std::vector<std::string> lines = {"flexmbd " + std::string(FLEXMBD_VERSION),
                                         "input: " + input.file(),
                                         "mesh: " + mesh_file};
+      // Which run wrote the file: a rerun into the same folder replaces it whole.
+      const std::time_t now = std::time(nullptr);
+      char              started[32];
+      std::strftime(started, sizeof(started), "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+      lines.push_back("run: started " + std::string(started) + ", process " +
+                      std::to_string(::getpid()));
       lines.insert(lines.end(), extra.begin(), extra.end());
       lines.push_back("units: the model's (mm, t, s -> N, MPa, mJ in the examples)");
       return lines;

@@ -519,6 +519,7 @@ namespace flexmbd
     lp.initial_increment = time.time_step_size;
     lp.output_interval   = interval;
     lp.progress_interval = output.progress_interval;
+    lp.minimum_increment = time.minimum_increment;
     MultibodyHHTStepper stepper(hht, state, lp.initial_increment);
     TimeLoop            loop(lp, out);
     loop.run(stepper, write_output);

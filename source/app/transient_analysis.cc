@@ -244,8 +244,15 @@ namespace flexmbd
       }
     catch (const SolverError &e)
       {
-        if (history && state.time > history->last_row_time())
-          history->write_row(); // the last accepted state
+        try
+          {
+            if (history && state.time > history->last_row_time())
+              history->write_row(); // the last accepted state
+          }
+        catch (const SolverError &)
+          {
+            // not finite itself: the rows written so far are the last good ones
+          }
         info.set("time_reached", state.time);
         info.write("failed", e.what());
         throw;
@@ -282,6 +289,7 @@ namespace flexmbd
     sp.minimum_increment = time.minimum_increment;
     sp.maximum_increment = time.maximum_increment;
     sp.error_tolerance   = time.error_tolerance;
+    sp.fixed_increment   = time.time_step_size;
     ImplicitStepper                    stepper(integrator, state, sp);
     EnergyRecorder<ImplicitIntegrator> recording(stepper, integrator, energies);
 
@@ -293,10 +301,8 @@ namespace flexmbd
     catch (const SolverError &e)
       {
         throw SolverError(input.file() + ": " + e.what() +
-                          (sp.automatic
-                               ? " (Time integration/Minimum increment)"
-                               : "; reduce Time integration/Time step size or set Automatic "
-                                 "increments = true"));
+                          " (Time integration/Minimum increment; with fixed increments a failed "
+                          "increment is halved down to it)");
       }
     info.set("end_time", state.time);
     info.set("increments", loop.n_increments());

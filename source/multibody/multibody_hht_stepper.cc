@@ -6,7 +6,7 @@
 namespace flexmbd
 {
   StepReport
-  MultibodyHHTStepper::step(const double dt, const double)
+  MultibodyHHTStepper::step(const double dt, const double wanted)
   {
     StepReport         report;
     const unsigned int before = hht.n_iterations();
@@ -16,10 +16,13 @@ namespace flexmbd
       }
     catch (const SolverError &e)
       {
-        report.success = false;
-        report.failure = e.what();
+        report.success        = false;
+        report.failure        = e.what();
+        report.next_increment = 0.5 * dt;
       }
     report.iterations = hht.n_iterations() - before;
+    if (report.success && wanted < fixed_step * (1.0 - 1e-9))
+      report.next_increment = increment_back_to_grid(state.time, wanted, fixed_step);
     return report;
   }
 } // namespace flexmbd

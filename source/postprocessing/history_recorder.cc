@@ -1,5 +1,8 @@
+#include <flexmbd/base/input_error.h>
 #include <flexmbd/postprocessing/history_recorder.h>
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace flexmbd
@@ -43,6 +46,16 @@ namespace flexmbd
   {
     for (const auto &g : groups)
       g.compute(row.data() + g.first);
+    // A value that is not finite ends the run here, before the row: the file keeps only
+    // complete, finite rows.
+    for (std::size_t i = 0; i < row.size(); ++i)
+      if (!std::isfinite(row[i]))
+        {
+          std::ostringstream why;
+          why << "history column " << names[i] << " is not finite (" << row[i] << ") at "
+              << names[0] << " = " << row[0];
+          throw SolverError(why.str());
+        }
     writer->write_row(row);
   }
 } // namespace flexmbd

@@ -103,10 +103,20 @@ namespace flexmbd
     std::ostringstream name;
     name << base << "/" << base << "_" << std::setw(5) << std::setfill('0') << record.size()
          << ".vtu";
-    std::ofstream vtu(directory + "/" + name.str());
-    data_out.write_vtu(vtu);
+    // Each file is written whole and renamed into place, and a frame enters the PVD record
+    // only once its file is complete: solution.pvd never lists a partial VTU file.
+    const std::string vtu_file = directory + "/" + name.str();
+    {
+      std::ofstream vtu(vtu_file + ".tmp");
+      data_out.write_vtu(vtu);
+    }
+    std::filesystem::rename(vtu_file + ".tmp", vtu_file);
     record.emplace_back(time, name.str());
-    std::ofstream pvd(directory + "/" + base + ".pvd");
-    DataOutBase::write_pvd_record(pvd, record);
+    const std::string pvd_file = directory + "/" + base + ".pvd";
+    {
+      std::ofstream pvd(pvd_file + ".tmp");
+      DataOutBase::write_pvd_record(pvd, record);
+    }
+    std::filesystem::rename(pvd_file + ".tmp", pvd_file);
   }
 } // namespace flexmbd

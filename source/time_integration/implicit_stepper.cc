@@ -32,11 +32,13 @@ namespace flexmbd
           why << "local error " << result.error << " > tolerance " << p.error_tolerance;
         report.success = false;
         report.failure = why.str();
-        if (p.automatic)
-          report.next_increment =
-              dt * (result.converged
-                        ? std::max(0.25, 0.8 * std::cbrt(p.error_tolerance / result.error))
-                        : 0.25);
+        // Automatic: cut on the error or Newton; fixed: halve (the loop stops at the minimum).
+        report.next_increment =
+            p.automatic
+                ? dt * (result.converged
+                            ? std::max(0.25, 0.8 * std::cbrt(p.error_tolerance / result.error))
+                            : 0.25)
+                : 0.5 * dt;
         return report;
       }
     if (p.automatic && dt >= wanted * (1.0 - 1e-9))
@@ -52,6 +54,8 @@ namespace flexmbd
           next = std::max(p.minimum_increment, 0.75 * wanted);
         report.next_increment = next;
       }
+    else if (!p.automatic && wanted < p.fixed_increment * (1.0 - 1e-9))
+      report.next_increment = increment_back_to_grid(state.time, wanted, p.fixed_increment);
     return report;
   }
 } // namespace flexmbd

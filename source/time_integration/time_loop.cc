@@ -5,11 +5,21 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <string>
 
 namespace flexmbd
 {
+  double
+  increment_back_to_grid(const double t, const double current, const double fixed)
+  {
+    const double to_grid = std::ceil(t / fixed - 1e-9) * fixed - t;
+    if (to_grid <= 1e-9 * fixed)
+      return std::min(2.0 * current, fixed);
+    return std::min(2.0 * current, to_grid);
+  }
+
   TimeLoop::TimeLoop(const Parameters &parameters, std::ostream &out)
       : p(parameters)
       , out(out)

@@ -77,8 +77,8 @@ cases = [
     ('missing input file', os.path.join(work, 'none.prm'), [], 2, ['none.prm', 'does not exist']),
     ('bad selection value', base, ['--set', 'Time integration/Scheme=Euler'], 2, ['Scheme', 'Euler']),
     ('diverging Newton', base, ['--set', 'Load TIP/Vector=0, -300, 0', '--set', 'Time integration/Time step size=0.02',
-                                '--set', 'Newton/Maximum iterations=4'], 3,
-     ['Newton did not converge', 'Time integration/Time step size']),
+                                '--set', 'Newton/Maximum iterations=4', '--set', 'Time integration/Minimum increment=0.005'], 3,
+     ['Newton did not converge', 'fell below the minimum increment', 'Time integration/Minimum increment']),
 ]
 
 # Joint inputs: the three-bar model with one mistake each.

@@ -7,9 +7,10 @@ namespace flexmbd
 {
   /**
    * The multibody HHT as a TimeStepper with its fixed step @p h: a step whose Newton iteration
-   * fails is reported as a failure with the state left as it was (no cutback offered). The
-   * End time is a whole number of steps (checked with the input), so an increment that the
-   * loop shortened by round-off to land on an output time is taken as the fixed step itself.
+   * fails is reported as a failure with the state left as it was, and the loop retries it
+   * halved; after a cutback the steps walk back to the fixed grid. The End time is a whole
+   * number of steps (checked with the input), so an increment that the loop shortened by
+   * round-off to land on an output time is taken as the fixed step itself.
    */
   class MultibodyHHTStepper : public TimeStepper
   {

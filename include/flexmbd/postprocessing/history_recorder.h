@@ -35,7 +35,8 @@ namespace flexmbd
     void
     open(const std::string &file, const std::vector<std::string> &provenance);
 
-    /** Evaluate every column and append one row. */
+    /** Evaluate every column and append one row; a value that is not finite throws a
+     *  SolverError naming the column and the time, and the row is not written. */
     void
     write_row();
 

@@ -9,7 +9,8 @@ namespace flexmbd
    * The implicit integrator (HHT, Newmark, static) as a TimeStepper, with Abaqus-like
    * automatic increments: an increment is refused when Newton fails or the local error
    * estimate exceeds the tolerance, and the next one grows or shrinks on the error and the
-   * Newton effort. With fixed increments a failure offers no cutback.
+   * Newton effort. With fixed increments a failed increment is halved, and after it the
+   * increments walk back to the fixed grid (doubling at most per increment).
    */
   class ImplicitStepper : public TimeStepper
   {
@@ -20,6 +21,7 @@ namespace flexmbd
       double minimum_increment = 1e-9; ///< s
       double maximum_increment = 1e-2; ///< s
       double error_tolerance   = 1e-3; ///< on the local displacement error (length)
+      double fixed_increment   = 0.0;  ///< s, the fixed increment when not automatic
     };
 
     ImplicitStepper(ImplicitIntegrator &integrator, IntegrationState &state, const Parameters &p);

@@ -4,6 +4,13 @@
 
 namespace flexmbd
 {
+  /**
+   * After a cutback of a fixed-increment scheme: the increment that walks back to the fixed
+   * grid t = k @p fixed, at most doubling @p current, from the time @p t reached.
+   */
+  double
+  increment_back_to_grid(double t, double current, double fixed);
+
   /** What one attempted increment tells the TimeLoop. */
   struct StepReport
   {

@@ -42,7 +42,10 @@ namespace flexmbd
     prm.declare_entry("Minimum increment",
                       "1e-9",
                       Patterns::Double(0),
-                      "Automatic increments: below this the run stops with an error (s).");
+                      "The smallest increment a cutback may reach (s): a failed increment is "
+                      "cut (automatic increments: on the error and Newton; fixed increments and "
+                      "multibody HHT: halved, then walked back to the fixed grid), and the run "
+                      "stops with an error when the cut falls below this.");
     prm.declare_entry(
         "Maximum increment", "1e-2", Patterns::Double(0), "Automatic increments: upper bound (s).");
     prm.declare_entry("Displacement error tolerance",
