@@ -10,7 +10,6 @@
 #include <flexmbd/app/parameters/newton_parameters.h>
 #include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/app/parameters/time_integration_parameters.h>
-#include <flexmbd/app/parameters/vector_pattern.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
 
