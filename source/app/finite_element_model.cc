@@ -58,6 +58,7 @@ namespace flexmbd
     linear_solver.parse(input);
     initial_conditions.parse(input);
     parts.parse(input);
+    output.parse(input);
     build_mesh();
     build_amplitudes();
     build_bodies();
@@ -74,7 +75,16 @@ namespace flexmbd
         const std::string &geo = mesh_parameters.geometry_file;
         check_input(std::filesystem::exists(geo),
                     where + "/Geometry file: '" + geo + "' does not exist");
-        msh_file = GmshMesher::mesh(geo, mesh_parameters.geometry_parameters);
+        // Generated meshes are outputs: they go to the output folder, not the source tree.
+        try
+          {
+            msh_file = GmshMesher::mesh(
+                geo, mesh_parameters.geometry_parameters, output.directory + "/meshes");
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(where + "/Geometry file: " + e.what());
+          }
       }
     check_input(std::filesystem::exists(msh_file),
                 where + "/Mesh file: '" + msh_file + "' does not exist");

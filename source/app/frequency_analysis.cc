@@ -1,5 +1,4 @@
 #include <flexmbd/app/frequency_analysis.h>
-#include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/postprocessing/run_info.h>
@@ -64,11 +63,10 @@ namespace flexmbd
   void
   FrequencyAnalysis::run()
   {
-    const std::string file = input.file();
-    OutputParameters  output;
-    output.parse(input);
-    const std::string &dir   = output.directory;
-    const auto         start = std::chrono::steady_clock::now();
+    const std::string       file   = input.file();
+    const OutputParameters &output = model.output_parameters();
+    const std::string      &dir    = output.directory;
+    const auto              start  = std::chrono::steady_clock::now();
     std::filesystem::create_directories(dir);
     input.write_effective(dir + "/parameters.prm");
     SolidModel                    &solid = model.solid();

@@ -58,10 +58,10 @@ namespace flexmbd
       : input(input)
       , out(out)
       , model(input)
+      , output(model.output_parameters())
   {
     model.joints_are_constraints = true;
     time.parse(input);
-    output.parse(input);
     const std::string &scheme = time.scheme;
     check_input(scheme == "HHT" || scheme == "BDF",
                 input.file() + ": Time integration/Scheme = " + scheme +

@@ -1,5 +1,4 @@
 #include <flexmbd/app/body_reduction.h>
-#include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/app/parameters/vector_pattern.h>
 #include <flexmbd/app/reduction_analysis.h>
 #include <flexmbd/base/input_error.h>
@@ -58,11 +57,10 @@ namespace flexmbd
   void
   ReductionAnalysis::run()
   {
-    const std::string file = input.file();
-    OutputParameters  output;
-    output.parse(input);
-    const std::string &dir   = output.directory;
-    const auto         start = std::chrono::steady_clock::now();
+    const std::string       file   = input.file();
+    const OutputParameters &output = model.output_parameters();
+    const std::string      &dir    = output.directory;
+    const auto              start  = std::chrono::steady_clock::now();
     std::filesystem::create_directories(dir);
     input.write_effective(dir + "/parameters.prm");
     const std::string &body = reduction.body;

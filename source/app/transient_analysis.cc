@@ -103,11 +103,11 @@ namespace flexmbd
       : input(input)
       , out(out)
       , model(input)
+      , output(model.output_parameters())
   {
     const std::string file = input.file();
     time.parse(input);
     newton.parse(input);
-    output.parse(input);
     check_input(time.scheme != "BDF",
                 file + ": Time integration/Scheme = BDF is for Analysis = Multibody; a "
                        "transient FE analysis takes HHT, Newmark, Static or Central difference");

@@ -17,7 +17,7 @@ namespace flexmbd
                    const std::map<std::string, double> &parameters,
                    const std::string                   &cache_dir)
   {
-    check_input(fs::exists(geo_file), "Mesh/Geometry file: '" + geo_file + "' does not exist");
+    check_input(fs::exists(geo_file), "'" + geo_file + "' does not exist");
 
     std::ostringstream tag;
     std::ostringstream set_numbers;
@@ -43,8 +43,7 @@ namespace flexmbd
     if (status != 0 || !fs::exists(tmp))
       {
         std::ostringstream message;
-        message << "Mesh/Geometry file: gmsh failed on '" << geo_file << "' (command: " << command
-                << ")";
+        message << "gmsh failed on '" << geo_file << "' (command: " << command << ")";
         if (fs::exists(log))
           {
             std::FILE *f = std::fopen(log.c_str(), "r");

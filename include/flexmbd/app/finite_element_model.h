@@ -8,6 +8,7 @@
 #include <flexmbd/app/parameters/initial_conditions_parameters.h>
 #include <flexmbd/app/parameters/linear_solver_parameters.h>
 #include <flexmbd/app/parameters/mesh_parameters.h>
+#include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/body/solid_model.h>
 #include <flexmbd/joints/revolute_joint.h>
 #include <flexmbd/loads/amplitude.h>
@@ -109,6 +110,12 @@ namespace flexmbd
     {
       return fe_drivers;
     }
+    /** The output folder and the output cadence (Output directory, subsection Output). */
+    const OutputParameters &
+    output_parameters() const
+    {
+      return output;
+    }
     /** The named parts of the .prm (bodies, amplitudes, loads, probes, ...), as parsed. */
     const ModelComponents &
     components() const
@@ -153,6 +160,7 @@ namespace flexmbd
     LinearSolverParameters                                  linear_solver;
     InitialConditionParameters                              initial_conditions;
     ModelComponents                                         parts;
+    OutputParameters                                        output;
     std::string                                             msh_file;
     dealii::Triangulation<3>                                mesh;
     std::unique_ptr<PhysicalNames>                          names;

@@ -105,7 +105,7 @@ namespace flexmbd
     double                    redundancy_tolerance = 1e-9; ///< Multibody/Redundancy tolerance
     double                    hht_tolerance        = 1e-9; ///< Multibody/Newton tolerance
     MultibodyBDF::Parameters  bdf_parameters;              ///< subsection Multibody
-    OutputParameters          output;
+    const OutputParameters   &output;                      ///< the FE model's
     bool                      bdf;
     std::map<std::string, std::vector<FaceUse>>          uses;
     std::vector<JointInput>                              joint_inputs;

@@ -66,7 +66,7 @@ namespace flexmbd
     FiniteElementModel        model;
     TimeIntegrationParameters time;
     NewtonParameters          newton;
-    OutputParameters          output;
+    const OutputParameters   &output; ///< the FE model's
     /** Subsection Explicit. */
     struct ExplicitSettings
     {

@@ -19,7 +19,8 @@ namespace flexmbd
     /**
      * @param geo_file   the .geo script
      * @param parameters values for the script's DefineNumber entries (passed as -setnumber)
-     * @param cache_dir  where the .msh goes; empty: next to the .geo
+     * @param cache_dir  where the .msh goes (the output folder's meshes/, never the source
+     *                   tree); empty: next to the .geo
      * @return the path of an up-to-date .msh
      */
     static std::string

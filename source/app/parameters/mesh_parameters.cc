@@ -14,8 +14,9 @@ namespace flexmbd
     prm.declare_entry("Geometry file",
                       "",
                       Patterns::Anything(),
-                      "gmsh .geo script, relative to the .prm file; meshed with gmsh when its "
-                      ".msh is missing, older than the .geo or made with other parameters.");
+                      "gmsh .geo script, relative to the .prm file; meshed with gmsh into "
+                      "OUTPUT_DIRECTORY/meshes/ (never next to the .geo) when that .msh is "
+                      "missing, older than the .geo or made with other parameters.");
     prm.declare_entry("Mesh file",
                       "",
                       Patterns::Anything(),
