@@ -78,6 +78,15 @@ namespace flexmbd
         // Generated meshes are outputs: they go to the output folder, not the source tree.
         try
           {
+            std::filesystem::create_directories(output.directory + "/meshes");
+          }
+        catch (const std::exception &)
+          {
+            throw InputError(prm.file() + ": Output directory: cannot create '" + output.directory +
+                             "/meshes'");
+          }
+        try
+          {
             msh_file = GmshMesher::mesh(
                 geo, mesh_parameters.geometry_parameters, output.directory + "/meshes");
           }
@@ -389,6 +398,22 @@ namespace flexmbd
         state.v += extra;
       }
     return state;
+  }
+
+  const std::string &
+  FiniteElementModel::open_output_directory() const
+  {
+    try
+      {
+        std::filesystem::create_directories(output.directory);
+      }
+    catch (const std::exception &)
+      {
+        throw InputError(prm.file() + ": Output directory: cannot create '" + output.directory +
+                         "'");
+      }
+    prm.write_effective(output.directory + "/parameters.prm");
+    return output.directory;
   }
 
   material_id

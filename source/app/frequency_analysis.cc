@@ -7,7 +7,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iomanip>
 
@@ -63,12 +62,9 @@ namespace flexmbd
   void
   FrequencyAnalysis::run()
   {
-    const std::string       file   = input.file();
-    const OutputParameters &output = model.output_parameters();
-    const std::string      &dir    = output.directory;
-    const auto              start  = std::chrono::steady_clock::now();
-    std::filesystem::create_directories(dir);
-    input.write_effective(dir + "/parameters.prm");
+    const std::string              file  = input.file();
+    const std::string             &dir   = model.open_output_directory();
+    const auto                     start = std::chrono::steady_clock::now();
     SolidModel                    &solid = model.solid();
     const SparseMatrix<double>    &K     = model.reference_stiffness(true);
     std::unique_ptr<ModalAnalysis> modes;

@@ -534,9 +534,7 @@ namespace flexmbd
   {
     const auto         start = std::chrono::steady_clock::now();
     const std::string  file  = input.file();
-    const std::string &dir   = output.directory;
-    std::filesystem::create_directories(dir);
-    input.write_effective(dir + "/parameters.prm");
+    const std::string &dir   = model.open_output_directory();
     build_system(dir);
 
     auto                     source = build_history_source();

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <fstream>
 #include <iomanip>
 
@@ -57,13 +56,10 @@ namespace flexmbd
   void
   ReductionAnalysis::run()
   {
-    const std::string       file   = input.file();
-    const OutputParameters &output = model.output_parameters();
-    const std::string      &dir    = output.directory;
-    const auto              start  = std::chrono::steady_clock::now();
-    std::filesystem::create_directories(dir);
-    input.write_effective(dir + "/parameters.prm");
-    const std::string &body = reduction.body;
+    const std::string  file  = input.file();
+    const std::string &dir   = model.open_output_directory();
+    const auto         start = std::chrono::steady_clock::now();
+    const std::string &body  = reduction.body;
     BodyReduction      result(model,
                          body,
                          interfaces,

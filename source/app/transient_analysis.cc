@@ -218,9 +218,7 @@ namespace flexmbd
     const auto         wall_start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start  = std::clock();
     const std::string  file       = input.file();
-    const std::string  dir        = output.directory;
-    std::filesystem::create_directories(dir);
-    input.write_effective(dir + "/parameters.prm");
+    const std::string &dir        = model.open_output_directory();
     history->open(dir + "/history.csv", history_input::provenance(input, model.mesh_file(), {}));
     frames = FrameSchedule(output.vtu_interval);
     if (output.vtu_interval > 0.0)

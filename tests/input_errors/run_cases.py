@@ -182,6 +182,8 @@ cases += [
     ('analysis given the old way', base, ['--set', 'Time integration/Scheme=Multibody HHT'], 2,
      ['cantilever_dynamic.prm', 'Scheme', 'Analysis = Multibody']),
     ('unknown analysis', base, ['--set', 'Analysis=Modal'], 2, ['Analysis', 'Modal']),
+    ('output folder that cannot be created', base, ['--set', 'Output directory=/proc/flexmbd_cannot'], 2,
+     ['cantilever_dynamic.prm', 'Output directory', 'cannot create']),
     ('automatic increments with a minimum above the step', base,
      ['--set', 'Time integration/Automatic increments=true', '--set', 'Time integration/Minimum increment=1'], 2,
      ['cantilever_dynamic.prm', 'automatic increments need 0 < Minimum increment']),

@@ -110,6 +110,11 @@ namespace flexmbd
     {
       return fe_drivers;
     }
+    /** Create the output folder and write the effective parameters (parameters.prm) into it,
+     *  at the start of every analysis' run; returns the folder. */
+    const std::string &
+    open_output_directory() const;
+
     /** The output folder and the output cadence (Output directory, subsection Output). */
     const OutputParameters &
     output_parameters() const
