@@ -18,8 +18,14 @@ target_include_directories(flexmbd_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(flexmbd_lib PUBLIC FLEXMBD_VERSION="${PROJECT_VERSION}")
 deal_ii_setup_target(flexmbd_lib)
 
+# The multibody BDF drives SUNDIALS IDA itself and checkpoints IDA's memory (ida_impl.h).
+# deal.II links IDAS, which exports the same IDA* functions with another memory layout, so
+# IDA is the first library the executable needs: its functions are the ones every IDA* call
+# in the process finds (tests/regression/restart_equality.py would fail otherwise).
+find_library(SUNDIALS_IDA_LIBRARY NAMES sundials_ida REQUIRED)
 add_executable(flexmbd ${CMAKE_SOURCE_DIR}/source/app/main.cc)
-target_link_libraries(flexmbd flexmbd_lib)
+target_link_libraries(flexmbd -Wl,--no-as-needed ${SUNDIALS_IDA_LIBRARY} -Wl,--as-needed
+                      flexmbd_lib)
 deal_ii_setup_target(flexmbd)
 
 enable_testing()

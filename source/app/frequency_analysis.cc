@@ -60,8 +60,11 @@ namespace flexmbd
   }
 
   void
-  FrequencyAnalysis::run()
+  FrequencyAnalysis::run(const RunOptions &options)
   {
+    check_input(!options.restart,
+                input.file() + ": --restart continues a transient or multibody run; Analysis = "
+                               "Frequency has no time loop");
     const std::string              file  = input.file();
     const std::string             &dir   = model.open_output_directory();
     const auto                     start = std::chrono::steady_clock::now();

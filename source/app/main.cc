@@ -4,6 +4,7 @@
 #include <flexmbd/app/analysis_registry.h>
 #include <flexmbd/app/model_input.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/interruption.h>
 
 #include <iostream>
 #include <string>
@@ -14,7 +15,8 @@ namespace
   void
   usage(std::ostream &out)
   {
-    out << "usage: flexmbd run FILE.prm [--set \"Subsection/Entry=value\"]... [--dry-run]\n"
+    out << "usage: flexmbd run FILE.prm [--set \"Subsection/Entry=value\"]... [--dry-run] "
+           "[--restart]\n"
            "       flexmbd --print-parameters\n";
   }
 } // namespace
@@ -44,11 +46,14 @@ main(int argc, char **argv)
   std::string              file;
   std::vector<std::string> overrides;
   bool                     dry_run = false;
+  flexmbd::RunOptions      options;
   for (std::size_t i = 1; i < args.size(); ++i)
     if (args[i] == "--set" && i + 1 < args.size())
       overrides.push_back(args[++i]);
     else if (args[i] == "--dry-run")
       dry_run = true;
+    else if (args[i] == "--restart")
+      options.restart = true;
     else if (file.empty() && args[i][0] != '-')
       file = args[i];
     else
@@ -63,13 +68,19 @@ main(int argc, char **argv)
       const auto                analysis = flexmbd::create_analysis(input, std::cout);
       analysis->print_summary(std::cout);
       if (!dry_run)
-        analysis->run();
+        analysis->run(options);
       return 0;
     }
   catch (const flexmbd::InputError &e)
     {
       std::cerr << "flexmbd: input error: " << e.what() << '\n';
       return 2;
+    }
+  catch (const flexmbd::Interrupted &e)
+    {
+      // The shell's convention: 128 + the signal (130 for SIGINT, 143 for SIGTERM).
+      std::cerr << "flexmbd: " << e.what() << '\n';
+      return 128 + e.signal;
     }
   catch (const flexmbd::SolverError &e)
     {

@@ -3,6 +3,7 @@
 #include <flexmbd/app/multibody_analysis.h>
 #include <flexmbd/app/multibody_fields.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/interruption.h>
 #include <flexmbd/base/text.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/multibody/multibody_bdf.h>
@@ -45,6 +46,12 @@ namespace flexmbd
                       Patterns::Double(0),
                       "Multibody HHT: Newton stops when beta h^2 |da| and the constraint "
                       "violation are below this (length, rad).");
+    prm.declare_entry("Maximum iterations",
+                      "10",
+                      Patterns::Integer(1),
+                      "Multibody HHT: Newton iterations per step (with a fresh iteration matrix "
+                      "once more if the kept one fails); a step that does not converge is "
+                      "halved and retried, down to Time integration/Minimum increment.");
     prm.declare_entry("Redundancy tolerance",
                       "1e-9",
                       Patterns::Double(0),
@@ -69,8 +76,10 @@ namespace flexmbd
     bdf = scheme == "BDF";
     reduction.parse(input);
     check_supported();
-    redundancy_tolerance              = input.get_double("Multibody/Redundancy tolerance");
-    hht_tolerance                     = input.get_double("Multibody/Newton tolerance");
+    redundancy_tolerance = input.get_double("Multibody/Redundancy tolerance");
+    hht_tolerance        = input.get_double("Multibody/Newton tolerance");
+    hht_max_iterations =
+        static_cast<unsigned int>(input.get_integer("Multibody/Maximum iterations"));
     bdf_parameters.relative_tolerance = input.get_double("Multibody/Relative tolerance");
     bdf_parameters.absolute_tolerance = input.get_double("Multibody/Absolute tolerance");
     bdf_parameters.maximum_order      = input.get_integer("Multibody/Maximum order");
@@ -483,54 +492,69 @@ namespace flexmbd
   }
 
   void
-  MultibodyAnalysis::integrate(MultibodyState              &state,
-                               RunInfo                     &info,
-                               const std::function<void()> &write_output)
+  MultibodyAnalysis::integrate(MultibodyState                &state,
+                               RunInfo                       &info,
+                               const std::function<void()>   &write_output,
+                               const TimeLoop::Checkpointing &checkpointing,
+                               const Checkpoint              *restart_from)
   {
     const double             end_time = time.end_time;
     const double             interval = output.output_interval;
     MultibodyHHT::Parameters hp;
-    hp.alpha     = time.effective_alpha();
-    hp.tolerance = hht_tolerance;
+    hp.alpha          = time.effective_alpha();
+    hp.tolerance      = hht_tolerance;
+    hp.max_iterations = hht_max_iterations;
     MultibodyHHT hht(system, hp);
     const double misfit = hht.initialize(state);
     if (misfit > 1e-12 * (1.0 + state.v.linfty_norm()))
       out << "  note: the initial velocities violate the joints (|B v0| = " << misfit
           << "); they are replaced by their projection onto the joints' constraints\n";
+    TimeLoop::Parameters lp;
+    lp.end_time            = end_time;
+    lp.initial_increment   = time.time_step_size;
+    lp.output_interval     = interval;
+    lp.progress_interval   = output.progress_interval;
+    lp.minimum_increment   = time.minimum_increment;
+    lp.checkpoint_interval = output.checkpoint_interval;
+    if (bdf) // IDA takes its own steps; one increment of the loop is one output interval
+      lp.initial_increment = interval;
+    TimeLoop loop(lp, out);
     if (bdf)
       {
         MultibodyBDF::Parameters bp = bdf_parameters;
         bp.initial_step             = std::min(time.time_step_size, 1e-5);
         bp.output_interval          = interval;
-        MultibodyBDF ida(system, bp);
-        // IDA keeps its own step history, so it runs its own steps and hands back the state
-        // (this same object) at every output time.
-        const unsigned int steps = ida.run(state, end_time, [&](const MultibodyState &s) {
-          if (s.time <= end_time * (1.0 + 1e-9))
-            write_output();
-        });
+        MultibodyBDF ida(system, bp, state, end_time);
+        loop.run(ida, write_output, &checkpointing, restart_from);
         info.set("integrator", "Multibody BDF (SUNDIALS IDA, GGL index 2)");
-        info.set("increments", steps);
+        info.set("increments", static_cast<double>(ida.n_steps()));
         info.set("jacobians", ida.n_jacobians());
         return;
       }
-    TimeLoop::Parameters lp;
-    lp.end_time          = end_time;
-    lp.initial_increment = time.time_step_size;
-    lp.output_interval   = interval;
-    lp.progress_interval = output.progress_interval;
-    lp.minimum_increment = time.minimum_increment;
     MultibodyHHTStepper stepper(hht, state, lp.initial_increment);
-    TimeLoop            loop(lp, out);
-    loop.run(stepper, write_output);
+    loop.run(stepper, write_output, &checkpointing, restart_from);
     info.set("integrator", "Multibody HHT (alpha = " + std::to_string(hp.alpha) + ")");
     info.set("increments", loop.n_increments());
     info.set("factorizations", hht.n_factorizations());
     info.set("newton_iterations", hht.n_iterations());
+    info.set("cutbacks", loop.n_cutbacks());
+  }
+
+  restart::Identity
+  MultibodyAnalysis::identity() const
+  {
+    std::vector<std::string> bodies;
+    for (unsigned int b = 0; b < system.bodies().size(); ++b)
+      bodies.push_back(std::to_string(system.bodies()[b].n_modes()));
+    return {{"analysis", "Multibody"},
+            {"scheme", bdf ? "BDF" : "HHT"},
+            {"modes per body", text::join(bodies)},
+            {"velocities", std::to_string(system.n_velocities())},
+            {"constraints", std::to_string(system.n_constraints())}};
   }
 
   void
-  MultibodyAnalysis::run()
+  MultibodyAnalysis::run(const RunOptions &options)
   {
     const auto         start = std::chrono::steady_clock::now();
     const std::string  file  = input.file();
@@ -542,11 +566,18 @@ namespace flexmbd
     for (const auto &j : system.joints())
       joint_names.push_back(j.name());
     ModelHistory history(history_input::layout(file, model.components(), joint_names, {}), *source);
-    history.open(dir + "/history.csv",
-                 history_input::provenance(
-                     input,
-                     model.mesh_file(),
-                     {std::string("multibody model, ") + (bdf ? "BDF (IDA)" : "HHT")}));
+    std::unique_ptr<Checkpoint> restart_from;
+    if (options.restart)
+      {
+        restart_from = std::make_unique<Checkpoint>(restart::read(file, dir, identity()));
+        history.resume(dir + "/history.csv", *restart_from, restart::history_note(*restart_from));
+      }
+    else
+      history.open(dir + "/history.csv",
+                   history_input::provenance(
+                       input,
+                       model.mesh_file(),
+                       {std::string("multibody model, ") + (bdf ? "BDF (IDA)" : "HHT")}));
 
     // VTU frames of the recovered fields, when asked for.
     const SolidModel         &solid = model.solid();
@@ -566,6 +597,22 @@ namespace flexmbd
     if (vtu_interval > 0.0)
       vtu = std::make_unique<VtuWriter>(solid, dir);
     FrameSchedule frames(vtu_interval);
+    if (vtu && restart_from && restart_from->has("vtu/next"))
+      {
+        vtu->load(*restart_from);
+        frames.set_next_time(restart_from->number("vtu/next"));
+      }
+    TimeLoop::Checkpointing checkpointing;
+    checkpointing.directory = dir;
+    checkpointing.save      = [&](Checkpoint &c) {
+      restart::put_identity(c, identity());
+      history.save(c);
+      if (vtu)
+        {
+          vtu->save(c);
+          c.put("vtu/next", frames.next_time());
+        }
+    };
 
     MultibodyState state = initial_state();
     source->set_state(state);
@@ -587,16 +634,33 @@ namespace flexmbd
     info.set("velocities", system.n_velocities());
     info.set("constraints", system.n_constraints());
     info.set("redundant_equations", static_cast<unsigned int>(system.redundant_equations().size()));
+    if (restart_from)
+      info.set("restarted_from", restart_from->file());
     info.write("running");
     double     setup_seconds = 0.0;
     const auto t0            = std::chrono::steady_clock::now();
     try
       {
         setup_seconds = seconds_since(start);
-        integrate(state, info, write_output);
+        integrate(state, info, write_output, checkpointing, restart_from.get());
+      }
+    catch (const Interrupted &e)
+      {
+        info.set("time_reached", state.time);
+        info.write("interrupted", e.what());
+        throw Interrupted(e.signal, file + ": " + e.what() + "; " + restart::how_to_continue(file));
       }
     catch (const SolverError &e)
       {
+        try
+          {
+            if (state.time > history.last_row_time())
+              history.write_row(); // the last accepted state
+          }
+        catch (const SolverError &)
+          {
+            // not finite itself: the rows written so far are the last good ones
+          }
         info.set("time_reached", state.time);
         info.write("failed", e.what());
         throw SolverError(file + ": " + e.what());

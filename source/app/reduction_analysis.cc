@@ -54,8 +54,11 @@ namespace flexmbd
   }
 
   void
-  ReductionAnalysis::run()
+  ReductionAnalysis::run(const RunOptions &options)
   {
+    check_input(!options.restart,
+                input.file() + ": --restart continues a transient or multibody run; Analysis = "
+                               "Reduction has no time loop");
     const std::string  file  = input.file();
     const std::string &dir   = model.open_output_directory();
     const auto         start = std::chrono::steady_clock::now();

@@ -1,6 +1,7 @@
 #include <flexmbd/app/history_input.h>
 #include <flexmbd/app/transient_analysis.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/interruption.h>
 #include <flexmbd/base/text.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/time_integration/explicit_stepper.h>
@@ -36,6 +37,17 @@ namespace flexmbd
         if (report.success)
           energies = integrator.energies();
         return report;
+      }
+      void
+      save(Checkpoint &checkpoint) const override
+      {
+        stepper.save(checkpoint);
+      }
+      void
+      load(const Checkpoint &checkpoint) override
+      {
+        stepper.load(checkpoint);
+        energies = integrator.energies();
       }
 
     private:
@@ -151,11 +163,12 @@ namespace flexmbd
                                      const double minimum_increment) const
   {
     TimeLoop::Parameters lp;
-    lp.end_time          = time.end_time;
-    lp.initial_increment = initial_increment;
-    lp.output_interval   = output.output_interval;
-    lp.progress_interval = output.progress_interval;
-    lp.minimum_increment = minimum_increment;
+    lp.end_time            = time.end_time;
+    lp.initial_increment   = initial_increment;
+    lp.output_interval     = output.output_interval;
+    lp.progress_interval   = output.progress_interval;
+    lp.minimum_increment   = minimum_increment;
+    lp.checkpoint_interval = output.checkpoint_interval;
     return lp;
   }
 
@@ -212,17 +225,56 @@ namespace flexmbd
       vtu->write(state.time, state.u, state.v);
   }
 
-  void
-  TransientAnalysis::run()
+  restart::Identity
+  TransientAnalysis::identity() const
   {
-    const auto         wall_start = std::chrono::steady_clock::now();
-    const std::clock_t cpu_start  = std::clock();
-    const std::string  file       = input.file();
-    const std::string &dir        = model.open_output_directory();
-    history->open(dir + "/history.csv", history_input::provenance(input, model.mesh_file(), {}));
+    const SolidModel        &solid = model.solid();
+    std::vector<std::string> bodies;
+    for (const auto &[name, id] : model.body_ids())
+      bodies.push_back(name);
+    return {{"analysis", "Transient"},
+            {"scheme", time.scheme},
+            {"mesh", std::filesystem::path(model.mesh_file()).filename().string()},
+            {"cells", std::to_string(model.triangulation().n_active_cells())},
+            {"element", "FE_Q(" + std::to_string(solid.degree()) + ")^3"},
+            {"DoFs", std::to_string(solid.n_dofs())},
+            {"bodies", text::join(bodies)}};
+  }
+
+  void
+  TransientAnalysis::run(const RunOptions &options)
+  {
+    const auto                  wall_start = std::chrono::steady_clock::now();
+    const std::clock_t          cpu_start  = std::clock();
+    const std::string           file       = input.file();
+    const std::string          &dir        = model.open_output_directory();
+    std::unique_ptr<Checkpoint> restart_from;
+    if (options.restart)
+      restart_from = std::make_unique<Checkpoint>(restart::read(file, dir, identity()));
+    if (restart_from)
+      history->resume(dir + "/history.csv", *restart_from, restart::history_note(*restart_from));
+    else
+      history->open(dir + "/history.csv", history_input::provenance(input, model.mesh_file(), {}));
     frames = FrameSchedule(output.vtu_interval);
     if (output.vtu_interval > 0.0)
-      vtu = std::make_unique<VtuWriter>(model.solid(), dir);
+      {
+        vtu = std::make_unique<VtuWriter>(model.solid(), dir);
+        if (restart_from && restart_from->has("vtu/next"))
+          {
+            vtu->load(*restart_from);
+            frames.set_next_time(restart_from->number("vtu/next"));
+          }
+      }
+    checkpointing.directory = dir;
+    checkpointing.save      = [this](Checkpoint &c) {
+      restart::put_identity(c, identity());
+      history->save(c);
+      if (vtu)
+        {
+          vtu->save(c);
+          c.put("vtu/next", frames.next_time());
+        }
+    };
 
     const SolidModel &solid = model.solid();
     RunInfo           info(dir + "/run_info.json");
@@ -232,13 +284,21 @@ namespace flexmbd
     info.set("element", "FE_Q(" + std::to_string(solid.degree()) + ")^3");
     info.set("formulation", to_string(solid.kinematic_formulation()));
     info.set("dofs", solid.n_dofs());
+    if (restart_from)
+      info.set("restarted_from", restart_from->file());
     info.write("running");
     try
       {
         if (explicit_scheme)
-          run_explicit(info);
+          run_explicit(info, restart_from.get());
         else
-          run_implicit(info);
+          run_implicit(info, restart_from.get());
+      }
+    catch (const Interrupted &e)
+      {
+        info.set("time_reached", state.time);
+        info.write("interrupted", e.what());
+        throw Interrupted(e.signal, file + ": " + e.what() + "; " + restart::how_to_continue(file));
       }
     catch (const SolverError &e)
       {
@@ -265,7 +325,7 @@ namespace flexmbd
   }
 
   void
-  TransientAnalysis::run_implicit(RunInfo &info)
+  TransientAnalysis::run_implicit(RunInfo &info, const Checkpoint *restart_from)
   {
     ImplicitIntegrator::Parameters ip;
     ip.scheme          = time.scheme;
@@ -294,13 +354,17 @@ namespace flexmbd
     TimeLoop loop(loop_parameters(time.time_step_size, time.minimum_increment), out);
     try
       {
-        loop.run(recording, [this]() { write_outputs(); });
+        loop.run(
+            recording, [this]() { write_outputs(); }, &checkpointing, restart_from);
       }
     catch (const SolverError &e)
       {
-        throw SolverError(input.file() + ": " + e.what() +
-                          " (Time integration/Minimum increment; with fixed increments a failed "
-                          "increment is halved down to it)");
+        const std::string why = e.what();
+        throw SolverError(input.file() + ": " + why +
+                          (why.find("minimum increment") != std::string::npos
+                               ? " (Time integration/Minimum increment; with fixed increments a "
+                                 "failed increment is halved down to it)"
+                               : ""));
       }
     info.set("end_time", state.time);
     info.set("increments", loop.n_increments());
@@ -314,7 +378,7 @@ namespace flexmbd
   }
 
   void
-  TransientAnalysis::run_explicit(RunInfo &info)
+  TransientAnalysis::run_explicit(RunInfo &info, const Checkpoint *restart_from)
   {
     const std::string file  = input.file();
     SolidModel       &solid = model.solid();
@@ -365,14 +429,20 @@ namespace flexmbd
         loop_parameters(sp.fixed ? sp.fixed_increment : integrator.stable_increment(), 0.0), out);
     try
       {
-        loop.run(recording, [this]() { write_outputs(); });
+        loop.run(
+            recording, [this]() { write_outputs(); }, &checkpointing, restart_from);
       }
     catch (const SolverError &e)
       {
-        throw SolverError(file + ": " + e.what() +
-                          (sp.fixed ? " (Time integration/Time step size)"
-                                    : "; lower Explicit/Safety factor (Explicit/Energy guard "
-                                      "stopped the run)"));
+        // The hint only where the increment is the likely cause (not a forced NaN).
+        const std::string why      = e.what();
+        const bool        unstable = why.find("energy balance") != std::string::npos ||
+                              why.find("stable increment") != std::string::npos;
+        throw SolverError(file + ": " + why +
+                          (!unstable  ? ""
+                           : sp.fixed ? " (Time integration/Time step size)"
+                                      : "; lower Explicit/Safety factor (Explicit/Energy guard "
+                                        "stopped the run)"));
       }
     const double stepping = loop.loop_seconds() - loop.output_seconds() - stepper.refresh_seconds();
     const double per_dof_step =

@@ -7,6 +7,15 @@
 namespace flexmbd::text
 {
   std::string
+  join(const std::vector<std::string> &pieces, const std::string &separator)
+  {
+    std::string s;
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+      s += (i ? separator : "") + pieces[i];
+    return s;
+  }
+
+  std::string
   trim(const std::string &s)
   {
     const auto begin = s.find_first_not_of(" \t\r\n");

@@ -1,3 +1,4 @@
+#include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/time_control.h>
 
 #include <algorithm>
@@ -58,5 +59,29 @@ namespace flexmbd
     if (std::abs(current_time - end_time) <= tol)
       current_time = end_time;
     return due || current_time >= end_time;
+  }
+
+  void
+  TimeControl::save(Checkpoint &c, const std::string &prefix) const
+  {
+    c.put(prefix + "time", current_time);
+    c.put(prefix + "wanted_increment", wanted_increment);
+    c.put(prefix + "output_interval", output_interval);
+    c.put(prefix + "output_count", output_count);
+    c.put(prefix + "increment_count", increment_count);
+  }
+
+  void
+  TimeControl::load(const Checkpoint &c, const std::string &prefix)
+  {
+    current_time     = c.number(prefix + "time");
+    wanted_increment = c.number(prefix + "wanted_increment");
+    increment_count  = static_cast<unsigned int>(c.number(prefix + "increment_count"));
+    if (output_interval > 0.0 && c.number(prefix + "output_interval") == output_interval)
+      output_count = static_cast<unsigned int>(c.number(prefix + "output_count"));
+    else if (output_interval > 0.0) // another output interval: its next multiple
+      output_count = static_cast<unsigned int>(
+          std::floor(current_time / output_interval * (1.0 + time_tolerance)) + 1);
+    next_output = output_count * output_interval;
   }
 } // namespace flexmbd

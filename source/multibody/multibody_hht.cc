@@ -1,6 +1,9 @@
+#include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/multibody/multibody_checkpoint.h>
 #include <flexmbd/multibody/multibody_hht.h>
 #include <flexmbd/solvers/newton_solver.h>
+#include <flexmbd/time_integration/state_guard.h>
 
 #include <cmath>
 #include <iostream>
@@ -175,14 +178,79 @@ namespace flexmbd
   }
 
   void
+  MultibodyHHT::start_step(const MultibodyState &s)
+  {
+    // [B^T lambda - Q] at the start of the step.
+    system.evaluate(s.time, s.q, s.v, eval);
+    F_n.reinit(system.n_velocities());
+    eval.B.Tvmult(F_n, s.lambda);
+    F_n -= eval.Q;
+  }
+
+  std::string
+  MultibodyHHT::non_finite_pose(const double           t,
+                                std::vector<BodyPose> &q,
+                                Vector<double>        &v,
+                                Vector<double>        &a,
+                                Vector<double>        &lambda) const
+  {
+    Vector<double> poses;
+    for (const auto &pose : q)
+      {
+        const unsigned int o = poses.size();
+        Vector<double>     grown(o + 12 + pose.eta.size());
+        for (unsigned int i = 0; i < o; ++i)
+          grown[i] = poses[i];
+        for (unsigned int i = 0; i < 3; ++i)
+          grown[o + i] = pose.R[i];
+        for (unsigned int i = 0; i < 9; ++i)
+          grown[o + 3 + i] = pose.A[i / 3][i % 3];
+        for (unsigned int k = 0; k < pose.eta.size(); ++k)
+          grown[o + 12 + k] = pose.eta[k];
+        poses.swap(grown);
+      }
+    return non_finite_state(
+        t, {{"velocity", &v}, {"acceleration", &a}, {"multiplier", &lambda}, {"pose", &poses}});
+  }
+
+  void
+  MultibodyHHT::save(Checkpoint &c, const MultibodyState &state) const
+  {
+    multibody_checkpoint::save(c, "state/", state);
+    multibody_checkpoint::save(c, "hht/matrix/", matrix_state);
+    c.put("hht/counters",
+          std::vector<double>{have_matrix ? 1.0 : 0.0,
+                              matrix_h,
+                              static_cast<double>(last_iterations),
+                              static_cast<double>(factorizations),
+                              static_cast<double>(iterations)});
+  }
+
+  void
+  MultibodyHHT::load(const Checkpoint &c, MultibodyState &state)
+  {
+    multibody_checkpoint::load(c, "state/", state);
+    const auto &k = c.get("hht/counters");
+    if (k.at(0) != 0.0)
+      {
+        // The kept iteration matrix, formed again where it was: the same matrix, bit for bit.
+        matrix_state = state; // the model's bodies
+        multibody_checkpoint::load(c, "hht/matrix/", matrix_state);
+        start_step(matrix_state);
+        build_matrix(matrix_state, k.at(1), matrix_state.a, matrix_state.lambda);
+      }
+    have_matrix     = k.at(0) != 0.0;
+    matrix_h        = k.at(1);
+    last_iterations = static_cast<unsigned int>(k.at(2));
+    factorizations  = static_cast<unsigned int>(k.at(3));
+    iterations      = static_cast<unsigned int>(k.at(4));
+  }
+
+  std::string
   MultibodyHHT::step(MultibodyState &s, const double h)
   {
     const unsigned int n = system.n_velocities(), m = system.n_constraints();
-    // [B^T lambda - Q] at the start of the step.
-    system.evaluate(s.time, s.q, s.v, eval);
-    F_n.reinit(n);
-    eval.B.Tvmult(F_n, s.lambda);
-    F_n -= eval.Q;
+    start_step(s);
 
     NewtonSolver::Parameters np;
     np.max_iterations = p.max_iterations;
@@ -196,7 +264,10 @@ namespace flexmbd
         const bool     fresh = attempt == 1 || !have_matrix || std::abs(matrix_h - h) > 1e-12 * h ||
                            last_iterations > 3;
         if (fresh)
-          build_matrix(s, h, a, lambda);
+          {
+            build_matrix(s, h, a, lambda);
+            matrix_state = s;
+          }
         // Converged when the estimated error of a, rho/(1 - rho) x the last correction (rho
         // its contraction; at least the correction itself), and the constraint violation at
         // the updated iterate are below the tolerance; failed when the corrections stop
@@ -247,6 +318,9 @@ namespace flexmbd
         };
         if (newton.solve(problem, n + m, true).converged)
           {
+            const std::string non_finite = non_finite_pose(s.time + h, q, v, a, lambda);
+            if (!non_finite.empty())
+              return non_finite;
             const double P0 = system.external_power(s.time, s.q, s.v);
             const double D0 = system.damping_power(s.v);
             s.q             = q;
@@ -256,7 +330,7 @@ namespace flexmbd
             s.time += h;
             s.external_work += 0.5 * h * (P0 + system.external_power(s.time, s.q, s.v));
             s.damping_dissipation += 0.5 * h * (D0 + system.damping_power(s.v));
-            return;
+            return "";
           }
         if (fresh)
           break;

@@ -2,6 +2,7 @@
 #include <flexmbd/multibody/multibody_hht_stepper.h>
 
 #include <cmath>
+#include <string>
 
 namespace flexmbd
 {
@@ -12,7 +13,16 @@ namespace flexmbd
     const unsigned int before = hht.n_iterations();
     try
       {
-        hht.step(state, std::abs(dt - fixed_step) <= 1e-9 * fixed_step ? fixed_step : dt);
+        const double      h = std::abs(dt - fixed_step) <= 1e-9 * fixed_step ? fixed_step : dt;
+        const std::string non_finite = hht.step(state, h);
+        if (!non_finite.empty())
+          {
+            report.success = false;
+            report.fatal   = true;
+            report.failure =
+                non_finite + " in the step to t = " + std::to_string(state.time + h) + " s";
+            return report;
+          }
       }
     catch (const SolverError &e)
       {

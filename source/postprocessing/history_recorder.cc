@@ -42,6 +42,21 @@ namespace flexmbd
   }
 
   void
+  HistoryRecorder::resume(const std::string  &file,
+                          const unsigned long bytes,
+                          const std::string  &note)
+  {
+    writer = std::make_unique<HistoryWriter>(file, bytes, note, names.size());
+    row.assign(names.size(), 0.0);
+  }
+
+  unsigned long
+  HistoryRecorder::bytes_written() const
+  {
+    return writer ? writer->size() : 0;
+  }
+
+  void
   HistoryRecorder::write_row()
   {
     for (const auto &g : groups)

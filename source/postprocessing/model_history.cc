@@ -1,3 +1,5 @@
+#include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
 #include <flexmbd/postprocessing/model_history.h>
 
 #include <cmath>
@@ -83,6 +85,28 @@ namespace flexmbd
   ModelHistory::open(const std::string &file, const std::vector<std::string> &provenance)
   {
     columns.open(file, provenance);
+  }
+
+  void
+  ModelHistory::resume(const std::string &file, const Checkpoint &c, const std::string &note)
+  {
+    const auto &angles = c.get("history/joint_angles");
+    check_input(angles.size() == joint_angles.size() &&
+                    c.text("history/columns") == text::join(columns.column_names(), ","),
+                "the checkpoint " + c.file() +
+                    " was written with other history columns (probes, stations, joints)");
+    joint_angles = angles;
+    last_time    = c.number("history/last_time");
+    columns.resume(file, static_cast<unsigned long>(c.number("history/bytes")), note);
+  }
+
+  void
+  ModelHistory::save(Checkpoint &c) const
+  {
+    c.put("history/bytes", static_cast<double>(columns.bytes_written()));
+    c.put("history/joint_angles", joint_angles);
+    c.put("history/last_time", last_time);
+    c.put_text("history/columns", text::join(columns.column_names(), ","));
   }
 
   void

@@ -1,6 +1,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
+#include <flexmbd/base/checkpoint.h>
 #include <flexmbd/postprocessing/vtu_writer.h>
 
 #include <filesystem>
@@ -100,23 +101,53 @@ namespace flexmbd
     data_out.add_data_vector(body, "body_id");
     data_out.build_patches(model.reference_mapping(), model.degree());
 
-    std::ostringstream name;
-    name << base << "/" << base << "_" << std::setw(5) << std::setfill('0') << record.size()
-         << ".vtu";
+    const std::string name = frame_name(record.size());
     // Each file is written whole and renamed into place, and a frame enters the PVD record
     // only once its file is complete: solution.pvd never lists a partial VTU file.
-    const std::string vtu_file = directory + "/" + name.str();
+    const std::string vtu_file = directory + "/" + name;
     {
       std::ofstream vtu(vtu_file + ".tmp");
       data_out.write_vtu(vtu);
     }
     std::filesystem::rename(vtu_file + ".tmp", vtu_file);
-    record.emplace_back(time, name.str());
+    record.emplace_back(time, name);
+    write_pvd();
+  }
+
+  std::string
+  VtuWriter::frame_name(const std::size_t index) const
+  {
+    std::ostringstream name;
+    name << base << "/" << base << "_" << std::setw(5) << std::setfill('0') << index << ".vtu";
+    return name.str();
+  }
+
+  void
+  VtuWriter::write_pvd() const
+  {
     const std::string pvd_file = directory + "/" + base + ".pvd";
     {
       std::ofstream pvd(pvd_file + ".tmp");
       DataOutBase::write_pvd_record(pvd, record);
     }
     std::filesystem::rename(pvd_file + ".tmp", pvd_file);
+  }
+
+  void
+  VtuWriter::save(Checkpoint &c) const
+  {
+    std::vector<double> times;
+    for (const auto &frame : record)
+      times.push_back(frame.first);
+    c.put("vtu/" + base + "/times", times);
+  }
+
+  void
+  VtuWriter::load(const Checkpoint &c)
+  {
+    record.clear();
+    for (const double t : c.get("vtu/" + base + "/times"))
+      record.emplace_back(t, frame_name(record.size()));
+    write_pvd(); // frames written after the checkpoint are no longer listed
   }
 } // namespace flexmbd

@@ -93,15 +93,6 @@ namespace flexmbd
       H5Fclose(id);
       return exists;
     }
-
-    std::string
-    join(const std::vector<std::string> &names)
-    {
-      std::string s;
-      for (const auto &n : names)
-        s += (s.empty() ? "" : ",") + n;
-      return s;
-    }
   } // namespace
 
   void
@@ -120,7 +111,7 @@ namespace flexmbd
       h5.set_attribute("degree", int(degree));
       h5.set_attribute("n_dofs", int(n_dofs));
       h5.set_attribute("n_normal_modes", int(n_normal));
-      h5.set_attribute("interfaces", join(interface_names));
+      h5.set_attribute("interfaces", text::join(interface_names));
       h5.write_dataset("interface_reference_points", points_to_matrix(reference_points));
       h5.write_dataset("interface_axes", points_to_matrix(axes));
       h5.write_dataset("interface_inplane_axes", points_to_matrix(inplane_axes));
@@ -136,7 +127,7 @@ namespace flexmbd
           T(k, i) = basis[k][i];
       h5.write_dataset("basis", T);
       h5.write_dataset("modal_damping_ratios", modal_damping);
-      h5.set_attribute("stations", join(station_names));
+      h5.set_attribute("stations", text::join(station_names));
       for (unsigned int s = 0; s < station_names.size(); ++s)
         h5.write_dataset("station_stress_" + station_names[s], station_stresses[s]);
     }

@@ -20,12 +20,32 @@ namespace flexmbd
   void
   LinearSolver::factorize(const dealii::SparseMatrix<double> &A)
   {
+    // A singular tangent (a mechanism, an inverted element) is the increment's failure, not
+    // the run's: the integrator cuts back.
+    try
+      {
+        factorize_matrix(A);
+      }
+    catch (const dealii::ExceptionBase &)
+      {
+        throw SolverError("Linear solver: the tangent could not be factorized (" + parameters.type +
+                          ": singular?)");
+      }
+  }
+
+  void
+  LinearSolver::factorize_matrix(const dealii::SparseMatrix<double> &A)
+  {
     matrix = &A;
     ++factorization_count;
     if (parameters.type == "UMFPACK")
       umfpack.factorize(A);
     else
       {
+        // A new Trilinos matrix every time: reinit() into an existing one keeps its earlier
+        // pattern, so the factors would depend on the matrices factorized before (and a run
+        // restarted from a checkpoint would not continue bit for bit).
+        trilinos_matrix.clear();
         trilinos_matrix.reinit(A);
         if (parameters.type == "KLU")
           {

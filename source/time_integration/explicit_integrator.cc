@@ -1,5 +1,8 @@
+#include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/time_integration/explicit_integrator.h>
+#include <flexmbd/time_integration/state_checkpoint.h>
+#include <flexmbd/time_integration/state_guard.h>
 
 #include <cmath>
 #include <sstream>
@@ -176,8 +179,13 @@ namespace flexmbd
     e.joint    = f1.joint_energy;
 
     // The guard: an unstable increment makes the highest mode grow without any work put in.
-    const double scale = std::max(largest_energy, std::abs(e.external_work));
-    const double error = std::abs(e.total() - initial_total); // E_total is conserved, not 0
+    const double      scale = std::max(largest_energy, std::abs(e.external_work));
+    const double      error = std::abs(e.total() - initial_total); // E_total is conserved, not 0
+    const std::string non_finite = non_finite_state(
+        t_new, {{"displacement", &u_new}, {"velocity", &v_new}, {"acceleration", &a_new}});
+    if (!non_finite.empty())
+      throw SolverError("at t = " + std::to_string(t_new) + " s " + non_finite +
+                        " (the state at t = " + std::to_string(state.time) + " s is kept)");
     if (!std::isfinite(e.kinetic) || !std::isfinite(e.internal) || !std::isfinite(error))
       throw SolverError("at t = " + std::to_string(state.time) +
                         " s the explicit solution is not finite (NaN or overflow); the "
@@ -203,5 +211,43 @@ namespace flexmbd
     state.a.swap(a_new);
     std::swap(forces_old, forces_new);
     reactions_old.swap(reactions_new);
+  }
+
+  void
+  ExplicitIntegrator::save(Checkpoint &c, const State &state) const
+  {
+    state_checkpoint::save(c, "state/", state);
+    state_checkpoint::save(c, "explicit/forces/", forces_old);
+    state_checkpoint::save(c, "explicit/", energy);
+    c.put("explicit/reactions", reactions_old);
+    c.put("explicit/guard",
+          std::vector<double>{largest_energy, initial_total, static_cast<double>(n_steps)});
+    c.put("explicit/stable_increment",
+          std::vector<double>{dt_critical,
+                              damping_ratio,
+                              estimate.global,
+                              estimate.element,
+                              estimate.couplings,
+                              estimate.damping});
+  }
+
+  void
+  ExplicitIntegrator::load(const Checkpoint &c, State &state)
+  {
+    state_checkpoint::load(c, "state/", state, system.n_dofs());
+    state_checkpoint::load(c, "explicit/forces/", forces_old);
+    state_checkpoint::load(c, "explicit/", energy);
+    c.get("explicit/reactions", reactions_old);
+    const auto &g      = c.get("explicit/guard");
+    largest_energy     = g.at(0);
+    initial_total      = g.at(1);
+    n_steps            = static_cast<unsigned int>(g.at(2));
+    const auto &s      = c.get("explicit/stable_increment");
+    dt_critical        = s.at(0);
+    damping_ratio      = s.at(1);
+    estimate.global    = s.at(2);
+    estimate.element   = s.at(3);
+    estimate.couplings = s.at(4);
+    estimate.damping   = s.at(5);
   }
 } // namespace flexmbd

@@ -1,3 +1,4 @@
+#include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/time_integration/explicit_stepper.h>
@@ -43,5 +44,25 @@ namespace flexmbd
           report.next_increment = integrator.stable_increment();
       }
     return report;
+  }
+
+  void
+  ExplicitStepper::save(Checkpoint &checkpoint) const
+  {
+    integrator.save(checkpoint, state);
+    checkpoint.put("explicit/stepper",
+                   std::vector<double>{static_cast<double>(increments),
+                                       static_cast<double>(refreshes),
+                                       min_critical});
+  }
+
+  void
+  ExplicitStepper::load(const Checkpoint &checkpoint)
+  {
+    integrator.load(checkpoint, state);
+    const auto &s = checkpoint.get("explicit/stepper");
+    increments    = static_cast<unsigned int>(s.at(0));
+    refreshes     = static_cast<unsigned int>(s.at(1));
+    min_critical  = s.at(2);
   }
 } // namespace flexmbd

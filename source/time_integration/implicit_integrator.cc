@@ -1,5 +1,8 @@
+#include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/time_integration/implicit_integrator.h>
+#include <flexmbd/time_integration/state_checkpoint.h>
+#include <flexmbd/time_integration/state_guard.h>
 
 #include <cmath>
 #include <sstream>
@@ -95,6 +98,7 @@ namespace flexmbd
         const TangentCoefficients mass_only{1.0, 0.0, 0.0};
         system.evaluate(state.time, state.u, state.v, forces_old, &mass_only);
         last_coefficients = mass_only;
+        tangent_point     = {state.time, state.u, state.v};
         Vector<double> rhs(forces_old.external);
         rhs -= forces_old.internal;
         rhs -= forces_old.damping;
@@ -167,6 +171,8 @@ namespace flexmbd
     NewtonSolver::Problem problem;
     problem.residual = [&](Vector<double> &residual, const bool assemble_tangent) {
       system.evaluate(t_new, u, v, forces, assemble_tangent ? &coefficients : nullptr);
+      if (assemble_tangent)
+        tangent_point = {t_new, u, v};
       double scale = 0.0;
       if (static_analysis)
         {
@@ -237,6 +243,10 @@ namespace flexmbd
         if (result.error > error_tolerance)
           return result;
       }
+    result.non_finite =
+        non_finite_state(t_new, {{"displacement", &u}, {"velocity", &v}, {"acceleration", &a}});
+    if (!result.non_finite.empty())
+      return result;
     result.accepted = true;
 
     // Energy account over the increment, trapezoidal rule (theory Eq. 20).
@@ -266,5 +276,42 @@ namespace flexmbd
     forces_old    = forces;
     reactions_old = reactions_new;
     return result;
+  }
+
+  void
+  ImplicitIntegrator::save(Checkpoint &c, const State &state) const
+  {
+    state_checkpoint::save(c, "state/", state);
+    state_checkpoint::save(c, "implicit/forces/", forces_old);
+    state_checkpoint::save(c, "implicit/", energy);
+    c.put("implicit/reactions", reactions_old);
+    c.put("implicit/tangent/coefficients",
+          std::vector<double>{
+              last_coefficients.mass, last_coefficients.damping, last_coefficients.stiffness});
+    c.put("implicit/tangent/time", tangent_point.time);
+    c.put("implicit/tangent/u", tangent_point.u);
+    c.put("implicit/tangent/v", tangent_point.v);
+  }
+
+  void
+  ImplicitIntegrator::load(const Checkpoint &c, State &state)
+  {
+    state_checkpoint::load(c, "state/", state, system.n_dofs());
+    state_checkpoint::load(c, "implicit/forces/", forces_old);
+    state_checkpoint::load(c, "implicit/", energy);
+    c.get("implicit/reactions", reactions_old);
+    const auto &k      = c.get("implicit/tangent/coefficients");
+    last_coefficients  = {k.at(0), k.at(1), k.at(2)};
+    tangent_point.time = c.number("implicit/tangent/time");
+    c.get("implicit/tangent/u", tangent_point.u);
+    c.get("implicit/tangent/v", tangent_point.v);
+    if (last_coefficients.mass >= 0.0 && tangent_point.u.size() == system.n_dofs())
+      {
+        // The kept tangent, formed again at the same point: the same matrix, bit for bit.
+        SystemForces scratch;
+        scratch.reinit(system.n_dofs());
+        system.evaluate(
+            tangent_point.time, tangent_point.u, tangent_point.v, scratch, &last_coefficients);
+      }
   }
 } // namespace flexmbd

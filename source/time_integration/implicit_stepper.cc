@@ -23,6 +23,14 @@ namespace flexmbd
         state, dt, p.automatic ? p.error_tolerance : std::numeric_limits<double>::infinity());
     StepReport report;
     report.iterations = result.iterations;
+    if (!result.non_finite.empty())
+      {
+        report.success = false;
+        report.fatal   = true;
+        report.failure = result.non_finite +
+                         " in the increment to t = " + std::to_string(state.time + dt) + " s";
+        return report;
+      }
     if (!result.accepted)
       {
         std::ostringstream why;
@@ -57,5 +65,17 @@ namespace flexmbd
     else if (!p.automatic && wanted < p.fixed_increment * (1.0 - 1e-9))
       report.next_increment = increment_back_to_grid(state.time, wanted, p.fixed_increment);
     return report;
+  }
+
+  void
+  ImplicitStepper::save(Checkpoint &checkpoint) const
+  {
+    integrator.save(checkpoint, state);
+  }
+
+  void
+  ImplicitStepper::load(const Checkpoint &checkpoint)
+  {
+    integrator.load(checkpoint, state);
   }
 } // namespace flexmbd

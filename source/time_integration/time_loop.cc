@@ -1,4 +1,6 @@
+#include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/interruption.h>
 #include <flexmbd/base/time_control.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/time_integration/time_loop.h>
@@ -6,7 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <iomanip>
+#include <sstream>
 #include <string>
 
 namespace flexmbd
@@ -26,33 +31,117 @@ namespace flexmbd
   {
   }
 
-  void
-  TimeLoop::run(TimeStepper &stepper, const std::function<void()> &write_output)
+  namespace
   {
-    start                   = std::chrono::steady_clock::now();
-    const auto timed_output = [&]() {
+    /**
+     * Test hook: FLEXMBD_TEST_SIGNAL_AT_INCREMENT = N (or N:INT, N:TWICE) sends this process
+     * SIGTERM (SIGINT; twice) after increment N, so the tests interrupt a run at a known increment
+     * through the real signal path (doc/outputs.md).
+     */
+    struct SignalHook
+    {
+      unsigned int increment = 0; ///< 0: off
+      int          signal    = SIGTERM;
+      bool         twice     = false; ///< N:TWICE: a second signal at once (ends the process)
+
+      SignalHook()
+      {
+        const char *hook = std::getenv("FLEXMBD_TEST_SIGNAL_AT_INCREMENT");
+        if (hook == nullptr)
+          return;
+        const std::string h(hook);
+        increment = static_cast<unsigned int>(std::strtoul(h.c_str(), nullptr, 10));
+        if (h.find(":INT") != std::string::npos)
+          signal = SIGINT;
+        twice = h.find(":TWICE") != std::string::npos;
+      }
+    };
+  } // namespace
+
+  void
+  TimeLoop::write_checkpoint(const TimeControl &time_control, const TimeStepper &stepper)
+  {
+    if (checkpointing == nullptr)
+      return;
+    Checkpoint c;
+    time_control.save(c, "loop/");
+    c.put("loop/cutbacks", cutbacks);
+    c.put("loop/iterations", total_iterations);
+    c.put("loop/max_iterations", max_iterations);
+    stepper.save(c);
+    checkpointing->save(c);
+    checkpoint_file      = c.write(checkpointing->directory, time_control.n_increments());
+    last_checkpoint_wall = seconds_since(start);
+  }
+
+  void
+  TimeLoop::run(TimeStepper                 &stepper,
+                const std::function<void()> &write_output,
+                const Checkpointing         *checkpointing_,
+                const Checkpoint            *restart)
+  {
+    checkpointing = checkpointing_;
+    start         = std::chrono::steady_clock::now();
+    const InterruptionGuard signals;
+    const SignalHook        hook;
+    const auto              timed_output = [&]() {
       const auto t0 = std::chrono::steady_clock::now();
       write_output();
       output_wall += seconds_since(t0);
     };
-    timed_output();
     TimeControl time_control(p.end_time, p.initial_increment, p.output_interval);
+    if (restart)
+      {
+        time_control.load(*restart, "loop/");
+        cutbacks         = static_cast<unsigned int>(restart->number("loop/cutbacks"));
+        total_iterations = static_cast<unsigned int>(restart->number("loop/iterations"));
+        max_iterations   = static_cast<unsigned int>(restart->number("loop/max_iterations"));
+        stepper.load(*restart);
+        current_time = time_control.time();
+        increments   = time_control.n_increments();
+        out << "  restarted at t = " << current_time << " s, increment " << increments << " (from "
+            << restart->file() << ")\n";
+      }
+    else
+      timed_output();
+    // A failure, once the state is saved as the last good one, ends the run.
+    const auto stop = [&](const std::string &why) {
+      write_checkpoint(time_control, stepper);
+      throw SolverError(why);
+    };
     while (!time_control.is_finished())
       {
-        const double     dt     = time_control.next_increment();
-        const StepReport report = stepper.step(dt, time_control.wanted());
+        if (const int signal = InterruptionGuard::pending())
+          {
+            write_checkpoint(time_control, stepper);
+            std::ostringstream why;
+            why << "interrupted by " << signal_name(signal) << " at t = " << time_control.time()
+                << " s after " << time_control.n_increments() << " increments; checkpoint "
+                << checkpoint_file;
+            throw Interrupted(signal, why.str());
+          }
+        const double dt = time_control.next_increment();
+        StepReport   report;
+        try
+          {
+            report = stepper.step(dt, time_control.wanted());
+          }
+        catch (const SolverError &e)
+          {
+            stop(e.what()); // the state is the last accepted one
+          }
         if (!report.success)
           {
             const std::string at = "at t = " + std::to_string(time_control.time()) + " s";
-            if (report.next_increment <= 0.0)
-              throw SolverError(at + ", " + report.failure + " with an increment of " +
-                                std::to_string(dt) + " s");
+            if (report.fatal || report.next_increment <= 0.0)
+              stop(at + ", " + report.failure + " with an increment of " + std::to_string(dt) +
+                   " s");
             ++cutbacks;
             out << "  cutback at t = " << time_control.time() << " s: " << report.failure << "; dt "
                 << dt << " -> " << report.next_increment << " s\n";
             if (report.next_increment < p.minimum_increment)
-              throw SolverError(at + " the increment fell below the minimum increment (" +
-                                std::to_string(p.minimum_increment) + " s): " + report.failure);
+              stop(at + " the increment fell below the minimum increment (" +
+                   std::to_string(p.minimum_increment) + " s): " + report.failure);
             time_control.set_wanted_increment(report.next_increment);
             continue;
           }
@@ -68,9 +157,16 @@ namespace flexmbd
             timed_output();
             report_progress(dt, report, time_control.is_finished());
           }
+        if (hook.increment == increments)
+          for (int k = 0; k < (hook.twice ? 2 : 1); ++k)
+            std::raise(hook.signal);
+        if (p.checkpoint_interval > 0.0 &&
+            seconds_since(start) - last_checkpoint_wall >= p.checkpoint_interval)
+          write_checkpoint(time_control, stepper);
       }
     current_time = time_control.time();
-    loop_wall    = seconds_since(start);
+    write_checkpoint(time_control, stepper);
+    loop_wall = seconds_since(start);
   }
 
   void

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <flexmbd/app/restart.h>
+
 #include <ostream>
 
 namespace flexmbd
@@ -20,8 +22,9 @@ namespace flexmbd
     virtual void
     print_summary(std::ostream &out) const = 0;
 
-    /** Solve, writing the outputs to the output directory. */
+    /** Solve, writing the outputs to the output directory; with options.restart, continue
+     *  from the newest checkpoint there (a transient analysis; the others refuse). */
     virtual void
-    run() = 0;
+    run(const RunOptions &options) = 0;
   };
 } // namespace flexmbd

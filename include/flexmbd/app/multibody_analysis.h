@@ -8,6 +8,7 @@
 #include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/app/parameters/reduction_parameters.h>
 #include <flexmbd/app/parameters/time_integration_parameters.h>
+#include <flexmbd/app/restart.h>
 #include <flexmbd/joints/attachment.h>
 #include <flexmbd/multibody/multibody_bdf.h>
 #include <flexmbd/multibody/multibody_state.h>
@@ -15,6 +16,7 @@
 #include <flexmbd/postprocessing/multibody_history_source.h>
 #include <flexmbd/postprocessing/run_info.h>
 #include <flexmbd/rom/reduced_model.h>
+#include <flexmbd/time_integration/time_loop.h>
 
 #include <map>
 #include <memory>
@@ -43,7 +45,7 @@ namespace flexmbd
     print_summary(std::ostream &out) const override;
 
     void
-    run() override;
+    run(const RunOptions &options) override;
 
   private:
     /** A face the multibody model attaches to, with the entry that first named it. */
@@ -95,7 +97,14 @@ namespace flexmbd
     initial_state() const;
     /** HHT on the TimeLoop or IDA; @p write_output at the output times. */
     void
-    integrate(MultibodyState &state, RunInfo &info, const std::function<void()> &write_output);
+    integrate(MultibodyState                &state,
+              RunInfo                       &info,
+              const std::function<void()>   &write_output,
+              const TimeLoop::Checkpointing &checkpointing,
+              const Checkpoint              *restart_from);
+    /** What a checkpoint of this model must match. */
+    restart::Identity
+    identity() const;
 
     const ModelInput         &input;
     std::ostream             &out;
@@ -104,6 +113,7 @@ namespace flexmbd
     ReductionParameters       reduction; ///< shift and modal damping of the bodies reduced here
     double                    redundancy_tolerance = 1e-9; ///< Multibody/Redundancy tolerance
     double                    hht_tolerance        = 1e-9; ///< Multibody/Newton tolerance
+    unsigned int              hht_max_iterations   = 10;   ///< Multibody/Maximum iterations
     MultibodyBDF::Parameters  bdf_parameters;              ///< subsection Multibody
     const OutputParameters   &output;                      ///< the FE model's
     bool                      bdf;

@@ -32,7 +32,7 @@ namespace flexmbd
     print_summary(std::ostream &out) const override;
 
     void
-    run() override;
+    run(const RunOptions &options) override;
 
   private:
     const ModelInput                        &input;

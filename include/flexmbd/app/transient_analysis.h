@@ -8,6 +8,7 @@
 #include <flexmbd/app/parameters/newton_parameters.h>
 #include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/app/parameters/time_integration_parameters.h>
+#include <flexmbd/app/restart.h>
 #include <flexmbd/body/internal_force_operator.h>
 #include <flexmbd/postprocessing/fe_history_source.h>
 #include <flexmbd/postprocessing/frame_schedule.h>
@@ -42,7 +43,7 @@ namespace flexmbd
     print_summary(std::ostream &out) const override;
 
     void
-    run() override;
+    run(const RunOptions &options) override;
 
   private:
     /** The history columns and their source (probes, chords, stations located). */
@@ -56,10 +57,13 @@ namespace flexmbd
     parse_explicit();
     TimeLoop::Parameters
     loop_parameters(double initial_increment, double minimum_increment) const;
+    /** What a checkpoint of this model must match. */
+    restart::Identity
+    identity() const;
     void
-    run_implicit(RunInfo &info);
+    run_implicit(RunInfo &info, const Checkpoint *restart_from);
     void
-    run_explicit(RunInfo &info);
+    run_explicit(RunInfo &info, const Checkpoint *restart_from);
 
     const ModelInput         &input;
     std::ostream             &out;
@@ -82,5 +86,6 @@ namespace flexmbd
     std::unique_ptr<ModelHistory>    history;
     std::unique_ptr<VtuWriter>       vtu;
     FrameSchedule                    frames;
+    TimeLoop::Checkpointing          checkpointing;
   };
 } // namespace flexmbd

@@ -11,6 +11,10 @@ namespace flexmbd::text
   std::vector<std::string>
   split(const std::string &s, char separator = ',');
 
+  /** The @p pieces with @p separator between them. */
+  std::string
+  join(const std::vector<std::string> &pieces, const std::string &separator = ",");
+
   /** @p s without leading and trailing white space. */
   std::string
   trim(const std::string &s);

@@ -1,7 +1,11 @@
 #pragma once
 
+#include <string>
+
 namespace flexmbd
 {
+  class Checkpoint;
+
   /**
    * Owns simulated time, the current increment and when output is due (Lethe's
    * SimulationControl). The main loop reads `while (!time_control.is_finished()) ...`.
@@ -52,6 +56,13 @@ namespace flexmbd
     {
       return increment_count;
     }
+
+    /** Time, increment count, wanted increment and output times, under @p prefix. The end time
+     *  is the input's: a restart may go on to a later one. */
+    void
+    save(Checkpoint &checkpoint, const std::string &prefix) const;
+    void
+    load(const Checkpoint &checkpoint, const std::string &prefix);
 
   private:
     double       end_time;

@@ -5,8 +5,12 @@
 #include <flexmbd/multibody/multibody_state.h>
 #include <flexmbd/multibody/multibody_system.h>
 
+#include <string>
+
 namespace flexmbd
 {
+  class Checkpoint;
+
   /**
    * HHT-alpha for the index-3 multibody DAE, as Adams' HHT integrator does it (Negrut et al.,
    * J. Comput. Nonlinear Dynam. 2 (2007) 73-85), with the rotations updated on SO(3) (Arnold &
@@ -42,9 +46,20 @@ namespace flexmbd
     double
     initialize(MultibodyState &state) const;
 
-    /** Advance by @p h; throws SolverError (state unchanged) when Newton fails. */
-    void
+    /**
+     * Advance by @p h; throws SolverError (state unchanged) when Newton fails. Returns "" or,
+     * when the converged state is not finite, what is not (the state is then unchanged).
+     */
+    std::string
     step(MultibodyState &state, double h);
+
+    /** @p state and what the next steps depend on: the state at which the kept iteration
+     *  matrix was formed, its step, the counters. */
+    void
+    save(Checkpoint &checkpoint, const MultibodyState &state) const;
+    /** After initialize(): take them back, and form the kept matrix again where it was. */
+    void
+    load(const Checkpoint &checkpoint, MultibodyState &state);
 
     unsigned int
     n_factorizations() const
@@ -58,6 +73,16 @@ namespace flexmbd
     }
 
   private:
+    /** F_n = [B^T lambda - Q] at the start of a step from @p s. */
+    void
+    start_step(const MultibodyState &s);
+    /** The NaN/Inf guard on a converged step's state. */
+    std::string
+    non_finite_pose(double                 t,
+                    std::vector<BodyPose> &q,
+                    Vector<double>        &v,
+                    Vector<double>        &a,
+                    Vector<double>        &lambda) const;
     /** The residual at (a, lambda) of a step from @p s; fills the trial q and v. */
     void
     residual(const MultibodyState  &s,
@@ -81,7 +106,8 @@ namespace flexmbd
     double                           matrix_h        = 0.0;
     unsigned int                     last_iterations = 0;
     unsigned int                     factorizations = 0, iterations = 0;
-    Vector<double>                   F_n; ///< [B^T lambda - Q] at the last accepted state
+    Vector<double>                   F_n;          ///< [B^T lambda - Q] at the last accepted state
+    MultibodyState                   matrix_state; ///< the start of the step that formed S
     MultibodySystem::Evaluation      eval;
   };
 } // namespace flexmbd

@@ -24,6 +24,16 @@ namespace flexmbd
 
     StepReport
     step(double dt, double wanted) override;
+    void
+    save(Checkpoint &checkpoint) const override
+    {
+      hht.save(checkpoint, state);
+    }
+    void
+    load(const Checkpoint &checkpoint) override
+    {
+      hht.load(checkpoint, state);
+    }
 
   private:
     MultibodyHHT   &hht;

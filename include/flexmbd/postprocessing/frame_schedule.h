@@ -22,6 +22,18 @@ namespace flexmbd
       return true;
     }
 
+    /** The time the next frame is due (s); a restart sets it back. */
+    double
+    next_time() const
+    {
+      return next;
+    }
+    void
+    set_next_time(const double t)
+    {
+      next = t;
+    }
+
   private:
     double interval;
     double next = 0.0;

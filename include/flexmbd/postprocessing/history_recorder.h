@@ -35,6 +35,14 @@ namespace flexmbd
     void
     open(const std::string &file, const std::vector<std::string> &provenance);
 
+    /** Continue @p file from a checkpoint: keep its first @p bytes, append `# @p note`. */
+    void
+    resume(const std::string &file, unsigned long bytes, const std::string &note);
+
+    /** Bytes written to the file so far (0 before open). */
+    unsigned long
+    bytes_written() const;
+
     /** Evaluate every column and append one row; a value that is not finite throws a
      *  SolverError naming the column and the time, and the row is not written. */
     void

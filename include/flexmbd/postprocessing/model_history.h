@@ -1,5 +1,6 @@
 #pragma once
 
+#include <flexmbd/base/checkpoint.h>
 #include <flexmbd/postprocessing/history_recorder.h>
 #include <flexmbd/postprocessing/history_source.h>
 
@@ -35,6 +36,14 @@ namespace flexmbd
     /** Write the header to @p file. */
     void
     open(const std::string &file, const std::vector<std::string> &provenance);
+
+    /** Continue @p file from @p checkpoint (a restart): rows after it are dropped, the
+     *  unwrapped joint angles taken back; `# @p note` is appended. */
+    void
+    resume(const std::string &file, const Checkpoint &checkpoint, const std::string &note);
+    /** What the next rows depend on: the file's length, the unwrapped angles, the last time. */
+    void
+    save(Checkpoint &checkpoint) const;
 
     /** One row at the source's current state. */
     void

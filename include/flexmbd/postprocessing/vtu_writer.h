@@ -10,6 +10,8 @@
 
 namespace flexmbd
 {
+  class Checkpoint;
+
   /**
    * The ParaView series: solution/solution_NNNNN.vtu on the reference mesh with the
    * displacement vector (Warp By Vector shows the deformed shape), velocity, Cauchy stress,
@@ -27,6 +29,13 @@ namespace flexmbd
     void
     write(double time, const dealii::Vector<double> &u, const dealii::Vector<double> &v);
 
+    /** The frames written so far (their times). */
+    void
+    save(Checkpoint &checkpoint) const;
+    /** A restart: the frames of the checkpoint; solution.pvd lists them again, no later one. */
+    void
+    load(const Checkpoint &checkpoint);
+
     unsigned int
     n_frames() const
     {
@@ -34,6 +43,13 @@ namespace flexmbd
     }
 
   private:
+    /** BASE/BASE_NNNNN.vtu of frame @p index. */
+    std::string
+    frame_name(std::size_t index) const;
+    /** solution.pvd, written whole and renamed. */
+    void
+    write_pvd() const;
+
     const SolidModel                           &model;
     std::string                                 directory;
     std::string                                 base;

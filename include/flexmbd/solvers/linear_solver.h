@@ -52,10 +52,12 @@ namespace flexmbd
     }
 
   private:
-    Parameters                                                 parameters;
-    const dealii::SparseMatrix<double>                        *matrix = nullptr;
-    dealii::SparseDirectUMFPACK                                umfpack;
-    dealii::TrilinosWrappers::SparseMatrix                     trilinos_matrix;
+    void
+                                           factorize_matrix(const dealii::SparseMatrix<double> &A);
+    Parameters                             parameters;
+    const dealii::SparseMatrix<double>    *matrix = nullptr;
+    dealii::SparseDirectUMFPACK            umfpack;
+    dealii::TrilinosWrappers::SparseMatrix trilinos_matrix;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
     dealii::SolverControl                                      direct_control;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect>    klu; ///< factors kept

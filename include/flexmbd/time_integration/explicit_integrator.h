@@ -9,6 +9,8 @@
 
 namespace flexmbd
 {
+  class Checkpoint;
+
   /**
    * Explicit central differences with a lumped mass (the thesis' Table 5, Belytschko's form;
    * doc/theory.md, Sec. 7):
@@ -73,6 +75,14 @@ namespace flexmbd
     {
       return energy;
     }
+
+    /** @p state and the integrator's history (forces and reactions of the last state, the
+     *  energies and the guard's scales, the last stable-increment estimate). */
+    void
+    save(Checkpoint &checkpoint, const State &state) const;
+    /** After initialize(): take them back. */
+    void
+    load(const Checkpoint &checkpoint, State &state);
 
     /** One line with the scheme and the stable increment. */
     std::string

@@ -25,6 +25,10 @@ namespace flexmbd
 
     StepReport
     step(double dt, double wanted) override;
+    void
+    save(Checkpoint &checkpoint) const override;
+    void
+    load(const Checkpoint &checkpoint) override;
 
     unsigned int
     n_refreshes() const

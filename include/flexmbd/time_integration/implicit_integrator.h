@@ -9,6 +9,8 @@
 
 namespace flexmbd
 {
+  class Checkpoint;
+
   /**
    * Implicit direct integration of a SecondOrderSystem: HHT-alpha in Abaqus' convention
    * (alpha in [-1/3, 0], beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha), Newmark with free
@@ -42,6 +44,7 @@ namespace flexmbd
       bool         accepted   = false; ///< converged and within the error tolerance
       unsigned int iterations = 0;
       double       error      = 0.0; ///< local displacement error estimate, max norm
+      std::string  non_finite;       ///< the guard: what in the new state is not finite
     };
 
     ImplicitIntegrator(const Parameters               &parameters,
@@ -65,6 +68,15 @@ namespace flexmbd
     {
       return energy;
     }
+
+    /** @p state and the integrator's history (forces and reactions of the last accepted state,
+     *  the energies, where the system's kept tangent was formed). */
+    void
+    save(Checkpoint &checkpoint, const State &state) const;
+    /** After initialize(): take them back, and form the kept tangent again where it was. */
+    void
+    load(const Checkpoint &checkpoint, State &state);
+
     double
     alpha() const
     {
@@ -109,5 +121,12 @@ namespace flexmbd
     TangentCoefficients last_coefficients{-1.0, -1.0, -1.0}; ///< of the system's factorization
     Vector<double>      reactions_old;
     Energies            energy;
+    /** Where the system's last tangent was formed: a kept tangent (modified Newton) depends
+     *  on it, so a restart forms it again there. */
+    struct TangentPoint
+    {
+      double         time = 0.0;
+      Vector<double> u, v;
+    } tangent_point;
   };
 } // namespace flexmbd

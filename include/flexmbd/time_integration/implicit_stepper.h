@@ -28,6 +28,10 @@ namespace flexmbd
 
     StepReport
     step(double dt, double wanted) override;
+    void
+    save(Checkpoint &checkpoint) const override;
+    void
+    load(const Checkpoint &checkpoint) override;
 
   private:
     ImplicitIntegrator &integrator;

@@ -4,6 +4,8 @@
 
 namespace flexmbd
 {
+  class Checkpoint;
+
   /**
    * After a cutback of a fixed-increment scheme: the increment that walks back to the fixed
    * grid t = k @p fixed, at most doubling @p current, from the time @p t reached.
@@ -20,6 +22,8 @@ namespace flexmbd
     /** On success: the increment wanted next (0: unchanged). On failure: the increment to
      *  retry with (a cutback), or 0 when no smaller increment can help. */
     double next_increment = 0.0;
+    /** A failure no cutback may cure (a state that is not finite): the run stops. */
+    bool fatal = false;
   };
 
   /**
@@ -41,5 +45,16 @@ namespace flexmbd
      */
     virtual StepReport
     step(double dt, double wanted) = 0;
+
+    /**
+     * Everything the next increments depend on (the state, the integrator's history, the
+     * decisions it keeps, such as the point at which its kept iteration matrix was formed),
+     * so that a run restarted from it continues bit for bit (doc/outputs.md).
+     */
+    virtual void
+    save(Checkpoint &checkpoint) const = 0;
+    /** Take the state back from @p checkpoint, after the stepper was set up as for t = 0. */
+    virtual void
+    load(const Checkpoint &checkpoint) = 0;
   };
 } // namespace flexmbd

@@ -30,6 +30,14 @@ namespace flexmbd
                       "0",
                       Patterns::Double(0),
                       "Wall seconds between progress lines; 0: one line per output row.");
+    prm.declare_entry("Checkpoint interval",
+                      "600",
+                      Patterns::Double(0),
+                      "Wall seconds between checkpoints of a transient run (OUTPUT_DIRECTORY/"
+                      "checkpoints/, the newest two kept; `flexmbd run FILE.prm --restart` "
+                      "continues from the newest). A checkpoint is also written at the end, "
+                      "when the run fails (the last good state) and on SIGINT/SIGTERM. 0: only "
+                      "then.");
     prm.leave_subsection();
   }
 
@@ -41,5 +49,6 @@ namespace flexmbd
     output_interval     = input.get_double(s + "Output interval");
     vtu_interval        = input.get_double(s + "VTU interval");
     progress_interval   = input.get_double(s + "Progress interval");
+    checkpoint_interval = input.get_double(s + "Checkpoint interval");
   }
 } // namespace flexmbd

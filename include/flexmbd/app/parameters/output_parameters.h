@@ -16,9 +16,10 @@ namespace flexmbd
   struct OutputParameters
   {
     std::string directory         = "output";
-    double      output_interval   = 0.0; ///< s between history rows; 0: every increment
-    double      vtu_interval      = 0.0; ///< s between VTU frames; 0: none
-    double      progress_interval = 0.0; ///< wall s between progress lines; 0: every row
+    double      output_interval   = 0.0;   ///< s between history rows; 0: every increment
+    double      vtu_interval      = 0.0;   ///< s between VTU frames; 0: none
+    double      progress_interval = 0.0;   ///< wall s between progress lines; 0: every row
+    double checkpoint_interval    = 600.0; ///< wall s between checkpoints; 0: end, failure, signal
 
     static void
     declare(dealii::ParameterHandler &prm);

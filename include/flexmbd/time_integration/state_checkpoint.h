@@ -1,0 +1,33 @@
+#pragma once
+
+#include <flexmbd/base/checkpoint.h>
+#include <flexmbd/time_integration/integration_state.h>
+#include <flexmbd/time_integration/second_order_system.h>
+
+#include <string>
+
+namespace flexmbd
+{
+  /** The parts of an integrator's state in a Checkpoint, each under @p prefix. */
+  namespace state_checkpoint
+  {
+    void
+    save(Checkpoint &c, const std::string &prefix, const IntegrationState &state);
+    /** An InputError when the checkpoint's state has not @p n_dofs DoFs. */
+    void
+    load(const Checkpoint  &c,
+         const std::string &prefix,
+         IntegrationState  &state,
+         unsigned int       n_dofs);
+
+    void
+    save(Checkpoint &c, const std::string &prefix, const EnergyAccount &energy);
+    void
+    load(const Checkpoint &c, const std::string &prefix, EnergyAccount &energy);
+
+    void
+    save(Checkpoint &c, const std::string &prefix, const SystemForces &forces);
+    void
+    load(const Checkpoint &c, const std::string &prefix, SystemForces &forces);
+  } // namespace state_checkpoint
+} // namespace flexmbd
