@@ -5,6 +5,7 @@
 #include <flexmbd/app/finite_element_model.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
+#include <flexmbd/loads/function_amplitude.h>
 #include <flexmbd/materials/neo_hooke.h>
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 #include <flexmbd/mesh/gmsh_mesher.h>
@@ -145,6 +146,15 @@ namespace flexmbd
                 a.end_value);
           else if (a.type == "Table")
             amplitudes[a.name] = TableAmplitude::from_csv(a.table_file, ctx + "/Table file");
+          else if (a.type == "Function")
+            try
+              {
+                amplitudes[a.name] = std::make_shared<FunctionAmplitude>(a.expression, a.constants);
+              }
+            catch (const InputError &e)
+              {
+                throw InputError(ctx + "/Expression: " + e.what());
+              }
           else
             {
               auto sum = std::make_shared<SumAmplitude>();

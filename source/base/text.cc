@@ -1,6 +1,7 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -39,7 +40,22 @@ namespace flexmbd::text
     const double      value = std::strtod(t.c_str(), &end);
     check_input(!t.empty() && end != nullptr && *end == '\0',
                 what + ": '" + s + "' is not a number");
+    check_input(std::isfinite(value), what + ": '" + s + "' is not a finite number");
     return value;
+  }
+
+  std::map<std::string, double>
+  parse_assignments(const std::string &s, const std::string &what)
+  {
+    std::map<std::string, double> values;
+    for (const auto &pair : split(s))
+      {
+        const auto eq = pair.find('=');
+        check_input(eq != std::string::npos && eq > 0,
+                    what + ": expected name=value, got '" + pair + "'");
+        values[trim(pair.substr(0, eq))] = parse_double(pair.substr(eq + 1), what);
+      }
+    return values;
   }
 
   dealii::Tensor<1, 3>

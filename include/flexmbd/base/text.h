@@ -2,6 +2,7 @@
 
 #include <deal.II/base/tensor.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,17 @@ namespace flexmbd::text
   dealii::Tensor<1, 3>
   parse_point(const std::string &s, const std::string &what);
 
-  /** Parse a number, with @p what naming the entry in the error message. */
+  /**
+   * Parse a finite number, with @p what naming the entry in the error message: "nan", "inf"
+   * and overflowing values are refused, as they would only surface later as a NaN in a solve.
+   */
   double
   parse_double(const std::string &s, const std::string &what);
+
+  /**
+   * Parse comma-separated "name=value" pairs ("L=400, a=10") into a map; @p what names the
+   * entry in the error message.
+   */
+  std::map<std::string, double>
+  parse_assignments(const std::string &s, const std::string &what);
 } // namespace flexmbd::text

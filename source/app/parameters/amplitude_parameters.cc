@@ -13,12 +13,12 @@ namespace flexmbd
   {
     prm.declare_entry("Type",
                       "Constant",
-                      Patterns::Selection("Constant|Step|Smooth step|Table|Sum"),
+                      Patterns::Selection("Constant|Step|Smooth step|Table|Function|Sum"),
                       "Constant: A = Value. Step: 3x^2 - 2x^3 and Smooth step: "
                       "10x^3 - 15x^4 + 6x^5, with x = (t - Start time)/(End time - Start "
                       "time), from Start value to End value. Table: piecewise linear from a "
-                      "CSV file of 'time, value' rows. Sum: a linear combination of other "
-                      "amplitudes (Terms).");
+                      "CSV file of 'time, value' rows. Function: a formula of t (Expression). "
+                      "Sum: a linear combination of other amplitudes (Terms).");
     prm.declare_entry("Value", "1", Patterns::Double(), "Constant: the value.");
     prm.declare_entry("Start time", "0", Patterns::Double(), "Step, Smooth step: t0 (s).");
     prm.declare_entry("End time", "1", Patterns::Double(), "Step, Smooth step: t1 > t0 (s).");
@@ -29,6 +29,19 @@ namespace flexmbd
                       Patterns::Anything(),
                       "Table: CSV file of 'time, value' rows, times increasing; relative to "
                       "the .prm file. '#' lines and one header row are skipped.");
+    prm.declare_entry("Expression",
+                      "",
+                      Patterns::Anything(),
+                      "Function: A(t) in muparser syntax, with the time t, the constants pi "
+                      "and E and those of Constants, e.g. '0.5*(1-cos(2*pi*t/0.1))' or the sine "
+                      "sweep 'sin(2*pi*(f0 + 0.5*k*t)*t)'. Operators + - * / ^, functions sin "
+                      "cos tan exp log sqrt abs min max, and 'if(cond, a, b)' or 'cond ? a : "
+                      "b'. It must be a finite number at t = 0.");
+    prm.declare_entry("Constants",
+                      "",
+                      Patterns::Anything(),
+                      "Function: comma-separated 'name=value' constants used in Expression, "
+                      "e.g. 'f0=10, k=200'.");
     prm.declare_entry("Terms",
                       "",
                       Patterns::Anything(),
@@ -52,6 +65,14 @@ namespace flexmbd
       check_input(end_time > start_time, where + ": End time must be greater than Start time");
     if (type == "Table")
       check_input(!table_file.empty(), where + "/Table file: empty");
+    if (type == "Function")
+      {
+        constants = text::parse_assignments(input.get(s + "Constants"), where + "/Constants");
+        check_input(constants.count("t") == 0,
+                    where + "/Constants: 't' is the time and cannot be a constant");
+        expression = text::trim(input.get(s + "Expression"));
+        check_input(!expression.empty(), where + "/Expression: empty (give A(t), e.g. 'sin(t)')");
+      }
     if (type == "Sum")
       for (const auto &term : input.get_list(s + "Terms"))
         {

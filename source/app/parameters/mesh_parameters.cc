@@ -46,14 +46,9 @@ namespace flexmbd
     mesh_file                       = input.get_path(s + "Mesh file");
     geometry_parameters["n_along"]  = input.get_integer(s + "Elements along");
     geometry_parameters["n_across"] = input.get_integer(s + "Elements across");
-    for (const auto &pair : input.get_list(s + "Geometry parameters"))
-      {
-        const auto eq = pair.find('=');
-        check_input(eq != std::string::npos,
-                    where + "Geometry parameters: expected name=value, got '" + pair + "'");
-        geometry_parameters[text::trim(pair.substr(0, eq))] =
-            text::parse_double(pair.substr(eq + 1), where + "Geometry parameters");
-      }
+    for (const auto &[name, value] : text::parse_assignments(input.get(s + "Geometry parameters"),
+                                                             where + "Geometry parameters"))
+      geometry_parameters[name] = value;
     check_input(!mesh_file.empty() || !geometry_file.empty(),
                 input.file() + ": Mesh: give a Geometry file or a Mesh file");
   }

@@ -4,6 +4,7 @@
 
 #include <flexmbd/app/model_input.h>
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,10 +18,12 @@ namespace flexmbd
   struct AmplitudeParameters
   {
     std::string name;
-    std::string type; ///< Constant | Step | Smooth step | Table | Sum
+    std::string type; ///< Constant | Step | Smooth step | Table | Function | Sum
     double      value = 1.0, start_time = 0.0, end_time = 1.0, start_value = 0.0, end_value = 1.0;
-    std::string table_file;                            ///< path resolved against the .prm
-    std::vector<std::pair<double, std::string>> terms; ///< Sum: coefficient x amplitude
+    std::string table_file;                                ///< path resolved against the .prm
+    std::string expression;                                ///< Function: A(t)
+    std::map<std::string, double>               constants; ///< Function: named constants
+    std::vector<std::pair<double, std::string>> terms;     ///< Sum: coefficient x amplitude
 
     /** The entries of one such subsection (the caller enters it). */
     static void
