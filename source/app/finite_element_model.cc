@@ -49,6 +49,39 @@ namespace flexmbd
         }
       return f;
     }
+    /**
+     * Create the output folder @p folder (and its parents); an InputError names Output
+     * directory, and says so when a file stands where the folder should be.
+     */
+    void
+    create_output_folder(const std::string &file,
+                         const std::string &directory,
+                         const std::string &folder)
+    {
+      const std::string where = file + ": Output directory: ";
+      for (auto p = std::filesystem::path(folder); !p.empty(); p = p.parent_path())
+        {
+          std::error_code error;
+          if (std::filesystem::exists(p, error))
+            {
+              check_input(std::filesystem::is_directory(p, error),
+                          where + "cannot create '" + folder + "': '" + p.string() +
+                              "' is a file, not a folder");
+              break;
+            }
+          if (p == p.parent_path())
+            break;
+        }
+      try
+        {
+          std::filesystem::create_directories(folder);
+        }
+      catch (const std::exception &)
+        {
+          throw InputError(where + "cannot create '" + folder + "'" +
+                           (folder == directory ? "" : " (in '" + directory + "')"));
+        }
+    }
   } // namespace
 
   FiniteElementModel::FiniteElementModel(const ModelInput &input)
@@ -77,15 +110,7 @@ namespace flexmbd
         check_input(std::filesystem::exists(geo),
                     where + "/Geometry file: '" + geo + "' does not exist");
         // Generated meshes are outputs: they go to the output folder, not the source tree.
-        try
-          {
-            std::filesystem::create_directories(output.directory + "/meshes");
-          }
-        catch (const std::exception &)
-          {
-            throw InputError(prm.file() + ": Output directory: cannot create '" + output.directory +
-                             "/meshes'");
-          }
+        create_output_folder(prm.file(), output.directory, output.directory + "/meshes");
         try
           {
             msh_file = GmshMesher::mesh(
@@ -99,6 +124,13 @@ namespace flexmbd
     check_input(std::filesystem::exists(msh_file),
                 where + "/Mesh file: '" + msh_file + "' does not exist");
     names = std::make_unique<PhysicalNames>(msh_file);
+    // gmsh writes only the elements of physical groups: without a volume group there are no
+    // hexahedra, and deal.II's reader would fail with no hint of why.
+    check_input(
+        !names->names(3).empty(),
+        where + (mesh_parameters.mesh_file.empty() ? "/Geometry file" : "/Mesh file") + ": mesh '" +
+            msh_file + "' has no volume physical group (it has: " + names->listing() +
+            "); every body needs one, e.g. 'Physical Volume(\"NAME\") = {...};' in the .geo");
     GridIn<3> grid_in;
     grid_in.attach_triangulation(mesh);
     std::ifstream in(msh_file);
@@ -413,15 +445,7 @@ namespace flexmbd
   const std::string &
   FiniteElementModel::open_output_directory() const
   {
-    try
-      {
-        std::filesystem::create_directories(output.directory);
-      }
-    catch (const std::exception &)
-      {
-        throw InputError(prm.file() + ": Output directory: cannot create '" + output.directory +
-                         "'");
-      }
+    create_output_folder(prm.file(), output.directory, output.directory);
     prm.write_effective(output.directory + "/parameters.prm");
     return output.directory;
   }

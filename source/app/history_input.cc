@@ -1,8 +1,10 @@
 #include <flexmbd/app/history_input.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/postprocessing/field_sampler.h>
 
 #include <algorithm>
 #include <ctime>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -13,10 +15,19 @@ namespace flexmbd
     namespace
     {
       /** Probe @p probe's Chord: the indices of its two other probes (or none). */
+      std::string
+      point_text(const dealii::Tensor<1, 3> &p)
+      {
+        std::ostringstream s;
+        s << p[0] << ", " << p[1] << ", " << p[2];
+        return s.str();
+      }
+
       std::vector<unsigned int>
-      chord_of(const std::string              &file,
-               const std::vector<std::string> &probe_names,
-               const ProbeParameters          &probe)
+      chord_of(const std::string                  &file,
+               const std::vector<std::string>     &probe_names,
+               const std::vector<ProbeParameters> &probes,
+               const ProbeParameters              &probe)
       {
         const std::string         ctx = file + ": Probe " + probe.name;
         std::vector<unsigned int> chord;
@@ -27,8 +38,22 @@ namespace flexmbd
                         ctx + "/Chord: '" + other + "' is not another probe");
             chord.push_back(it - probe_names.begin());
           }
-        check_input(chord.empty() || (chord.size() == 2 && chord[0] != chord[1]),
-                    ctx + "/Chord: name exactly two other probes");
+        check_input(chord.empty() || chord.size() == 2,
+                    ctx + "/Chord: name exactly two other probes (got " +
+                        std::to_string(chord.size()) + ")");
+        if (chord.empty())
+          return chord;
+        check_input(chord[0] != chord[1],
+                    ctx + "/Chord: names probe " + probe.chord[0] +
+                        " twice; a chord needs two different probes");
+        // Two probes at one reference point give a chord without a direction (a face probe's
+        // point is only known on the mesh, and is not compared here).
+        const ProbeParameters &a = probes[chord[0]], &b = probes[chord[1]];
+        check_input(!a.face.empty() || !b.face.empty() ||
+                        (a.point - b.point).norm() > 1e-12 * std::max(1.0, a.point.norm()),
+                    ctx + "/Chord: probes " + a.name + " and " + b.name +
+                        " are at the same point (" + point_text(a.point) +
+                        "); the chord through them has no direction");
         return chord;
       }
     } // namespace
@@ -42,7 +67,7 @@ namespace flexmbd
       HistoryLayout l;
       l.probes = parts.probe_names();
       for (const auto &p : parts.probes)
-        l.chords.push_back(chord_of(file, l.probes, p));
+        l.chords.push_back(chord_of(file, l.probes, parts.probes, p));
       for (const auto &s : parts.stations)
         l.stations.push_back(s.name);
       l.joints  = joints;
@@ -57,6 +82,9 @@ namespace flexmbd
       for (const auto &s : parts.stations)
         try
           {
+            // The centre first, so that a Point outside the bodies is reported as such (the
+            // section's samples would fail at a corner of it).
+            FieldSampler(solid, dealii::Point<3>(s.point), "Station " + s.name + "/Point");
             stations.emplace_back(solid,
                                   s.name,
                                   dealii::Point<3>(s.point),
@@ -68,7 +96,13 @@ namespace flexmbd
           }
         catch (const InputError &e)
           {
-            throw InputError(file + ": " + e.what());
+            const std::string message = e.what();
+            throw InputError(file + ": " + message +
+                             (message.find("/Point") == std::string::npos &&
+                                      message.find("not inside any body") != std::string::npos
+                                  ? " (a sample point of the section: Half width and Half "
+                                    "height reach outside the body)"
+                                  : ""));
           }
       return stations;
     }

@@ -251,16 +251,21 @@ namespace flexmbd
         }
       // Sections of the file's own lists stay declared when --set shortens a list, so the
       // file still parses; only the names listed after the overrides are used.
+      // A list names each part once, in the file and after --set.
+      const auto listed = [&](const std::size_t k) {
+        const auto            list = text::split(lists.get(named_sections()[k].first));
+        std::set<std::string> unique;
+        for (const auto &name : list)
+          check_input(unique.insert(name).second,
+                      file + ": '" + named_sections()[k].first + "' lists a name twice (" + name +
+                          ")");
+        return list;
+      };
       for (std::size_t k = 0; k < named_sections().size(); ++k)
-        {
-          names[k] = text::split(lists.get(named_sections()[k].first));
-          std::set<std::string> unique(names[k].begin(), names[k].end());
-          check_input(unique.size() == names[k].size(),
-                      file + ": '" + named_sections()[k].first + "' lists a name twice");
-        }
+        names[k] = listed(k);
       apply(lists, true);
       for (std::size_t k = 0; k < named_sections().size(); ++k)
-        for (const auto &name : text::split(lists.get(named_sections()[k].first)))
+        for (const auto &name : listed(k))
           if (std::find(names[k].begin(), names[k].end(), name) == names[k].end())
             names[k].push_back(name);
     }

@@ -56,12 +56,29 @@ namespace flexmbd
   {
     if (has(name, dim))
       return groups.at(name).second;
+    const std::string  kind = dim == 3 ? "volume" : "surface";
     std::ostringstream known;
     for (const auto &[n, t] : names(dim))
       known << (known.tellp() > 0 ? ", " : "") << n;
-    throw InputError(context + ": no " +
-                     (dim == 3 ? std::string("volume") : std::string("surface")) +
-                     " physical group named '" + name + "' in mesh '" + file +
-                     "' (it has: " + known.str() + ")");
+    if (known.tellp() == 0)
+      known << "no " << kind << " groups";
+    check_input(!name.empty(),
+                context + ": empty; name a " + kind + " physical group of mesh '" + file +
+                    "' (it has: " + known.str() + ")");
+    throw InputError(context + ": no " + kind + " physical group named '" + name + "' in mesh '" +
+                     file + "' (it has: " + known.str() + ")");
+  }
+
+  std::string
+  PhysicalNames::listing() const
+  {
+    std::ostringstream all;
+    for (const auto &[name, dim_tag] : groups)
+      all << (all.tellp() > 0 ? ", " : "") << name << " ("
+          << (dim_tag.first == 3   ? "volume"
+              : dim_tag.first == 2 ? "surface"
+                                   : "curve/point")
+          << ")";
+    return groups.empty() ? std::string("no physical groups") : all.str();
   }
 } // namespace flexmbd

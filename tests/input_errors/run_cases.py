@@ -189,6 +189,129 @@ cases += [
      ['cantilever_dynamic.prm', 'automatic increments need 0 < Minimum increment']),
 ]
 
+# Mesh files: a .geo with a syntax error; meshes written by gmsh from bar.geo without the volume
+# group, and without the face group the load names.
+bad_geo = os.path.join(work, 'bad_syntax.geo')
+open(bad_geo, 'w').write('Point(1) = {0, 0, 0;\n')
+bar_geo = open(os.path.join(SOURCE, 'meshes', 'bar.geo')).read()
+
+
+def gmsh_mesh(name, drop):
+    """bar.geo (4 elements along) without the physical group line starting with @p drop."""
+    geo, msh = os.path.join(work, name + '.geo'), os.path.join(work, name + '.msh')
+    lines = [l for l in bar_geo.splitlines() if not l.startswith(drop)]
+    assert len(lines) == len(bar_geo.splitlines()) - 1, drop
+    open(geo, 'w').write('\n'.join(lines) + '\n')
+    subprocess.run(['gmsh', '-3', '-v', '1', '-setnumber', 'n_along', '4', geo, '-o', msh],
+                   check=True, capture_output=True)
+    return msh
+
+
+no_volume_msh = gmsh_mesh('no_volume_group', 'Physical Volume("BAR"')
+no_face_msh = gmsh_mesh('no_right_face', 'Physical Surface("BAR_RIGHT"')
+empty_table = os.path.join(work, 'empty.csv')
+open(empty_table, 'w').write('# time, value\n')
+nan_table = os.path.join(work, 'nan_table.csv')
+open(nan_table, 'w').write('time, value\n0, 0\n0.01, nan\n')
+a_file = os.path.join(work, 'a_regular_file')
+open(a_file, 'w').write('not a folder\n')
+c4 = ['--set', 'Mesh/Elements along=4']
+up_ramp = 'set Type       = Smooth step\n  set Start time = 0\n  set End time   = 0.01'
+
+
+def table(name, table_file):
+    return variant(name, up_ramp, 'set Type = Table\n  set Table file = ' + table_file)
+
+
+def refused_by_pattern(name, entry_value, prm=base, extra=c4):
+    """--set ENTRY=VALUE that the entry's pattern refuses: the message quotes both."""
+    return (name, prm, extra + ['--set', entry_value], 2,
+            [os.path.basename(prm), entry_value, 'does not fit'])
+
+
+def function(expression, constants=''):
+    return c4 + ['--set', 'Amplitude UP/Type=Function', '--set', 'Amplitude UP/Expression=' + expression,
+                 '--set', 'Amplitude UP/Constants=' + constants]
+
+
+cases += [
+    ('.geo with a syntax error', base, ['--set', 'Mesh/Geometry file=' + bad_geo], 2,
+     ['cantilever_dynamic.prm', 'Mesh/Geometry file', 'bad_syntax.geo', 'line 1', 'syntax error']),
+    ('.msh without the volume group of the body', base, ['--set', 'Mesh/Mesh file=' + no_volume_msh], 2,
+     ['cantilever_dynamic.prm', 'Mesh/Mesh file', 'no_volume_group.msh', 'no volume physical group',
+      'BAR_LEFT (surface), BAR_RIGHT (surface)']),
+    ('.msh without the face group a load names', base, ['--set', 'Mesh/Mesh file=' + no_face_msh], 2,
+     ['cantilever_dynamic.prm', 'Load TIP/Face', "'BAR_RIGHT'", 'no_right_face.msh', '(it has: BAR_LEFT)']),
+    ('neither a geometry nor a mesh file', base, ['--set', 'Mesh/Geometry file='], 2,
+     ['cantilever_dynamic.prm', 'Mesh: give a Geometry file or a Mesh file']),
+    ('missing amplitude table', table('missing_table', os.path.join(work, 'no_such_table.csv')), c4, 2,
+     ['missing_table.prm', 'Amplitude UP/Table file', 'cannot open', 'no_such_table.csv']),
+    ('empty amplitude table', table('empty_table', empty_table), c4, 2,
+     ['empty_table.prm', 'Amplitude UP/Table file', 'empty.csv', 'has no rows']),
+    ('amplitude table with NaN', table('nan_table', nan_table), c4, 2,
+     ['nan_table.prm', 'Amplitude UP/Table file', 'nan_table.csv', 'line 3', "'nan' is not a finite number"]),
+    ('NaN modulus in the file', variant('nan_modulus', "set Young's modulus = 70000", "set Young's modulus = nan"),
+     c4, 2, ['nan_modulus.prm', "Young's modulus", 'nan', 'does not match']),
+    refused_by_pattern('infinite vector component', 'Load TIP/Vector=0, inf, 0'),
+    ('infinite vector component in the file', variant('inf_vector', 'set Vector    = 0, -1, 0', 'set Vector = 0, inf, 0'),
+     c4, 2, ['inf_vector.prm', 'Vector', '0, inf, 0', 'does not match']),
+    refused_by_pattern('NaN time step', 'Time integration/Time step size=nan'),
+    refused_by_pattern('infinite end time', 'Time integration/End time=inf'),
+    ('overflowing end time in the file', variant('huge_end_time', 'set End time       = 0.1', 'set End time = 1e999'),
+     c4, 2, ['huge_end_time.prm', 'End time', '1e999', 'does not match']),
+    refused_by_pattern('NaN penalty factor', 'Joint C/Penalty factor=nan', three_bar, coarse),
+    ('NaN geometry parameter', base, c4 + ['--set', 'Mesh/Geometry parameters=L=nan, a=10, b=10'], 2,
+     ['cantilever_dynamic.prm', 'Mesh/Geometry parameters', "'nan' is not a finite number"]),
+    refused_by_pattern('negative time step', 'Time integration/Time step size=-1e-3'),
+    ('zero time step', base, c4 + ['--set', 'Time integration/Time step size=0'], 2,
+     ['cantilever_dynamic.prm', 'Time integration/Time step size must be > 0']),
+    refused_by_pattern('negative end time', 'Time integration/End time=-0.1'),
+    ('zero end time', base, c4 + ['--set', 'Time integration/End time=0'], 2,
+     ['cantilever_dynamic.prm', 'Time integration/End time must be > 0']),
+    ('no elements along', base, ['--set', 'Mesh/Elements along=0'], 2,
+     ['cantilever_dynamic.prm', 'Mesh/Elements along=0', 'does not fit']),
+    ('chord through one probe twice', base, c4 + ['--set', 'Probe TIP/Chord=MID, MID'], 2,
+     ['cantilever_dynamic.prm', 'Probe TIP/Chord', 'names probe MID twice']),
+    ('chord through coincident probes', base,
+     c4 + ['--set', 'Probes=TIP, MID, HALF', '--set', 'Probe HALF/Point=200, 0, 0', '--set', 'Probe TIP/Chord=MID, HALF'], 2,
+     ['cantilever_dynamic.prm', 'Probe TIP/Chord', 'MID and HALF are at the same point (200, 0, 0)', 'no direction']),
+    ('chord naming one probe', base, c4 + ['--set', 'Probe TIP/Chord=MID'], 2,
+     ['cantilever_dynamic.prm', 'Probe TIP/Chord', 'exactly two other probes (got 1)']),
+    ('station outside the body', base, c4 + ['--set', 'Station HALF/Point=200, 50, 0'], 2,
+     ['cantilever_dynamic.prm', 'Station HALF/Point', 'not inside any body']),
+    ('station section reaching outside the body', base, c4 + ['--set', 'Station ROOT/Half width=50'], 2,
+     ['cantilever_dynamic.prm', 'Station ROOT', 'not inside any body', 'Half width and Half height']),
+    ('station with a zero axis', base, c4 + ['--set', 'Station ROOT/Axis=0, 0, 0'], 2,
+     ['cantilever_dynamic.prm', 'Station ROOT', 'Axis and Up must be nonzero']),
+    ('probe listed twice', base, c4 + ['--set', 'Probes=TIP, MID, TIP'], 2,
+     ['cantilever_dynamic.prm', "'Probes' lists a name twice (TIP)"]),
+    ('no bodies', base, c4 + ['--set', 'Bodies='], 2, ['cantilever_dynamic.prm', 'Bodies: list at least one body']),
+    ('joint with Face = Other face', three_bar, coarse + ['--set', 'Joint B/Other face=P_B'], 2,
+     ['three_bar.prm', 'Joint B', 'Face and Other face are the same face']),
+    ('load on an unknown face', base, c4 + ['--set', 'Load TIP/Face=BAR_TOP'], 2,
+     ['cantilever_dynamic.prm', 'Load TIP/Face', "'BAR_TOP'", 'BAR_LEFT, BAR_RIGHT']),
+    ('load without a face', base, c4 + ['--set', 'Load TIP/Face='], 2,
+     ['cantilever_dynamic.prm', 'Load TIP/Face: empty', 'BAR_LEFT, BAR_RIGHT']),
+    ('sum amplitude without terms', base, c4 + ['--set', 'Amplitude PULSE/Terms='], 2,
+     ['cantilever_dynamic.prm', 'Amplitude PULSE/Terms: empty']),
+    ('output folder that is a regular file', base, c4 + ['--set', 'Output directory=' + a_file], 2,
+     ['cantilever_dynamic.prm', 'Output directory', "'" + a_file + "' is a file, not a folder"]),
+    ('output folder below a regular file', base, c4 + ['--set', 'Output directory=' + a_file + '/run'], 2,
+     ['cantilever_dynamic.prm', 'Output directory', 'cannot create', 'is a file, not a folder']),
+    ('function amplitude with a syntax error', base, function('0.5*(1-cos(2*pi*t/0.1)'), 2,
+     ['cantilever_dynamic.prm', 'Amplitude UP/Expression', "'0.5*(1-cos(2*pi*t/0.1)'", 'Missing parenthesis']),
+    ('function amplitude with an unknown variable', base, function('sin(2*pi*f*t)'), 2,
+     ['cantilever_dynamic.prm', 'Amplitude UP/Expression', "'sin(2*pi*f*t)'", 'Unexpected token "f"']),
+    ('function amplitude infinite at t = 0', base, function('1/t'), 2,
+     ['cantilever_dynamic.prm', 'Amplitude UP/Expression', "'1/t' is not a finite number at t = 0"]),
+    ('function amplitude without an expression', base, function(''), 2,
+     ['cantilever_dynamic.prm', 'Amplitude UP/Expression: empty']),
+    ('function amplitude with a bad constant', base, function('sin(2*pi*f0*t)', 'f0'), 2,
+     ['cantilever_dynamic.prm', 'Amplitude UP/Constants', "expected name=value, got 'f0'"]),
+    ('function amplitude with t as a constant', base, function('t', 't=1'), 2,
+     ['cantilever_dynamic.prm', 'Amplitude UP/Constants', "'t' is the time"]),
+]
+
 # Errors that only the solve finds (Newton, dt_crit, the eigen solver of a reduction, an
 # unstable increment); every other case must be caught by --dry-run as well.
 NEEDS_SOLVE = {'diverging Newton', 'explicit fixed increment above dt_crit', 'explicit at 1.5 dt_crit',
@@ -219,6 +342,22 @@ for failed in ['diverging_Newton', 'explicit_at_1.5_dt_crit']:
     ok = len(rows) >= 2 and rows[0].startswith('time,') and all(
         len(r.split(',')) == len(rows[0].split(',')) for r in rows)
     print(('  ok    ' if ok else '  FAIL  ') + f'failed run ({failed}) kept history.csv with {len(rows) - 1} complete rows')
+    failures += 0 if ok else 1
+    checks += 1
+# An input error leaves what an earlier run wrote into the same folder as it was: a short good
+# run, then a bad input (through run and --dry-run) with the same Output directory.
+keep = os.path.join(work, 'out_earlier_run')
+good = [FLEXMBD, 'run', base, '--set', 'Output directory=' + keep] + c4 + \
+    ['--set', 'Time integration/End time=0.003', '--set', 'Output/VTU interval=0']
+subprocess.run(good, check=True, capture_output=True, cwd=work)
+kept = {f: open(os.path.join(keep, f), 'rb').read() for f in ['history.csv', 'run_info.json', 'parameters.prm']}
+for dry in [False, True]:
+    p = subprocess.run(good + function('sin(t') + (['--dry-run'] if dry else []), capture_output=True, text=True, cwd=work)
+    same = [f for f, b in kept.items() if os.path.exists(os.path.join(keep, f)) and
+            open(os.path.join(keep, f), 'rb').read() == b]
+    ok = p.returncode == 2 and 'Amplitude UP/Expression' in p.stderr and len(same) == len(kept)
+    print(('  ok    ' if ok else '  FAIL  ') + 'an input error keeps the earlier run\'s files' +
+          (' (--dry-run)' if dry else '') + f': exit {p.returncode}, unchanged: {", ".join(same)}')
     failures += 0 if ok else 1
     checks += 1
 print(f'{checks - failures} passed, {failures} failed')

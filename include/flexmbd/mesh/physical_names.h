@@ -23,6 +23,10 @@ namespace flexmbd
     bool
     has(const std::string &name, unsigned int dim) const;
 
+    /** Every group with its kind, "BAR (volume), BAR_LEFT (surface)", for error messages. */
+    std::string
+    listing() const;
+
     /** All names of dimension @p dim with their tags. */
     std::map<std::string, unsigned int>
     names(unsigned int dim) const;

@@ -74,6 +74,9 @@ namespace flexmbd
         check_input(!expression.empty(), where + "/Expression: empty (give A(t), e.g. 'sin(t)')");
       }
     if (type == "Sum")
+      check_input(!input.get_list(s + "Terms").empty(),
+                  where + "/Terms: empty; give 'coefficient*NAME' terms, e.g. '1*UP, -1*DOWN'");
+    if (type == "Sum")
       for (const auto &term : input.get_list(s + "Terms"))
         {
           const auto star = term.find('*');
