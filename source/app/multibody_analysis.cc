@@ -98,7 +98,7 @@ namespace flexmbd
       {
         const std::string ctx = input.file() + ": Probe " + probe.name;
         if (probe.face.empty())
-          FieldSampler(model.solid(), Point<3>(probe.point), ctx);
+          FieldSampler(model.solid(), Point<3>(probe.point), ctx + "/Point");
         else
           model.face_tag(probe.face, ctx + "/Face");
       }
@@ -529,6 +529,8 @@ namespace flexmbd
         info.set("integrator", "Multibody BDF (SUNDIALS IDA, GGL index 2)");
         info.set("increments", static_cast<double>(ida.n_steps()));
         info.set("jacobians", ida.n_jacobians());
+        info.set("checkpoints", loop.n_checkpoints());
+        info.set("checkpoint_seconds", loop.checkpoint_seconds());
         return;
       }
     MultibodyHHTStepper stepper(hht, state, lp.initial_increment);
@@ -538,6 +540,8 @@ namespace flexmbd
     info.set("factorizations", hht.n_factorizations());
     info.set("newton_iterations", hht.n_iterations());
     info.set("cutbacks", loop.n_cutbacks());
+    info.set("checkpoints", loop.n_checkpoints());
+    info.set("checkpoint_seconds", loop.checkpoint_seconds());
   }
 
   restart::Identity

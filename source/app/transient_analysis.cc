@@ -198,7 +198,7 @@ namespace flexmbd
         if (probe.face.empty())
           {
             p.X     = probe.point;
-            p.point = std::make_shared<FieldSampler>(solid, Point<3>(p.X), ctx);
+            p.point = std::make_shared<FieldSampler>(solid, Point<3>(p.X), ctx + "/Point");
           }
         else
           {
@@ -373,6 +373,8 @@ namespace flexmbd
     info.set("cutbacks", loop.n_cutbacks());
     info.set("factorizations", model.solid().linear_solver().n_factorizations());
     info.set("output_seconds", loop.output_seconds());
+    info.set("checkpoints", loop.n_checkpoints());
+    info.set("checkpoint_seconds", loop.checkpoint_seconds());
     out << "  done: " << loop.n_increments() << " increments, " << loop.n_iterations()
         << " Newton iterations, " << loop.n_cutbacks() << " cutbacks\n";
   }
@@ -456,6 +458,8 @@ namespace flexmbd
     info.set("added_mass", added_mass);
     info.set("ns_per_dof_per_step", per_dof_step);
     info.set("output_seconds", loop.output_seconds());
+    info.set("checkpoints", loop.n_checkpoints());
+    info.set("checkpoint_seconds", loop.checkpoint_seconds());
     out << "  explicit: " << per_dof_step << " ns per DoF per increment, smallest dt_crit "
         << stepper.smallest_critical_increment() << " s, " << stepper.n_refreshes()
         << " refreshes (" << stepper.refresh_seconds() << " s)\n"

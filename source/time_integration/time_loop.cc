@@ -63,6 +63,7 @@ namespace flexmbd
   {
     if (checkpointing == nullptr)
       return;
+    const auto t0 = std::chrono::steady_clock::now();
     Checkpoint c;
     time_control.save(c, "loop/");
     c.put("loop/cutbacks", cutbacks);
@@ -72,6 +73,8 @@ namespace flexmbd
     checkpointing->save(c);
     checkpoint_file      = c.write(checkpointing->directory, time_control.n_increments());
     last_checkpoint_wall = seconds_since(start);
+    checkpoint_wall += seconds_since(t0);
+    ++checkpoints;
   }
 
   void

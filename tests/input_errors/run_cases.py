@@ -312,11 +312,26 @@ cases += [
      ['cantilever_dynamic.prm', 'Amplitude UP/Constants', "'t' is the time"]),
 ]
 
+# Restarts: a checkpoint written by the coarse cantilever, continued with another mesh; a
+# restart with no checkpoint; a restart of an analysis without a time loop.
+subprocess.run([FLEXMBD, 'run', base, '--set', 'Output directory=' + os.path.join(work, 'out_checkpoint_of_another_model')]
+               + c4 + ['--set', 'Time integration/End time=0.002'], check=True, capture_output=True)
+cases += [
+    ('checkpoint of another model', base, ['--set', 'Mesh/Elements along=6', '--set', 'Time integration/End time=0.002',
+                                           '--restart'], 2,
+     ['cantilever_dynamic.prm', '--restart', 'was written by another model', 'mesh is']),
+    ('restart without a checkpoint', base, c4 + ['--restart'], 2,
+     ['cantilever_dynamic.prm', '--restart', 'there is no checkpoint']),
+    ('restart of a frequency analysis', base, c4 + ['--set', 'Analysis=Frequency', '--restart'], 2,
+     ['cantilever_dynamic.prm', '--restart', 'no time loop']),
+]
+
 # Errors that only the solve finds (Newton, dt_crit, the eigen solver of a reduction, an
 # unstable increment); every other case must be caught by --dry-run as well.
 NEEDS_SOLVE = {'diverging Newton', 'explicit fixed increment above dt_crit', 'explicit at 1.5 dt_crit',
                'explicit with a Nitsche joint', 'reduction with more modes than DoFs',
-               'multibody: more modes than DoFs'}
+               'multibody: more modes than DoFs', 'checkpoint of another model', 'restart without a checkpoint',
+               'restart of a frequency analysis'}
 
 failures = 0
 checks = 0

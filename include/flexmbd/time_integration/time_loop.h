@@ -96,6 +96,17 @@ namespace flexmbd
     {
       return loop_wall;
     }
+    /** Checkpoints written and the wall seconds spent writing them. */
+    unsigned int
+    n_checkpoints() const
+    {
+      return checkpoints;
+    }
+    double
+    checkpoint_seconds() const
+    {
+      return checkpoint_wall;
+    }
     /** The last checkpoint file written ("" when none). */
     const std::string &
     last_checkpoint() const
@@ -122,6 +133,8 @@ namespace flexmbd
     double                                loop_wall            = 0.0;
     double                                last_progress        = 0.0;
     double                                last_checkpoint_wall = 0.0;
+    double                                checkpoint_wall      = 0.0;
+    unsigned int                          checkpoints          = 0;
     std::string                           checkpoint_file;
     std::chrono::steady_clock::time_point start;
   };
