@@ -12,9 +12,10 @@ namespace flexmbd
   LinearSolver::LinearSolver(const Parameters &parameters)
       : parameters(parameters)
   {
-    check_input(
-        parameters.type == "UMFPACK" || parameters.type == "KLU" || parameters.type == "CG+AMG",
-        "Linear solver/Type: unknown '" + parameters.type + "' (use KLU, UMFPACK or CG+AMG)");
+    check_input(parameters.type == "UMFPACK" || parameters.type == "KLU" ||
+                    parameters.type == "MUMPS" || parameters.type == "CG+AMG",
+                "Linear solver/Type: unknown '" + parameters.type +
+                    "' (use KLU, MUMPS, UMFPACK or CG+AMG)");
   }
 
   void
@@ -45,18 +46,24 @@ namespace flexmbd
         // A new Trilinos matrix every time: reinit() into an existing one keeps its earlier
         // pattern, so the factors would depend on the matrices factorized before (and a run
         // restarted from a checkpoint would not continue bit for bit).
+        // (The solvers of the old matrix go first: MUMPS's destructor still reads it.)
+        amesos.reset();
+        amg.reset();
         trilinos_matrix.clear();
         trilinos_matrix.reinit(A);
-        if (parameters.type == "KLU")
+        if (parameters.type == "KLU" || parameters.type == "MUMPS")
           {
-            klu = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
+            // Both through Amesos: KLU (left-looking, no supernodes: fast for the thin bars'
+            // small fill) or MUMPS (multifrontal, its own fill-reducing ordering).
+            amesos = std::make_unique<dealii::TrilinosWrappers::SolverDirect>(
                 direct_control,
-                dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
-            klu->initialize(trilinos_matrix);
-            if (klu_x.size() != A.m())
+                dealii::TrilinosWrappers::SolverDirect::AdditionalData(
+                    false, parameters.type == "KLU" ? "Amesos_Klu" : "Amesos_Mumps"));
+            amesos->initialize(trilinos_matrix);
+            if (amesos_x.size() != A.m())
               {
-                klu_x.reinit(A.m());
-                klu_b.reinit(A.m());
+                amesos_x.reinit(A.m());
+                amesos_b.reinit(A.m());
               }
           }
         if (parameters.type == "CG+AMG")
@@ -81,11 +88,11 @@ namespace flexmbd
         x = b;
         umfpack.solve(x);
       }
-    else if (parameters.type == "KLU")
+    else if (amesos)
       {
-        std::copy(b.begin(), b.end(), klu_b.begin());
-        klu->solve(klu_x, klu_b);
-        std::copy(klu_x.begin(), klu_x.end(), x.begin());
+        std::copy(b.begin(), b.end(), amesos_b.begin());
+        amesos->solve(amesos_x, amesos_b);
+        std::copy(amesos_x.begin(), amesos_x.end(), x.begin());
       }
     else
       {

@@ -52,6 +52,14 @@ cg = run(prm('cantilever_dynamic.prm'), 'cg_amg',
 check_below('CG+AMG vs direct: max |TIP_uy difference| / amplitude',
             np.abs(cg['TIP_uy'] - fixed['TIP_uy']).max() / amp, 1e-6)
 
+# MUMPS (Amesos) and UMFPACK against KLU, the default: the same history to round-off.
+for solver in ['MUMPS', 'UMFPACK']:
+    other = run(prm('cantilever_dynamic.prm'), solver.lower(),
+                ['Time integration/End time=0.04', 'Time integration/Time step size=2.5e-4',
+                 'Output/VTU interval=0', f'Linear solver/Type={solver}'])
+    check_below(f'{solver} vs KLU: max |TIP_uy difference| / amplitude',
+                np.abs(other['TIP_uy'] - fixed['TIP_uy']).max() / amp, 1e-9)
+
 # Gravity, static, small deflection: w_tip = q L^4 / (8 EI), q = rho g a^2.
 g = 98100.0  # 10 g in mm/s^2: a tip deflection of about 0.1 mm
 st = run(prm('cantilever_dynamic.prm'), 'gravity',

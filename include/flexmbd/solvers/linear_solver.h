@@ -16,15 +16,16 @@ namespace flexmbd
 {
   /**
    * Solves with the system tangent: a sparse direct factorization (Trilinos' KLU through
-   * Amesos, default; or UMFPACK through deal.II) or CG preconditioned by Trilinos ML AMG.
-   * factorize() once per tangent, then solve() as often as needed with the kept factors.
+   * Amesos, default; MUMPS through Amesos; or UMFPACK through deal.II) or CG preconditioned by
+   * Trilinos ML AMG. factorize() once per tangent, then solve() as often as needed with the kept
+   * factors.
    */
   class LinearSolver
   {
   public:
     struct Parameters
     {
-      std::string  type               = "KLU"; ///< KLU | UMFPACK | CG+AMG
+      std::string  type               = "KLU"; ///< KLU | MUMPS | UMFPACK | CG+AMG
       double       relative_tolerance = 1e-10; ///< for CG+AMG
       unsigned int max_iterations     = 5000;  ///< for CG+AMG
     };
@@ -60,9 +61,9 @@ namespace flexmbd
     dealii::TrilinosWrappers::SparseMatrix trilinos_matrix;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
     dealii::SolverControl                                      direct_control;
-    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect>    klu; ///< factors kept
-    dealii::LinearAlgebra::distributed::Vector<double>         klu_x, klu_b;
-    unsigned int                                               factorization_count = 0;
-    unsigned int                                               iterations          = 0;
+    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> amesos; ///< KLU or MUMPS, factors kept
+    dealii::LinearAlgebra::distributed::Vector<double>      amesos_x, amesos_b;
+    unsigned int                                            factorization_count = 0;
+    unsigned int                                            iterations          = 0;
   };
 } // namespace flexmbd

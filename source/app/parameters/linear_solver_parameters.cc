@@ -13,11 +13,13 @@ namespace flexmbd
     prm.enter_subsection("Linear solver");
     prm.declare_entry("Type",
                       "KLU",
-                      Patterns::Selection("KLU|UMFPACK|CG+AMG"),
+                      Patterns::Selection("KLU|MUMPS|UMFPACK|CG+AMG"),
                       "KLU: sparse direct (Trilinos Amesos KLU), factors kept for repeated "
-                      "solves (fastest here). UMFPACK: sparse direct through deal.II. Both keep "
-                      "their factors while the tangent is constant or kept (modified Newton). "
-                      "CG+AMG: conjugate gradients with Trilinos ML.");
+                      "solves (fastest on a bar one element thick). MUMPS: multifrontal sparse "
+                      "direct (Amesos MUMPS, its own fill-reducing ordering), for meshes refined "
+                      "across the section (doc/benchmarks.md). UMFPACK: sparse direct through "
+                      "deal.II. All keep their factors while the tangent is constant or kept "
+                      "(modified Newton). CG+AMG: conjugate gradients with Trilinos ML.");
     prm.declare_entry("Relative tolerance", "1e-10", Patterns::Double(0), "CG+AMG only.");
     prm.declare_entry("Maximum iterations", "5000", Patterns::Integer(1), "CG+AMG only.");
     prm.leave_subsection();
