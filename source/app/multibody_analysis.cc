@@ -601,21 +601,12 @@ namespace flexmbd
     if (vtu_interval > 0.0)
       vtu = std::make_unique<VtuWriter>(solid, dir);
     FrameSchedule frames(vtu_interval);
-    if (vtu && restart_from && restart_from->has("vtu/next"))
-      {
-        vtu->load(*restart_from);
-        frames.set_next_time(restart_from->number("vtu/next"));
-      }
+    if (vtu && restart_from)
+      restart::load_frames(*restart_from, *vtu, frames);
     TimeLoop::Checkpointing checkpointing;
     checkpointing.directory = dir;
     checkpointing.save      = [&](Checkpoint &c) {
-      restart::put_identity(c, identity());
-      history.save(c);
-      if (vtu)
-        {
-          vtu->save(c);
-          c.put("vtu/next", frames.next_time());
-        }
+      restart::save_outputs(c, identity(), history, vtu.get(), frames);
     };
 
     MultibodyState state = initial_state();
@@ -650,21 +641,11 @@ namespace flexmbd
       }
     catch (const Interrupted &e)
       {
-        info.set("time_reached", state.time);
-        info.write("interrupted", e.what());
-        throw Interrupted(e.signal, file + ": " + e.what() + "; " + restart::how_to_continue(file));
+        restart::report_interruption(info, state.time, file, e);
       }
     catch (const SolverError &e)
       {
-        try
-          {
-            if (state.time > history.last_row_time())
-              history.write_row(); // the last accepted state
-          }
-        catch (const SolverError &)
-          {
-            // not finite itself: the rows written so far are the last good ones
-          }
+        history.write_last_good_row();
         info.set("time_reached", state.time);
         info.write("failed", e.what());
         throw SolverError(file + ": " + e.what());

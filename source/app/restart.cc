@@ -43,6 +43,43 @@ namespace flexmbd
       return checkpoint;
     }
 
+    void
+    save_outputs(Checkpoint          &checkpoint,
+                 const Identity      &identity,
+                 const ModelHistory  &history,
+                 const VtuWriter     *vtu,
+                 const FrameSchedule &frames)
+    {
+      put_identity(checkpoint, identity);
+      history.save(checkpoint);
+      if (vtu)
+        {
+          vtu->save(checkpoint);
+          checkpoint.put("vtu/next", frames.next_time());
+        }
+    }
+
+    void
+    load_frames(const Checkpoint &checkpoint, VtuWriter &vtu, FrameSchedule &frames)
+    {
+      if (!checkpoint.has("vtu/next"))
+        return;
+      vtu.load(checkpoint);
+      frames.set_next_time(checkpoint.number("vtu/next"));
+    }
+
+    void
+    report_interruption(RunInfo           &info,
+                        const double       time_reached,
+                        const std::string &prm_file,
+                        const Interrupted &interruption)
+    {
+      info.set("time_reached", time_reached);
+      info.write("interrupted", interruption.what());
+      throw Interrupted(interruption.signal,
+                        prm_file + ": " + interruption.what() + "; " + how_to_continue(prm_file));
+    }
+
     std::string
     history_note(const Checkpoint &checkpoint)
     {

@@ -633,7 +633,8 @@ namespace flexmbd
     Vector<double> Y(d.L.size), Yp(d.L.size);
     copy(d.yy, Y);
     copy(d.yp, Yp);
-    const std::string non_finite = non_finite_state(tout, {{"BDF state", &Y}, {"BDF rate", &Yp}});
+    poison_for_test(tout, Y);
+    const std::string non_finite = non_finite_state({{"BDF state", &Y}, {"BDF rate", &Yp}});
     if (!non_finite.empty())
       {
         report.success = false;

@@ -188,29 +188,29 @@ namespace flexmbd
   }
 
   std::string
-  MultibodyHHT::non_finite_pose(const double           t,
-                                std::vector<BodyPose> &q,
-                                Vector<double>        &v,
-                                Vector<double>        &a,
-                                Vector<double>        &lambda) const
+  MultibodyHHT::non_finite_pose(const double                 t,
+                                const std::vector<BodyPose> &q,
+                                Vector<double>              &v,
+                                Vector<double>              &a,
+                                Vector<double>              &lambda) const
   {
-    Vector<double> poses;
+    std::size_t size = 0;
+    for (const auto &pose : q)
+      size += 12 + pose.eta.size();
+    Vector<double> poses(size);
+    std::size_t    o = 0;
     for (const auto &pose : q)
       {
-        const unsigned int o = poses.size();
-        Vector<double>     grown(o + 12 + pose.eta.size());
-        for (unsigned int i = 0; i < o; ++i)
-          grown[i] = poses[i];
         for (unsigned int i = 0; i < 3; ++i)
-          grown[o + i] = pose.R[i];
+          poses[o++] = pose.R[i];
         for (unsigned int i = 0; i < 9; ++i)
-          grown[o + 3 + i] = pose.A[i / 3][i % 3];
+          poses[o++] = pose.A[i / 3][i % 3];
         for (unsigned int k = 0; k < pose.eta.size(); ++k)
-          grown[o + 12 + k] = pose.eta[k];
-        poses.swap(grown);
+          poses[o++] = pose.eta[k];
       }
+    poison_for_test(t, v);
     return non_finite_state(
-        t, {{"velocity", &v}, {"acceleration", &a}, {"multiplier", &lambda}, {"pose", &poses}});
+        {{"velocity", &v}, {"acceleration", &a}, {"multiplier", &lambda}, {"pose", &poses}});
   }
 
   void

@@ -110,6 +110,21 @@ namespace flexmbd
   }
 
   void
+  ModelHistory::write_last_good_row()
+  {
+    if (source.time() <= last_time)
+      return;
+    try
+      {
+        write_row();
+      }
+    catch (const SolverError &)
+      {
+        // not finite itself: the rows written so far are the last good ones
+      }
+  }
+
+  void
   ModelHistory::write_row()
   {
     last_time = source.time();

@@ -243,8 +243,9 @@ namespace flexmbd
         if (result.error > error_tolerance)
           return result;
       }
+    poison_for_test(t_new, u);
     result.non_finite =
-        non_finite_state(t_new, {{"displacement", &u}, {"velocity", &v}, {"acceleration", &a}});
+        non_finite_state({{"displacement", &u}, {"velocity", &v}, {"acceleration", &a}});
     if (!result.non_finite.empty())
       return result;
     result.accepted = true;

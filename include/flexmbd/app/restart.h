@@ -1,6 +1,11 @@
 #pragma once
 
 #include <flexmbd/base/checkpoint.h>
+#include <flexmbd/base/interruption.h>
+#include <flexmbd/postprocessing/frame_schedule.h>
+#include <flexmbd/postprocessing/model_history.h>
+#include <flexmbd/postprocessing/run_info.h>
+#include <flexmbd/postprocessing/vtu_writer.h>
 
 #include <string>
 #include <utility>
@@ -34,6 +39,28 @@ namespace flexmbd
      */
     Checkpoint
     read(const std::string &prm_file, const std::string &directory, const Identity &identity);
+
+    /** The analysis' part of a checkpoint: @p identity, the history's bookkeeping and, with
+     *  a VTU series (@p vtu not null), its frames and the next frame time. */
+    void
+    save_outputs(Checkpoint          &checkpoint,
+                 const Identity      &identity,
+                 const ModelHistory  &history,
+                 const VtuWriter     *vtu,
+                 const FrameSchedule &frames);
+
+    /** A restart: the VTU frames and the next frame time back from @p checkpoint (a series the
+     *  checkpoint has none of starts afresh). */
+    void
+    load_frames(const Checkpoint &checkpoint, VtuWriter &vtu, FrameSchedule &frames);
+
+    /** run_info.json "interrupted", then the Interrupted again with @p prm_file and how to
+     *  continue in its message. */
+    [[noreturn]] void
+    report_interruption(RunInfo           &info,
+                        double             time_reached,
+                        const std::string &prm_file,
+                        const Interrupted &interruption);
 
     /** The `#` line a restarted history.csv gets: when, from which checkpoint, which process. */
     std::string

@@ -78,11 +78,11 @@ namespace flexmbd
     start_step(const MultibodyState &s);
     /** The NaN/Inf guard on a converged step's state. */
     std::string
-    non_finite_pose(double                 t,
-                    std::vector<BodyPose> &q,
-                    Vector<double>        &v,
-                    Vector<double>        &a,
-                    Vector<double>        &lambda) const;
+    non_finite_pose(double                       t,
+                    const std::vector<BodyPose> &q,
+                    Vector<double>              &v,
+                    Vector<double>              &a,
+                    Vector<double>              &lambda) const;
     /** The residual at (a, lambda) of a step from @p s; fills the trial q and v. */
     void
     residual(const MultibodyState  &s,

@@ -49,6 +49,12 @@ namespace flexmbd
     void
     write_row();
 
+    /** After a failure: a row at the source's state (the last accepted one) unless a row was
+     *  written at its time; a value that is not finite leaves the rows so far as the last good
+     *  ones. */
+    void
+    write_last_good_row();
+
     /** Time of the last row written (-1 before the first). */
     double
     last_row_time() const

@@ -2,9 +2,9 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <initializer_list>
 #include <string>
 #include <utility>
-#include <vector>
 
 namespace flexmbd
 {
@@ -13,11 +13,15 @@ namespace flexmbd
    * (doc/outputs.md): "" when every value of @p fields is finite, otherwise what is not, as
    * "the velocity is not finite at DoF 17". A state that is not finite is never accepted: the
    * run stops with the last good state saved.
-   *
-   * Test hook: with FLEXMBD_TEST_NON_FINITE_AT_TIME = t in the environment, the first value of
-   * the first field of the first candidate at or after t is made NaN.
    */
   std::string
-  non_finite_state(double                                                               time,
-                   const std::vector<std::pair<std::string, dealii::Vector<double> *>> &fields);
+  non_finite_state(
+      std::initializer_list<std::pair<const char *, const dealii::Vector<double> *>> fields);
+
+  /**
+   * Test hook: with FLEXMBD_TEST_NON_FINITE_AT_TIME = t in the environment, the first value of
+   * @p candidate is made NaN in the first candidate at or after t. Returns whether it was.
+   */
+  bool
+  poison_for_test(double time, dealii::Vector<double> &candidate);
 } // namespace flexmbd
