@@ -314,6 +314,8 @@ namespace flexmbd
     ip.spectral_radius = time.spectral_radius;
     ip.beta            = time.newmark_beta;
     ip.gamma           = time.newmark_gamma;
+    if (newton.matrix_free_residual && !newton.solver.full_newton)
+      model.solid().setup_residual_sweep();
     ImplicitIntegrator integrator(ip, newton.solver, model.solid(), out);
     info.set("integrator", integrator.describe());
     info.set("linear_solver", model.linear_solver_parameters().solver.type);
@@ -352,7 +354,15 @@ namespace flexmbd
     info.set("newton_iterations", loop.n_iterations());
     info.set("max_newton_iterations_per_increment", loop.max_iterations_per_increment());
     info.set("cutbacks", loop.n_cutbacks());
-    info.set("factorizations", model.solid().linear_solver().n_factorizations());
+    const LinearSolver &linear_solver = model.solid().linear_solver();
+    info.set("factorizations", linear_solver.n_factorizations());
+    if (linear_solver.is_iterative())
+      {
+        info.set("linear_solves", double(linear_solver.n_iterative_solves()));
+        info.set("linear_iterations", double(linear_solver.total_iterations()));
+      }
+    if (linear_solver.factor_nonzeros() > 0.0)
+      info.set("factor_nonzeros", linear_solver.factor_nonzeros());
     info.set("output_seconds", loop.output_seconds());
     info.set("checkpoints", loop.n_checkpoints());
     info.set("checkpoint_seconds", loop.checkpoint_seconds());

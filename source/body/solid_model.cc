@@ -134,6 +134,18 @@ namespace flexmbd
                     "a boundary condition names face tag " + std::to_string(m.face) +
                         " that has no faces on the mesh boundary");
       }
+    if (solver.is_iterative())
+      {
+        std::vector<unsigned int>            component(n);
+        std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+        for (const auto &cell : dofs.active_cell_iterators())
+          {
+            cell->get_dof_indices(cell_dofs);
+            for (unsigned int i = 0; i < cell_dofs.size(); ++i)
+              component[cell_dofs[i]] = fe.system_to_component_index(i).first;
+          }
+        solver.set_rigid_body_modes(support_points, component);
+      }
     build_sparsity();
     assemble_loads();
   }
@@ -417,6 +429,21 @@ namespace flexmbd
     const unsigned int n     = dofs.n_dofs();
     forces.reinit(n);
     forces.strain_energy = 0.0;
+    if (tangent == nullptr && residual_forces)
+      {
+        const Vector<double> &velocity = v.size() == n ? v : zero_velocity;
+        forces.strain_energy =
+            residual_forces->apply(u, velocity, forces.internal, forces.damping, no_bulk_viscosity);
+        if (damping.mass_coefficient != 0.0 && v.size() == n)
+          {
+            Vector<double> Mv(n);
+            mass_matrix.vmult(Mv, v);
+            forces.damping.add(damping.mass_coefficient, Mv);
+          }
+        add_loads_and_couplings(t, u, forces, 0.0);
+        assembly_seconds += seconds_since(start);
+        return;
+      }
 
     // A linear model's tangent depends on the coefficients only: keep its factorization.
     const bool reuse = tangent != nullptr && has_constant_tangent() && face_moments.empty() &&
@@ -448,6 +475,14 @@ namespace flexmbd
     std::vector<unsigned int> component(n_local);
     for (unsigned int i = 0; i < n_local; ++i)
       component[i] = fe.system_to_component_index(i).first;
+    // The tangent is formed node by node: node a's DoF of component c is node_dof[3 a + c].
+    const unsigned int        n_nodes = n_local / 3;
+    std::vector<unsigned int> node_dof(n_local), node_of(n_local);
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        node_of[i]                              = fe.system_to_component_index(i).second;
+        node_dof[3 * node_of[i] + component[i]] = i;
+      }
 
     // Cells are processed in parallel (WorkStream); each thread has its own scratch, and the
     // copier adds the cell contributions to the global objects one cell at a time.
@@ -458,8 +493,10 @@ namespace flexmbd
           , local_u(fe.n_dofs_per_cell())
           , local_v(fe.n_dofs_per_cell())
           , grad(fe.n_dofs_per_cell())
-          , B(fe.n_dofs_per_cell())
-          , CB(fe.n_dofs_per_cell())
+          , node_grad(fe.n_dofs_per_cell() / 3)
+          , stress_grad(fe.n_dofs_per_cell() / 3)
+          , h(fe.n_dofs_per_cell() / 3 * 27)
+          , node_matrix(fe.n_dofs_per_cell() / 3 * fe.n_dofs_per_cell() / 3 * 9)
       {
       }
       Scratch(const Scratch &other)
@@ -468,10 +505,12 @@ namespace flexmbd
                     other.fe_values.get_quadrature())
       {
       }
-      FEValues<3>                        fe_values;
-      Vector<double>                     local_u, local_v;
-      std::vector<Tensor<1, 3>>          grad;
-      std::vector<SymmetricTensor<2, 3>> B, CB;
+      FEValues<3>               fe_values;
+      Vector<double>            local_u, local_v;
+      std::vector<Tensor<1, 3>> grad;
+      std::vector<Tensor<1, 3>> node_grad, stress_grad; ///< g_a and S g_a, per node
+      std::vector<double>       h;                      ///< g_a . A^{ce}, per node
+      std::vector<double>       node_matrix;            ///< K_ab[c][e], b >= a
     };
     struct Copy
     {
@@ -483,6 +522,61 @@ namespace flexmbd
     std::mutex  failure_mutex;
     std::string failure;
 
+    // The tangent of one quadrature point, node by node (theory Eq. 11): with
+    // B_(a,c) = sym(F_c x g_a), F_c the c-th row of the strain map,
+    //   K_(a,c)(b,e) = c_mat g_a . A^ce g_b + c_geo delta_ce g_a . S g_b,
+    //   A^ce_JL = F_cI C_IJKL F_eK,
+    // which is the DoF-by-DoF B_i : C : B_j at a third of the operations.
+    const auto add_node_tangent = [&](const KernelResponse &r, const double JxW, auto &scratch) {
+      double C[3][3][3][3], CF[3][3][3][3], A[3][3][3][3];
+      for (unsigned int I = 0; I < 3; ++I)
+        for (unsigned int J = 0; J < 3; ++J)
+          for (unsigned int K = 0; K < 3; ++K)
+            for (unsigned int L = 0; L < 3; ++L)
+              C[I][J][K][L] = r.tangent[I][J][K][L];
+      const Tensor<2, 3> &F = r.strain_map;
+      for (unsigned int c = 0; c < 3; ++c)
+        for (unsigned int J = 0; J < 3; ++J)
+          for (unsigned int K = 0; K < 3; ++K)
+            for (unsigned int L = 0; L < 3; ++L)
+              CF[c][J][K][L] =
+                  F[c][0] * C[0][J][K][L] + F[c][1] * C[1][J][K][L] + F[c][2] * C[2][J][K][L];
+      for (unsigned int c = 0; c < 3; ++c)
+        for (unsigned int e = 0; e < 3; ++e)
+          for (unsigned int J = 0; J < 3; ++J)
+            for (unsigned int L = 0; L < 3; ++L)
+              A[c][e][J][L] =
+                  CF[c][J][0][L] * F[e][0] + CF[c][J][1][L] * F[e][1] + CF[c][J][2][L] * F[e][2];
+      const double w_material = c_material * JxW, w_geometric = c_geometric * JxW;
+      for (unsigned int a = 0; a < n_nodes; ++a)
+        {
+          const Tensor<1, 3> &g = scratch.node_grad[a];
+          double             *h = &scratch.h[27 * a];
+          for (unsigned int c = 0; c < 3; ++c)
+            for (unsigned int e = 0; e < 3; ++e)
+              for (unsigned int L = 0; L < 3; ++L)
+                h[9 * c + 3 * e + L] = w_material * (g[0] * A[c][e][0][L] + g[1] * A[c][e][1][L] +
+                                                     g[2] * A[c][e][2][L]);
+          scratch.stress_grad[a] = w_geometric * (r.geometric_stress * g);
+        }
+      for (unsigned int a = 0; a < n_nodes; ++a)
+        {
+          const double       *h  = &scratch.h[27 * a];
+          const Tensor<1, 3> &sg = scratch.stress_grad[a];
+          for (unsigned int b = a; b < n_nodes; ++b)
+            {
+              const Tensor<1, 3> &g   = scratch.node_grad[b];
+              double             *k   = &scratch.node_matrix[(a * n_nodes + b) * 9];
+              const double        geo = sg[0] * g[0] + sg[1] * g[1] + sg[2] * g[2];
+              for (unsigned int ce = 0; ce < 9; ++ce)
+                k[ce] += h[3 * ce] * g[0] + h[3 * ce + 1] * g[1] + h[3 * ce + 2] * g[2];
+              k[0] += geo;
+              k[4] += geo;
+              k[8] += geo;
+            }
+        }
+    };
+
     const auto worker = [&](const typename DoFHandler<3>::active_cell_iterator &cell,
                             Scratch                                            &scratch,
                             Copy                                               &copy) {
@@ -492,6 +586,8 @@ namespace flexmbd
       if (with_matrix)
         copy.matrix.reinit(n_local, n_local);
       copy.energy = 0.0;
+      if (with_matrix)
+        std::fill(scratch.node_matrix.begin(), scratch.node_matrix.end(), 0.0);
       try
         {
           auto &fe_values = scratch.fe_values;
@@ -510,6 +606,8 @@ namespace flexmbd
               for (unsigned int i = 0; i < n_local; ++i)
                 {
                   grad[i] = fe_values.shape_grad(i, q);
+                  if (with_matrix && component[i] == 0)
+                    scratch.node_grad[node_of[i]] = grad[i];
                   for (unsigned int d = 0; d < 3; ++d)
                     {
                       grad_u[component[i]][d] += scratch.local_u[i] * grad[i][d];
@@ -534,29 +632,21 @@ namespace flexmbd
                 }
               if (!with_matrix)
                 continue;
-              // B_i = sym(strain_map^T (e_c x g_i)) = sym(row_c(strain_map) x g_i) (theory Eq. 11)
-              for (unsigned int i = 0; i < n_local; ++i)
-                {
-                  const Tensor<1, 3> row = r.strain_map[component[i]];
-                  scratch.B[i]           = symmetrize(outer_product(row, grad[i]));
-                  scratch.CB[i]          = r.tangent * scratch.B[i];
-                }
-              for (unsigned int i = 0; i < n_local; ++i)
-                {
-                  const Tensor<1, 3> sigma_g = r.geometric_stress * grad[i];
-                  for (unsigned int j = i; j < n_local; ++j)
-                    {
-                      double k = c_material * (scratch.CB[i] * scratch.B[j]);
-                      if (component[i] == component[j])
-                        k += c_geometric * (sigma_g * grad[j]);
-                      copy.matrix(i, j) += k * JxW;
-                    }
-                }
+              add_node_tangent(r, JxW, scratch);
             }
           if (with_matrix)
-            for (unsigned int i = 0; i < n_local; ++i)
-              for (unsigned int j = 0; j < i; ++j)
-                copy.matrix(i, j) = copy.matrix(j, i);
+            for (unsigned int a = 0; a < n_nodes; ++a)
+              for (unsigned int b = a; b < n_nodes; ++b)
+                {
+                  const double *k = &scratch.node_matrix[(a * n_nodes + b) * 9];
+                  for (unsigned int c = 0; c < 3; ++c)
+                    for (unsigned int e = 0; e < 3; ++e)
+                      {
+                        const unsigned int i = node_dof[3 * a + c], j = node_dof[3 * b + e];
+                        copy.matrix(i, j) = k[3 * c + e];
+                        copy.matrix(j, i) = k[3 * c + e];
+                      }
+                }
         }
       catch (const SolverError &e)
         {
@@ -670,6 +760,20 @@ namespace flexmbd
   SolidModel::has_nitsche_joints() const
   {
     return std::any_of(joints.begin(), joints.end(), [](const auto &j) { return j->is_nitsche(); });
+  }
+
+  void
+  SolidModel::setup_residual_sweep()
+  {
+    residual_forces =
+        std::make_unique<InternalForceOperator>(mapping,
+                                                dofs,
+                                                fe.degree,
+                                                formulation,
+                                                materials,
+                                                damping.stiffness_coefficient,
+                                                InternalForceOperator::BulkViscosity{0.0, 0.0});
+    zero_velocity.reinit(dofs.n_dofs());
   }
 
   void

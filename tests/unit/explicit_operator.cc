@@ -17,6 +17,7 @@
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 
 #include "check.h"
+#include "large_motion.h"
 
 using namespace dealii;
 using namespace flexmbd;
@@ -24,40 +25,6 @@ using namespace flexmbd;
 namespace
 {
   const double E = 70000, nu = 0.29, rho = 7.8e-9;
-
-  // A 40 degree rotation about (0, 0.6, 0.8) of a bent and stretched block (large motion).
-  class LargeMotion : public Function<3>
-  {
-  public:
-    LargeMotion()
-        : Function<3>(3)
-    {
-    }
-    double
-    value(const Point<3> &X, const unsigned int c) const override
-    {
-      const Tensor<2, 3> R = Physics::Transformations::Rotations::rotation_matrix_3d(
-          Tensor<1, 3>({0.0, 0.6, 0.8}), 40.0 * M_PI / 180.0);
-      Tensor<1, 3> x = X;
-      x[0] += 0.02 * X[0] + 1e-4 * X[1] * X[1];
-      x[1] += 0.01 * std::sin(X[0] / 20.0) * X[2];
-      return (R * x - Tensor<1, 3>(X))[c];
-    }
-  };
-
-  class SomeVelocity : public Function<3>
-  {
-  public:
-    SomeVelocity()
-        : Function<3>(3)
-    {
-    }
-    double
-    value(const Point<3> &X, const unsigned int c) const override
-    {
-      return c == 0 ? 30.0 * std::cos(X[1] / 7.0) : (c == 1 ? 5.0 * X[2] : -2.0 * X[0]);
-    }
-  };
 
   void
   make_block(Triangulation<3> &tria, const bool distort)
@@ -118,8 +85,8 @@ main(int argc, char **argv)
         model.setup();
         model.setup_explicit({0.0, 0.0});
         Vector<double> u(model.n_dofs()), v(model.n_dofs());
-        VectorTools::interpolate(model.dof_handler(), LargeMotion(), u);
-        VectorTools::interpolate(model.dof_handler(), SomeVelocity(), v);
+        VectorTools::interpolate(model.dof_handler(), test::LargeMotion(), u);
+        VectorTools::interpolate(model.dof_handler(), test::SomeVelocity(), v);
         SystemForces assembled, swept;
         model.evaluate(0.0, u, v, assembled, nullptr);
         model.evaluate_explicit(0.0, u, v, swept);

@@ -134,6 +134,13 @@ namespace flexmbd
      */
     void
     setup_explicit(const InternalForceOperator::BulkViscosity &bulk_viscosity);
+    /**
+     * Evaluate the forces of the implicit schemes' iterations that assemble no tangent
+     * (modified Newton with a kept tangent) by the matrix-free sweep of the explicit solver:
+     * the same quadrature and the same forces, to round-off, at a fraction of the cost.
+     */
+    void
+    setup_residual_sweep();
 
     /**
      * Fixed mass scaling (Abaqus' "target time increment"): the lumped mass of every element
@@ -320,6 +327,9 @@ namespace flexmbd
     std::vector<double>         cell_frequency_squared; ///< omega_e^2, unscaled
     std::vector<double>         cell_mass_scale;        ///< mass-scaling factors
     std::unique_ptr<InternalForceOperator> explicit_forces;
+    /** The implicit schemes' residual-only evaluations (no bulk viscosity), when enabled. */
+    std::unique_ptr<InternalForceOperator> residual_forces;
+    Vector<double>                         no_bulk_viscosity, zero_velocity; ///< scratch
     /** Rebuild the lumped vector from the cells' lumped masses and scale factors. */
     void
     assemble_lumped_mass();

@@ -1,38 +1,68 @@
 #pragma once
 
-#include <deal.II/lac/la_parallel_vector.h>
-#include <deal.II/lac/solver_control.h>
+#include <deal.II/base/point.h>
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_solver.h>
-#include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
 #include <memory>
 #include <string>
+#include <vector>
+
+class Amesos_BaseSolver;
+class Epetra_Comm;
+class Epetra_CrsMatrix;
+class Epetra_LinearProblem;
+class Epetra_Map;
+class Epetra_MultiVector;
+class Epetra_Vector;
+
+namespace dealii::TrilinosWrappers
+{
+  class PreconditionAMG;
+}
 
 namespace flexmbd
 {
   /**
-   * Solves with the system tangent: a sparse direct factorization (Trilinos' KLU through
-   * Amesos, default; MUMPS through Amesos; or UMFPACK through deal.II) or CG preconditioned by
-   * Trilinos ML AMG. factorize() once per tangent, then solve() as often as needed with the kept
-   * factors.
+   * Solves with the system tangent: a sparse direct factorization (Trilinos Amesos KLU,
+   * default, or MUMPS; or UMFPACK through deal.II) or a Krylov method (CG for a symmetric
+   * tangent, GMRES otherwise) preconditioned by Trilinos ML smoothed-aggregation AMG with the
+   * six rigid-body modes as its near-null space. factorize() once per tangent, then solve()
+   * as often as needed with the kept factors.
+   *
+   * The Trilinos matrix is built once per sparsity pattern and only its values are copied
+   * for each new tangent; KLU's ordering (structural only) is computed once per pattern too.
+   * The factors therefore depend on the current matrix alone, which a restarted run relies on.
    */
   class LinearSolver
   {
   public:
     struct Parameters
     {
-      std::string  type               = "KLU"; ///< KLU | MUMPS | UMFPACK | CG+AMG
-      double       relative_tolerance = 1e-10; ///< for CG+AMG
-      unsigned int max_iterations     = 5000;  ///< for CG+AMG
+      std::string  type                  = "KLU"; ///< KLU | MUMPS | UMFPACK | CG+AMG | GMRES+AMG
+      double       relative_tolerance    = 1e-10; ///< Krylov solvers: |r| / |b|
+      unsigned int max_iterations        = 5000;  ///< Krylov solvers
+      double       aggregation_threshold = 1e-4;  ///< ML's drop tolerance for the aggregation
+      unsigned int smoother_sweeps       = 2;     ///< ML's Chebyshev degree
     };
 
     explicit LinearSolver(const Parameters &parameters);
+    ~LinearSolver();
 
-    /** Factorize (direct) or build the preconditioner (CG+AMG) for @p matrix. */
+    /** Whether this is an iterative (AMG-preconditioned) solver. */
+    bool
+    is_iterative() const;
+
+    /**
+     * The rigid-body modes for the AMG's near-null space: the location of each DoF's support
+     * point and its displacement component. Ignored by the direct solvers.
+     */
+    void
+    set_rigid_body_modes(const std::vector<dealii::Point<3>> &location,
+                         const std::vector<unsigned int>     &component);
+
+    /** Factorize (direct) or build the preconditioner (AMG) for @p matrix. */
     void
     factorize(const dealii::SparseMatrix<double> &matrix);
 
@@ -45,25 +75,72 @@ namespace flexmbd
     {
       return factorization_count;
     }
-    /** CG iterations of the last solve (0 for the direct solvers). */
+    /** Krylov iterations of the last solve (0 for the direct solvers). */
     unsigned int
     last_iterations() const
     {
       return iterations;
     }
+    /** Krylov iterations of all solves so far. */
+    unsigned long
+    total_iterations() const
+    {
+      return iteration_count;
+    }
+    /** Krylov solves so far (for the mean iterations per solve). */
+    unsigned long
+    n_iterative_solves() const
+    {
+      return iterative_solves;
+    }
+    /** Nonzeros of the last direct factors, L and U together (0 when not known). */
+    double
+    factor_nonzeros() const
+    {
+      return fill;
+    }
 
   private:
     void
-                                           factorize_matrix(const dealii::SparseMatrix<double> &A);
-    Parameters                             parameters;
-    const dealii::SparseMatrix<double>    *matrix = nullptr;
-    dealii::SparseDirectUMFPACK            umfpack;
-    dealii::TrilinosWrappers::SparseMatrix trilinos_matrix;
+    factorize_matrix(const dealii::SparseMatrix<double> &A);
+    /** The Trilinos matrix and the map from deal.II's entries to its value array. */
+    void
+    set_up_pattern(const dealii::SparsityPattern &pattern);
+    void
+    copy_values(const dealii::SparseMatrix<double> &A);
+    void
+    build_amg();
+    void
+    solve_iteratively(dealii::Vector<double> &x, const dealii::Vector<double> &b);
+
+    Parameters                          parameters;
+    const dealii::SparseMatrix<double> *matrix = nullptr;
+    dealii::SparseDirectUMFPACK         umfpack;
+
+    // Trilinos objects, in the order they depend on each other (destroyed in reverse: the
+    // solvers go before the matrix they still read).
+    std::unique_ptr<Epetra_Comm>                               comm;
+    std::unique_ptr<Epetra_Map>                                map;
+    std::unique_ptr<Epetra_CrsMatrix>                          trilinos_matrix;
+    std::unique_ptr<Epetra_Vector>                             trilinos_x, trilinos_b;
+    std::unique_ptr<Epetra_LinearProblem>                      problem;
+    std::unique_ptr<Amesos_BaseSolver>                         direct;
+    std::unique_ptr<Epetra_MultiVector>                        rigid_body_modes;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
-    dealii::SolverControl                                      direct_control;
-    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> amesos; ///< KLU or MUMPS, factors kept
-    dealii::LinearAlgebra::distributed::Vector<double>      amesos_x, amesos_b;
-    unsigned int                                            factorization_count = 0;
-    unsigned int                                            iterations          = 0;
+
+    const dealii::SparsityPattern *mapped_pattern = nullptr;
+    std::size_t                    mapped_entries = 0;
+    std::vector<unsigned int>      value_position; ///< deal.II entry -> Trilinos value
+    bool                           symbolic_done = false;
+
+    std::vector<dealii::Point<3>> mode_location;
+    std::vector<unsigned int>     mode_component;
+    int                           pde_equations = 1; ///< DoFs per node block, for ML
+
+    unsigned int  factorization_count = 0;
+    unsigned int  iterations          = 0;
+    unsigned long iteration_count     = 0;
+    unsigned long iterative_solves    = 0;
+    double        fill                = 0.0;
   };
 } // namespace flexmbd

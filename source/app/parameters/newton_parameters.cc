@@ -34,6 +34,13 @@ namespace flexmbd
                       Patterns::Double(0, 1),
                       "Adaptive: the residual reduction per iteration below which the kept "
                       "tangent is renewed.");
+    prm.declare_entry("Residual evaluation",
+                      "Matrix-free",
+                      Patterns::Selection("Matrix-free|Assembled"),
+                      "How the iterations that form no new tangent (Adaptive) evaluate the "
+                      "internal forces. Matrix-free: the explicit solver's sum-factorized sweep "
+                      "(same quadrature, same forces to round-off, several times cheaper). "
+                      "Assembled: the element loop that also forms tangents.");
     prm.leave_subsection();
   }
 
@@ -47,5 +54,6 @@ namespace flexmbd
     solver.verbose               = input.get_bool(s + "Verbose");
     solver.full_newton           = input.get(s + "Tangent update") == "Every iteration";
     solver.contraction_for_reuse = input.get_double(s + "Contraction factor");
+    matrix_free_residual         = input.get(s + "Residual evaluation") == "Matrix-free";
   }
 } // namespace flexmbd

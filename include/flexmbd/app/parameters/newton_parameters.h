@@ -16,6 +16,8 @@ namespace flexmbd
   struct NewtonParameters
   {
     NewtonSolver::Parameters solver; ///< what NewtonSolver takes
+    /** Residual-only iterations by the matrix-free force sweep (SolidModel). */
+    bool matrix_free_residual = true;
 
     static void
     declare(dealii::ParameterHandler &prm);
