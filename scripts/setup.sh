@@ -2,10 +2,17 @@
 # Installs the Debian 12 packages flexmbd needs (only those missing), then configures and builds
 # a Release tree in build/. Safe to run again: apt is skipped when everything is there, and the
 # build is incremental (ccache keeps object files across fresh clones).
+# Optional: FLEXMBD_BENCHMARK_PACKAGES=1 also installs the packages only some benchmarks need
+# (benchmark_packages below: CalculiX's ccx for benchmarks/calculix_three_bar.py); without it
+# the set-up is unchanged.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 packages=(libdeal.ii-dev gmsh cmake g++ make ccache python3-matplotlib python3-numpy libopenblas0-pthread)
+benchmark_packages=(calculix-ccx)
+if [ "${FLEXMBD_BENCHMARK_PACKAGES:-0}" = 1 ]; then
+  packages+=("${benchmark_packages[@]}")
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
