@@ -356,10 +356,13 @@ namespace flexmbd
     info.set("cutbacks", loop.n_cutbacks());
     const LinearSolver &linear_solver = model.solid().linear_solver();
     info.set("factorizations", linear_solver.n_factorizations());
+    info.set("factorization_seconds", linear_solver.factorization_seconds());
+    info.set("linear_solve_seconds", linear_solver.solve_seconds());
     if (linear_solver.is_iterative())
       {
         info.set("linear_solves", double(linear_solver.n_iterative_solves()));
         info.set("linear_iterations", double(linear_solver.total_iterations()));
+        info.set("amg_node_block", double(linear_solver.amg_node_block()));
       }
     if (linear_solver.factor_nonzeros() > 0.0)
       info.set("factor_nonzeros", linear_solver.factor_nonzeros());

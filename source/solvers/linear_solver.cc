@@ -4,6 +4,7 @@
 #include <deal.II/lac/trilinos_precondition.h>
 
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/wall_clock.h>
 #include <flexmbd/solvers/linear_solver.h>
 
 #include <algorithm>
@@ -60,9 +61,11 @@ namespace flexmbd
   {
     // A singular tangent (a mechanism, an inverted element) is the increment's failure, not
     // the run's: the integrator cuts back.
+    const auto start = std::chrono::steady_clock::now();
     try
       {
         factorize_matrix(A);
+        factorize_time += seconds_since(start);
       }
     catch (const SolverError &)
       {
@@ -259,6 +262,14 @@ namespace flexmbd
 
   void
   LinearSolver::solve(dealii::Vector<double> &x, const dealii::Vector<double> &b)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    solve_system(x, b);
+    solve_time += seconds_since(start);
+  }
+
+  void
+  LinearSolver::solve_system(dealii::Vector<double> &x, const dealii::Vector<double> &b)
   {
     iterations = 0;
     if (parameters.type == "UMFPACK")

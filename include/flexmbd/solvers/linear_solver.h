@@ -93,6 +93,24 @@ namespace flexmbd
     {
       return iterative_solves;
     }
+    /** AMG: DoFs per node block in ML's aggregation (3 when each node's x, y, z are
+     *  numbered together, else 1); 0 before the first preconditioner. */
+    int
+    amg_node_block() const
+    {
+      return rigid_body_modes ? pde_equations : 0;
+    }
+    /** Wall seconds spent forming factors or preconditioners, and in solves. */
+    double
+    factorization_seconds() const
+    {
+      return factorize_time;
+    }
+    double
+    solve_seconds() const
+    {
+      return solve_time;
+    }
     /** Nonzeros of the last direct factors, L and U together (0 when not known). */
     double
     factor_nonzeros() const
@@ -110,6 +128,8 @@ namespace flexmbd
     copy_values(const dealii::SparseMatrix<double> &A);
     void
     build_amg();
+    void
+    solve_system(dealii::Vector<double> &x, const dealii::Vector<double> &b);
     void
     solve_iteratively(dealii::Vector<double> &x, const dealii::Vector<double> &b);
 
@@ -142,5 +162,7 @@ namespace flexmbd
     unsigned long iteration_count     = 0;
     unsigned long iterative_solves    = 0;
     double        fill                = 0.0;
+    double        factorize_time      = 0.0;
+    double        solve_time          = 0.0;
   };
 } // namespace flexmbd
