@@ -176,17 +176,22 @@ namespace flexmbd
         direct.reset(
             factory.Create(parameters.type == "KLU" ? "Amesos_Klu" : "Amesos_Mumps", *problem));
         AssertThrow(direct, dealii::ExcMessage("Amesos lacks " + parameters.type));
+        // MUMPS's analysis would otherwise permute columns by the values (ICNTL(6) = 7, a
+        // maximum transversal). Without it the analysis is structural, like KLU's, and is
+        // kept for the pattern; the mass term keeps the tangent's diagonal strong, and the
+        // scaling is still computed from each matrix, in its factorization.
+        if (auto *mumps = dynamic_cast<Amesos_Mumps *>(direct.get()))
+          mumps->SetICNTL(6, 0);
       }
-    // KLU (left-looking, no supernodes: fast for the thin bars' small fill) orders by the
-    // structure alone, so its analysis is kept for the pattern. MUMPS (multifrontal) may use
-    // the values to order and scale: it analyses each matrix afresh, so that the factors do
-    // not depend on the matrices factorized before.
-    if (!symbolic_done || parameters.type == "MUMPS")
+    // KLU (left-looking, no supernodes: fast for the thin bars' small fill) and MUMPS
+    // (multifrontal) both order by the structure alone, so the analysis is done once per
+    // pattern: the factors depend on the current matrix only.
+    if (!symbolic_done)
       {
         if (direct->SymbolicFactorization() != 0)
           throw SolverError("Linear solver: the analysis of the tangent failed (" +
                             parameters.type + ")");
-        symbolic_done = parameters.type == "KLU";
+        symbolic_done = true;
       }
     if (direct->NumericFactorization() != 0)
       throw SolverError("Linear solver: the tangent could not be factorized (" + parameters.type +

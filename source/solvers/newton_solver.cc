@@ -82,6 +82,10 @@ namespace flexmbd
           {
             scale = problem.residual(residual, true);
             ++result.tangents;
+            if (parameters.verbose)
+              out << "           " << std::scientific << std::setprecision(3)
+                  << residual.l2_norm() / std::max(scale, 1e-300) << "   (tangent renewed here)\n"
+                  << std::defaultfloat;
           }
         previous = r;
         problem.solve(du, residual);

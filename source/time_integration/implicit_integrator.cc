@@ -4,6 +4,7 @@
 #include <flexmbd/time_integration/state_checkpoint.h>
 #include <flexmbd/time_integration/state_guard.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -172,7 +173,11 @@ namespace flexmbd
     problem.residual = [&](Vector<double> &residual, const bool assemble_tangent) {
       system.evaluate(t_new, u, v, forces, assemble_tangent ? &coefficients : nullptr);
       if (assemble_tangent)
-        tangent_point = {t_new, u, v};
+        {
+          // Where, and with which coefficients, the factorized tangent was formed.
+          tangent_point     = {t_new, u, v};
+          last_coefficients = coefficients;
+        }
       double scale = 0.0;
       if (static_analysis)
         {
@@ -218,11 +223,16 @@ namespace flexmbd
     NewtonSolver::Result newton_result;
     try
       {
-        const bool same = coefficients.mass == last_coefficients.mass &&
-                          coefficients.damping == last_coefficients.damping &&
-                          coefficients.stiffness == last_coefficients.stiffness;
-        last_coefficients = coefficients; // any assembly in this step uses them
-        newton_result     = newton.solve(problem, n, same);
+        // The kept tangent serves while the increment is the same. An increment cut to end on
+        // an output time differs from the nominal one in its last bits only; that does not
+        // make another tangent (the residual, which decides convergence, uses the exact one).
+        const auto same_coefficient = [](const double a, const double b) {
+          return std::abs(a - b) <= 1e-10 * std::max(std::abs(a), std::abs(b));
+        };
+        const bool same = same_coefficient(coefficients.mass, last_coefficients.mass) &&
+                          same_coefficient(coefficients.damping, last_coefficients.damping) &&
+                          same_coefficient(coefficients.stiffness, last_coefficients.stiffness);
+        newton_result = newton.solve(problem, n, same);
       }
     catch (const SolverError &e)
       {

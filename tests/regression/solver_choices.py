@@ -29,7 +29,7 @@ def info(name):
 reference = run(prm('three_bar.prm'), 'solvers_full_newton',
                 short + ['Newton/Tangent update=Every iteration'])
 variants = {
-    'KLU, modified Newton, matrix-free residuals': [],
+    'KLU, modified Newton, matrix-free residuals': ['Newton/Residual evaluation=Matrix-free'],
     'KLU, modified Newton, assembled residuals': ['Newton/Residual evaluation=Assembled'],
     'MUMPS, modified Newton': ['Linear solver/Type=MUMPS'],
     'UMFPACK, modified Newton': ['Linear solver/Type=UMFPACK'],

@@ -32,8 +32,9 @@ namespace flexmbd
    * as often as needed with the kept factors.
    *
    * The Trilinos matrix is built once per sparsity pattern and only its values are copied
-   * for each new tangent; KLU's ordering (structural only) is computed once per pattern too.
-   * The factors therefore depend on the current matrix alone, which a restarted run relies on.
+   * for each new tangent; the direct solvers' analysis (a fill-reducing ordering from the
+   * structure alone) is done once per pattern too. The factors therefore depend on the
+   * current matrix alone, which a restarted run relies on.
    */
   class LinearSolver
   {

@@ -35,12 +35,16 @@ namespace flexmbd
                       "Adaptive: the residual reduction per iteration below which the kept "
                       "tangent is renewed.");
     prm.declare_entry("Residual evaluation",
-                      "Matrix-free",
-                      Patterns::Selection("Matrix-free|Assembled"),
+                      "Assembled",
+                      Patterns::Selection("Assembled|Matrix-free"),
                       "How the iterations that form no new tangent (Adaptive) evaluate the "
-                      "internal forces. Matrix-free: the explicit solver's sum-factorized sweep "
-                      "(same quadrature, same forces to round-off, several times cheaper). "
-                      "Assembled: the element loop that also forms tangents.");
+                      "internal forces. Assembled: the element loop that also forms tangents "
+                      "(without the matrix). Matrix-free: the explicit solver's sum-factorized "
+                      "sweep (same quadrature, same forces to round-off, several times cheaper "
+                      "per evaluation; 10 % off the default three-bar's wall time). Not the "
+                      "default: on a three-bar 1000x stiffer than steel-like bars (penalty "
+                      "joints, residuals at the round-off floor) its iterations stall where the "
+                      "assembled ones converge (doc/benchmarks.md).");
     prm.leave_subsection();
   }
 

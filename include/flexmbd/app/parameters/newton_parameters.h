@@ -17,7 +17,7 @@ namespace flexmbd
   {
     NewtonSolver::Parameters solver; ///< what NewtonSolver takes
     /** Residual-only iterations by the matrix-free force sweep (SolidModel). */
-    bool matrix_free_residual = true;
+    bool matrix_free_residual = false;
 
     static void
     declare(dealii::ParameterHandler &prm);
