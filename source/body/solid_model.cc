@@ -434,12 +434,7 @@ namespace flexmbd
         const Vector<double> &velocity = v.size() == n ? v : zero_velocity;
         forces.strain_energy =
             residual_forces->apply(u, velocity, forces.internal, forces.damping, no_bulk_viscosity);
-        if (damping.mass_coefficient != 0.0 && v.size() == n)
-          {
-            Vector<double> Mv(n);
-            mass_matrix.vmult(Mv, v);
-            forces.damping.add(damping.mass_coefficient, Mv);
-          }
+        add_mass_damping(v, forces);
         add_loads_and_couplings(t, u, forces, 0.0);
         assembly_seconds += seconds_since(start);
         return;
@@ -677,13 +672,7 @@ namespace flexmbd
     if (!failure.empty())
       throw SolverError(failure);
 
-    // Mass-proportional damping alpha_R M v.
-    if (damping.mass_coefficient != 0.0 && v.size() == n)
-      {
-        Vector<double> Mv(n);
-        mass_matrix.vmult(Mv, v);
-        forces.damping.add(damping.mass_coefficient, Mv);
-      }
+    add_mass_damping(v, forces);
     add_loads_and_couplings(
         t, u, forces, assemble_matrix && tangent->couplings ? c_geometric : 0.0);
 
@@ -709,6 +698,17 @@ namespace flexmbd
         factorized_coefficients = *tangent;
       }
     assembly_seconds += seconds_since(start);
+  }
+
+  void
+  SolidModel::add_mass_damping(const Vector<double> &v, SystemForces &forces) const
+  {
+    // Mass-proportional damping alpha_R M v (consistent mass).
+    if (damping.mass_coefficient == 0.0 || v.size() != dofs.n_dofs())
+      return;
+    Vector<double> Mv(v.size());
+    mass_matrix.vmult(Mv, v);
+    forces.damping.add(damping.mass_coefficient, Mv);
   }
 
   void

@@ -280,6 +280,9 @@ namespace flexmbd
     assemble_mass();
     /** Add the dead loads, joints, face moments and drivers at (t, u); with
      *  @p tangent_factor != 0 their tangents too, times that factor. */
+    /** forces.damping += alpha_R M v (nothing without alpha_R or a velocity). */
+    void
+    add_mass_damping(const Vector<double> &v, SystemForces &forces) const;
     void
     add_loads_and_couplings(double                t,
                             const Vector<double> &u,
