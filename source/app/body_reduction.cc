@@ -2,6 +2,7 @@
 #include <flexmbd/app/history_input.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
+#include <flexmbd/rom/geometric_stiffness.h>
 #include <flexmbd/rom/interface_coordinates.h>
 #include <flexmbd/rom/modal_damping.h>
 
@@ -63,6 +64,10 @@ namespace flexmbd
     r.fixed_interface_frequencies = rom->fixed_interface_frequencies();
     for (unsigned int k = 0; k < rom->size(); ++k)
       r.basis.push_back(rom->basis_vector(k));
+    // The unit load cases' geometric stiffness (used when Reduction/Geometric stiffening).
+    const GeometricStiffness stiffening(solid, id, K, excluded, interfaces, r.basis);
+    r.geometric_load_cases = stiffening.case_names();
+    r.geometric_stiffness  = stiffening.matrices();
     std::vector<double> frequencies;
     for (unsigned int k = 0; k < rom->size(); ++k)
       frequencies.push_back(rom->modal_frequency(k));

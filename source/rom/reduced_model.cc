@@ -17,7 +17,9 @@ namespace flexmbd
 
   namespace
   {
-    constexpr int format_version = 1;
+    constexpr int format_version = 2;
+    /** Format 1 lacks the geometric stiffness; read as "no stiffening". */
+    constexpr int oldest_format_version = 1;
 
     FullMatrix<double>
     points_to_matrix(const std::vector<Point<3>> &points)
@@ -130,6 +132,16 @@ namespace flexmbd
       h5.set_attribute("stations", text::join(station_names));
       for (unsigned int s = 0; s < station_names.size(); ++s)
         h5.write_dataset("station_stress_" + station_names[s], station_stresses[s]);
+      // The cases' m x m matrices stacked: rows k m .. (k + 1) m - 1 hold case k.
+      h5.set_attribute("geometric_load_cases", text::join(geometric_load_cases));
+      const unsigned int m = basis.size();
+      FullMatrix<double> stacked(geometric_stiffness.size() * m, m);
+      for (unsigned int k = 0; k < geometric_stiffness.size(); ++k)
+        for (unsigned int i = 0; i < m; ++i)
+          for (unsigned int j = 0; j < m; ++j)
+            stacked(k * m + i, j) = geometric_stiffness[k](i, j);
+      if (!geometric_stiffness.empty())
+        h5.write_dataset("geometric_stiffness", stacked);
     }
     std::filesystem::rename(partial, file);
   }
@@ -147,9 +159,11 @@ namespace flexmbd
     std::string failure;
     try
       {
+        r.file_format_version = h5.get_attribute<int>("format_version");
         if (h5.get_attribute<std::string>("format") != "flexmbd reduced model" ||
-            h5.get_attribute<int>("format_version") != format_version)
+            r.file_format_version < oldest_format_version || r.file_format_version > format_version)
           throw std::runtime_error("not a flexmbd reduced model of format " +
+                                   std::to_string(oldest_format_version) + " to " +
                                    std::to_string(format_version));
         r.body             = h5.get_attribute<std::string>("body");
         r.mesh             = h5.get_attribute<std::string>("mesh");
@@ -182,6 +196,31 @@ namespace flexmbd
         for (const auto &name : r.station_names)
           r.station_stresses.push_back(
               h5.open_dataset("station_stress_" + name).read<FullMatrix<double>>());
+        if (r.file_format_version >= 2)
+          {
+            const std::string cases = h5.get_attribute<std::string>("geometric_load_cases");
+            if (!cases.empty())
+              {
+                r.geometric_load_cases = text::split(cases, ',');
+                if (!dataset_exists(file, "geometric_stiffness"))
+                  throw std::runtime_error("missing dataset 'geometric_stiffness'");
+                const auto stacked =
+                    h5.open_dataset("geometric_stiffness").read<FullMatrix<double>>();
+                const unsigned int m = stacked.n();
+                if (stacked.m() != r.geometric_load_cases.size() * m)
+                  throw std::runtime_error(
+                      "dataset 'geometric_stiffness' has " + std::to_string(stacked.m()) +
+                      " rows for " + std::to_string(r.geometric_load_cases.size()) + " load cases");
+                for (unsigned int k = 0; k < r.geometric_load_cases.size(); ++k)
+                  {
+                    FullMatrix<double> Kk(m, m);
+                    for (unsigned int i = 0; i < m; ++i)
+                      for (unsigned int j = 0; j < m; ++j)
+                        Kk(i, j) = stacked(k * m + i, j);
+                    r.geometric_stiffness.push_back(std::move(Kk));
+                  }
+              }
+          }
         const auto T = h5.open_dataset("basis").read<FullMatrix<double>>();
         for (unsigned int k = 0; k < T.m(); ++k)
           {
@@ -201,6 +240,7 @@ namespace flexmbd
                             r.modal_transformation.m() == m && r.modal_eigenvalues.size() == m &&
                             r.basis.size() == m &&
                             r.reference_points.size() * 6 == r.n_boundary() &&
+                            (r.geometric_stiffness.empty() || r.geometric_stiffness[0].m() == m) &&
                             (m == 0 || r.basis[0].size() == r.n_dofs);
     check_input(consistent,
                 "reduced model '" + file +

@@ -39,6 +39,12 @@ namespace flexmbd
      *  (s_xx, s_yy, s_zz, s_xy, s_xz, s_yz) of sample 0, then of sample 1, ... */
     std::vector<std::string>                station_names;
     std::vector<dealii::FullMatrix<double>> station_stresses;
+    /** The geometric stiffness of the unit load cases (GeometricStiffness), over T; empty when
+     *  the file is of format 1 (written before stiffening existed). */
+    std::vector<std::string>                geometric_load_cases;
+    std::vector<dealii::FullMatrix<double>> geometric_stiffness;
+    /** Format of the file it was read from (written files are always the newest). */
+    int file_format_version = 0;
 
     unsigned int
     n_boundary() const
