@@ -287,6 +287,31 @@ namespace flexmbd
     body_summary << "    " << name << ": rigid, m = " << props.mass() << '\n';
   }
 
+  namespace
+  {
+    /** The K_g,k of @p rom (over T) on its flexible modes: Q_f^T K_g,k Q_f, Q_f = Q's
+     *  columns 6 ... */
+    std::vector<FullMatrix<double>>
+    flexible_geometric_stiffness(const ReducedModel &rom)
+    {
+      const auto                     &Q = rom.modal_transformation;
+      const unsigned int              m = Q.m(), n = m - 6;
+      FullMatrix<double>              Qf(m, n), KQ(m, n);
+      std::vector<FullMatrix<double>> cases;
+      for (unsigned int a = 0; a < m; ++a)
+        for (unsigned int k = 0; k < n; ++k)
+          Qf(a, k) = Q(a, 6 + k);
+      for (const auto &Kg : rom.geometric_stiffness)
+        {
+          FullMatrix<double> Kf(n, n);
+          Kg.mmult(KQ, Qf);
+          Qf.Tmmult(Kf, KQ);
+          cases.push_back(std::move(Kf));
+        }
+      return cases;
+    }
+  } // namespace
+
   void
   MultibodyAnalysis::add_reduced_body(const BodyParameters &body_parameters, const std::string &dir)
   {
@@ -352,9 +377,18 @@ namespace flexmbd
                                                f,
                                                Tensor<1, 3>(rom->axes[f]),
                                                Tensor<1, 3>(rom->inplane_axes[f])));
+    const bool stiffening = reduction.geometric_stiffening && !rom->geometric_stiffness.empty();
+    if (stiffening)
+      body.set_geometric_stiffness(flexible_geometric_stiffness(*rom));
+    else if (reduction.geometric_stiffening)
+      out << "  note: " << input.file() << ": Body " << name << "/Reduced model file: "
+          << rom_file << " is of format " << rom->file_format_version
+          << " (no geometric stiffness): the body does not stiffen; reduce it again for "
+             "Reduction/Geometric stiffening\n";
     body_summary << "    " << name << ": reduced, " << size - 6 << " flexible modes ("
                  << std::setprecision(5) << std::sqrt(eigenvalues.front()) / (2 * M_PI) << " to "
                  << std::sqrt(eigenvalues.back()) / (2 * M_PI) << " Hz)"
+                 << (stiffening ? ", geometric stiffening" : "")
                  << (rom_file.empty() ? ", reduced in this run" : ", from " + rom_file) << '\n';
     index_of[name] = system.add_body(std::move(body));
     reduced_models.push_back(std::move(rom));

@@ -100,6 +100,8 @@ namespace flexmbd
     Interface          face;
     face.name   = name;
     face.offset = offset;
+    face.e      = e;
+    face.e_h    = e_h;
     face.translation_modes.reinit(3, n_flexible);
     face.rotation_modes.reinit(3, n_flexible);
     for (unsigned int k = 0; k < n_flexible; ++k)
@@ -279,6 +281,78 @@ namespace flexmbd
           }
         Q[o + 6 + k] += q - stiffness[k] * pose.eta[k] - damping_coefficient[k] * v[o + 6 + k];
       }
+  }
+
+  void
+  FloatingFrameBody::set_geometric_stiffness(std::vector<FullMatrix<double>> cases)
+  {
+    AssertDimension(cases.size(), 6 + 6 * faces.size());
+    for (const auto &Kk : cases)
+      {
+        AssertDimension(Kk.m(), n);
+        AssertDimension(Kk.n(), n);
+      }
+    geometric = std::move(cases);
+  }
+
+  std::vector<double>
+  FloatingFrameBody::load_factors(const Vector<double>             &v,
+                                  const unsigned int                o,
+                                  const std::vector<InterfaceLoad> &loads) const
+  {
+    AssertDimension(loads.size(), faces.size());
+    const double        wx = v[o + 3], wy = v[o + 4], wz = v[o + 5];
+    std::vector<double> s  = {wx * wx, wy * wy, wz * wz, wx * wy, wx * wz, wy * wz};
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      {
+        const Tensor<1, 3> &F = loads[f].force, &M = loads[f].moment;
+        const Tensor<1, 3>  e_xi = cross_product_3d(faces[f].e, faces[f].e_h);
+        s.insert(s.end(), {F[0], F[1], F[2], M * faces[f].e, M * faces[f].e_h, M * e_xi});
+      }
+    return s;
+  }
+
+  FullMatrix<double>
+  FloatingFrameBody::geometric_stiffness(const Vector<double>             &v,
+                                         const unsigned int                o,
+                                         const std::vector<InterfaceLoad> &loads) const
+  {
+    const std::vector<double> s = load_factors(v, o, loads);
+    FullMatrix<double>        K(n, n);
+    for (unsigned int k = 0; k < geometric.size(); ++k)
+      if (s[k] != 0.0)
+        K.add(s[k], geometric[k]);
+    return K;
+  }
+
+  void
+  FloatingFrameBody::add_geometric_forces(const BodyPose                   &pose,
+                                          const Vector<double>             &v,
+                                          const std::vector<InterfaceLoad> &loads,
+                                          Vector<double>                   &Q,
+                                          const unsigned int                o) const
+  {
+    if (!stiffens())
+      return;
+    const FullMatrix<double> K = geometric_stiffness(v, o, loads);
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        double f = 0.0;
+        for (unsigned int l = 0; l < n; ++l)
+          f += K(k, l) * pose.eta[l];
+        Q[o + 6 + k] -= f;
+      }
+  }
+
+  double
+  FloatingFrameBody::geometric_energy(const BodyPose                   &pose,
+                                      const Vector<double>             &v,
+                                      const std::vector<InterfaceLoad> &loads,
+                                      const unsigned int                o) const
+  {
+    if (!stiffens())
+      return 0.0;
+    return 0.5 * geometric_stiffness(v, o, loads).matrix_norm_square(pose.eta);
   }
 
   double

@@ -240,7 +240,9 @@ namespace flexmbd
                             r.modal_transformation.m() == m && r.modal_eigenvalues.size() == m &&
                             r.basis.size() == m &&
                             r.reference_points.size() * 6 == r.n_boundary() &&
-                            (r.geometric_stiffness.empty() || r.geometric_stiffness[0].m() == m) &&
+                            (r.geometric_stiffness.empty() ||
+                             (r.geometric_stiffness[0].m() == m &&
+                              r.geometric_stiffness.size() == 6 + 6 * r.reference_points.size())) &&
                             (m == 0 || r.basis[0].size() == r.n_dofs);
     check_input(consistent,
                 "reduced model '" + file +

@@ -6,6 +6,8 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <flexmbd/multibody/interface_load.h>
+
 #include <string>
 #include <vector>
 
@@ -51,6 +53,9 @@ namespace flexmbd
       Tensor<1, 3>       offset;            ///< reference point - X0 (frame axes)
       FullMatrix<double> translation_modes; ///< 3 x n: mean face translation per mode
       FullMatrix<double> rotation_modes;    ///< 3 x n: small face rotation per mode
+      /** The axes of the face's rotation coordinates (frame axes): the joint axis e and the
+       *  in-plane e_h of the reduction (zero for a rigid body's face). */
+      Tensor<1, 3> e, e_h;
     };
 
     /**
@@ -144,6 +149,39 @@ namespace flexmbd
                Vector<double>       &Q,
                unsigned int          offset) const;
 
+    /**
+     * The geometric stiffness of a reduced body (doc/theory.md Sec. 9.3): one n x n matrix over
+     * the flexible modes per unit load case, the six centrifugal cases (omega_i omega_j: xx, yy,
+     * zz, xy, xz, yz) then six per interface in the order of interfaces() (force x, y, z;
+     * moment about e, e_h, e x e_h).
+     */
+    void
+    set_geometric_stiffness(std::vector<FullMatrix<double>> cases);
+    bool
+    stiffens() const
+    {
+      return !geometric.empty();
+    }
+    /** The cases' load factors: omega_i omega_j from the body-frame angular velocity in @p v
+     *  (at @p offset), and the components of @p loads, one per interface. */
+    std::vector<double>
+    load_factors(const Vector<double>             &v,
+                 unsigned int                      offset,
+                 const std::vector<InterfaceLoad> &loads) const;
+    /** Adds the geometric-stiffness forces -K_g(s) eta to the modal forces of @p Q. */
+    void
+    add_geometric_forces(const BodyPose                   &pose,
+                         const Vector<double>             &v,
+                         const std::vector<InterfaceLoad> &loads,
+                         Vector<double>                   &Q,
+                         unsigned int                      offset) const;
+    /** 1/2 eta^T K_g(s) eta: the strain energy of the modes in the stress of the loads. */
+    double
+    geometric_energy(const BodyPose                   &pose,
+                     const Vector<double>             &v,
+                     const std::vector<InterfaceLoad> &loads,
+                     unsigned int                      offset) const;
+
     /** 1/2 eta^T Lambda eta. */
     double
     strain_energy(const BodyPose &pose) const;
@@ -175,6 +213,12 @@ namespace flexmbd
     std::vector<double>         S; ///< int rho f_a,i, (n+1) x 3 (S_0 = 0: X0 is the centre)
     std::vector<double>         stiffness, damping_coefficient;
     std::vector<Interface>      faces;
+    std::vector<FullMatrix<double>> geometric; ///< K_g,k over the flexible modes
+    /** K_g(s) for the loads at (v, loads). */
+    FullMatrix<double>
+    geometric_stiffness(const Vector<double>             &v,
+                        unsigned int                      offset,
+                        const std::vector<InterfaceLoad> &loads) const;
     mutable Tensor<2, 3>        U_scratch;
     mutable std::vector<double> Y_scratch;
   };

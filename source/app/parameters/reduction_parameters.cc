@@ -49,6 +49,15 @@ namespace flexmbd
                       "true",
                       Patterns::Bool(),
                       "Write the orthonormalized modes' shapes to reduced_modes.pvd.");
+    prm.declare_entry("Geometric stiffening",
+                      "true",
+                      Patterns::Bool(),
+                      "Multibody: reduced bodies stiffen in the stress of their motion "
+                      "(centrifugal loads, joint forces and moments): the modal stiffness "
+                      "becomes K + sum_k s_k K_g,k with the unit load cases' geometric stiffness "
+                      "from the reduction (doc/theory.md Sec. 9.3). false: the linear modes "
+                      "alone, as Adams/Flex. A reduced-model file of format 1 has no K_g,k: its "
+                      "body does not stiffen (a note says so).");
     prm.leave_subsection();
   }
 
@@ -64,6 +73,7 @@ namespace flexmbd
     shift_frequency = input.get_double(s + "Shift frequency");
     output_file     = input.get_path(s + "Output file");
     mode_shape_vtu  = input.get_bool(s + "Mode shape VTU");
+    geometric_stiffening = input.get_bool(s + "Geometric stiffening");
     check_input(interface_axis.norm() > 0.0, where + "Interface axis has zero length");
     const std::string damping = input.get(s + "Modal damping");
     if (damping != "Adams")

@@ -26,6 +26,7 @@ namespace flexmbd
     std::string              output_file;           ///< path resolved against the .prm
     double                   modal_damping  = -1.0; ///< ratio of the flexible modes; < 0: Adams
     bool                     mode_shape_vtu = true;
+    bool                     geometric_stiffening = true; ///< in the multibody integration
 
     static void
     declare(dealii::ParameterHandler &prm);
