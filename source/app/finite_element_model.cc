@@ -379,6 +379,23 @@ namespace flexmbd
       }
   }
 
+  dealii::Point<3>
+  FiniteElementModel::face_reference_point(const std::string &face,
+                                           const std::string &context) const
+  {
+    const unsigned int tag = face_tag(face, context);
+    try
+      {
+        // The centroid does not depend on the axis; any unit vector builds the attachment.
+        return solid_model->make_attachment(face, tag, Tensor<1, 3>({0.0, 0.0, 1.0}))
+            ->reference_point();
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(context + ": " + e.what());
+      }
+  }
+
   void
   FiniteElementModel::add_face_moment(const LoadParameters &load)
   {

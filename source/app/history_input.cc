@@ -1,9 +1,11 @@
 #include <flexmbd/app/history_input.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/text.h>
 #include <flexmbd/postprocessing/field_sampler.h>
 
 #include <algorithm>
 #include <ctime>
+#include <optional>
 #include <sstream>
 
 #include <unistd.h>
@@ -56,18 +58,55 @@ namespace flexmbd
                         "); the chord through them has no direction");
         return chord;
       }
+
+      /** Probe @p probe's Rotating frame: its joint's driven rotation about the joint's axis
+       *  through the reference point of the joint's Face (or none). */
+      std::optional<RotatingFrame>
+      frame_of(const std::string        &file,
+               const FiniteElementModel &model,
+               const ProbeParameters    &probe)
+      {
+        if (probe.rotating_frame.empty())
+          return std::nullopt;
+        const std::string ctx    = file + ": Probe " + probe.name + "/Rotating frame";
+        const auto       &joints = model.components().joints;
+        const auto it = std::find_if(joints.begin(), joints.end(), [&](const JointParameters &j) {
+          return j.name == probe.rotating_frame;
+        });
+        std::vector<std::string> names;
+        for (const auto &j : joints)
+          names.push_back(j.name);
+        check_input(it != joints.end(),
+                    ctx + ": '" + probe.rotating_frame + "' is not a joint (Joints = " +
+                        (names.empty() ? std::string("none") : text::join(names, ", ")) + ")");
+        check_input(!it->driver_amplitude.empty(),
+                    ctx + ": Joint " + it->name +
+                        " has no motion driver (give it a Driver amplitude and a Driven "
+                        "rotation); the frame turns with the driver's prescribed angle");
+        const double value     = it->driven_rotation;
+        const auto   amplitude = model.amplitude(it->driver_amplitude,
+                                               file + ": Joint " + it->name + "/Driver amplitude");
+        return RotatingFrame(
+            model.face_reference_point(it->face, file + ": Joint " + it->name + "/Face"),
+            it->axis,
+            [value, amplitude](const double t) { return value * amplitude->value(t); });
+      }
     } // namespace
 
     HistoryLayout
     layout(const std::string              &file,
-           const ModelComponents          &parts,
+           const FiniteElementModel       &model,
            const std::vector<std::string> &joints,
            const std::vector<std::string> &drivers)
     {
-      HistoryLayout l;
+      const ModelComponents &parts = model.components();
+      HistoryLayout          l;
       l.probes = parts.probe_names();
       for (const auto &p : parts.probes)
-        l.chords.push_back(chord_of(file, l.probes, parts.probes, p));
+        {
+          l.chords.push_back(chord_of(file, l.probes, parts.probes, p));
+          l.frames.push_back(frame_of(file, model, p));
+        }
       for (const auto &s : parts.stations)
         l.stations.push_back(s.name);
       l.joints  = joints;

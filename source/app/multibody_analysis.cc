@@ -92,7 +92,7 @@ namespace flexmbd
   MultibodyAnalysis::check_outputs() const
   {
     const auto &parts = model.components();
-    history_input::layout(input.file(), parts, {}, {}); // the chords
+    history_input::layout(input.file(), model, {}, {}); // the chords
     history_input::build_stations(input.file(), parts, model.solid());
     for (const auto &probe : parts.probes)
       {
@@ -569,7 +569,7 @@ namespace flexmbd
     std::vector<std::string> joint_names;
     for (const auto &j : system.joints())
       joint_names.push_back(j.name());
-    ModelHistory history(history_input::layout(file, model.components(), joint_names, {}), *source);
+    ModelHistory history(history_input::layout(file, model, joint_names, {}), *source);
     std::unique_ptr<Checkpoint> restart_from;
     if (options.restart)
       {

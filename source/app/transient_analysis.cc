@@ -188,7 +188,7 @@ namespace flexmbd
     for (const auto &d : model.drivers())
       driver_names.push_back(d->name());
     const HistoryLayout layout =
-        history_input::layout(input.file(), model.components(), joint_names, driver_names);
+        history_input::layout(input.file(), model, joint_names, driver_names);
 
     std::vector<FeHistorySource::Probe> probes;
     for (const auto &probe : model.components().probes)

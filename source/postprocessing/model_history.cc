@@ -9,6 +9,7 @@ namespace flexmbd
   ModelHistory::ModelHistory(const HistoryLayout &layout, const HistorySource &source)
       : source(source)
       , positions(layout.probes.size())
+      , references(layout.probes.size())
       , joint_angles(layout.joints.size(), 0.0)
   {
     columns.add_column("time", "time", [this]() { return this->source.time(); });
@@ -32,8 +33,9 @@ namespace flexmbd
         columns.add_columns(names,
                             {"length", "length", "length", "velocity", "velocity", "velocity"},
                             [this, i](double *v) {
-                              const auto p = this->source.probe(i);
-                              positions[i] = p.position;
+                              const auto p  = this->source.probe(i);
+                              positions[i]  = p.position;
+                              references[i] = p.position - p.displacement;
                               for (unsigned int d = 0; d < 3; ++d)
                                 {
                                   v[d]     = p.displacement[d];
@@ -49,6 +51,22 @@ namespace flexmbd
           columns.add_column(layout.probes[i] + "_defl", "length", [this, i, a, b]() {
             return chord_deflection(positions[i], positions[a], positions[b]);
           });
+        }
+    // The probe's motion relative to its driven joint's rigid rotation (doc/theory.md, Sec. 6).
+    for (unsigned int i = 0; i < layout.frames.size(); ++i)
+      if (layout.frames[i])
+        {
+          std::vector<std::string> names;
+          for (const char *q : {"_frame_ux", "_frame_uy", "_frame_uz"})
+            names.push_back(layout.probes[i] + q);
+          columns.add_columns(names,
+                              {"length", "length", "length"},
+                              [this, i, frame = *layout.frames[i]](double *v) {
+                                const Tensor<1, 3> u = frame.displacement(
+                                    positions[i], references[i], this->source.time());
+                                for (unsigned int d = 0; d < 3; ++d)
+                                  v[d] = u[d];
+                              });
         }
     for (unsigned int i = 0; i < layout.stations.size(); ++i)
       columns.add_column(layout.stations[i] + "_vm", "stress", [this, i]() {

@@ -11,6 +11,7 @@ work = os.path.abspath('input_errors_work')
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 base = os.path.join(SOURCE, 'prm', 'cantilever_dynamic.prm')
+spin_up = os.path.join(SOURCE, 'prm', 'spin_up.prm')
 text = open(base).read().replace('../meshes/bar.geo', os.path.join(SOURCE, 'meshes', 'bar.geo'))
 
 
@@ -310,6 +311,11 @@ cases += [
      ['cantilever_dynamic.prm', 'Amplitude UP/Constants', "expected name=value, got 'f0'"]),
     ('function amplitude with t as a constant', base, function('t', 't=1'), 2,
      ['cantilever_dynamic.prm', 'Amplitude UP/Constants', "'t' is the time"]),
+    # A probe's rotating frame must name a driven joint.
+    ('rotating frame of an unknown joint', spin_up, ['--set', 'Probe TIP/Rotating frame=HIB'], 2,
+     ['spin_up.prm', 'Probe TIP/Rotating frame', "'HIB' is not a joint", 'Joints = HUB']),
+    ('rotating frame of a joint without a driver', spin_up, ['--set', 'Joint HUB/Driver amplitude='], 2,
+     ['spin_up.prm', 'Probe TIP/Rotating frame', 'Joint HUB has no motion driver']),
 ]
 
 # Restarts: a checkpoint written by the coarse cantilever, continued with another mesh; a

@@ -57,6 +57,11 @@ namespace flexmbd
     std::shared_ptr<const Amplitude>
     amplitude(const std::string &name, const std::string &context) const;
 
+    /** The reference point (centroid) of the attachment face @p face, as joints and drivers on
+     *  it define it; @p context names the entry for the message. */
+    dealii::Point<3>
+    face_reference_point(const std::string &face, const std::string &context) const;
+
     /** The physical group @p face (dimension 2) of the mesh; @p context names the entry. */
     unsigned int
     face_tag(const std::string &face, const std::string &context) const

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <flexmbd/app/finite_element_model.h>
 #include <flexmbd/app/model_components.h>
 #include <flexmbd/app/model_input.h>
 #include <flexmbd/body/solid_model.h>
@@ -15,11 +16,13 @@ namespace flexmbd
    *  FE and the multibody analyses; @p file names the .prm in messages. */
   namespace history_input
   {
-    /** Probes (with their chords) and stations from the .prm, with the given joints and
-     *  drivers: the columns of history.csv. */
+    /** Probes (with their chords and rotating frames) and stations from @p model's .prm, with
+     *  the given joints and drivers: the columns of history.csv. A probe's Rotating frame
+     *  takes its joint's Axis, Driven rotation x Driver amplitude and the reference point of
+     *  its Face from the .prm and the mesh (the same for both analyses). */
     HistoryLayout
     layout(const std::string              &file,
-           const ModelComponents          &parts,
+           const FiniteElementModel       &model,
            const std::vector<std::string> &joints,
            const std::vector<std::string> &drivers);
 

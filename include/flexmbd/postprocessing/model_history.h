@@ -3,7 +3,9 @@
 #include <flexmbd/base/checkpoint.h>
 #include <flexmbd/postprocessing/history_recorder.h>
 #include <flexmbd/postprocessing/history_source.h>
+#include <flexmbd/postprocessing/rotating_frame.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,22 +13,26 @@ namespace flexmbd
 {
   /**
    * The names that make up a model's history.csv (doc/outputs.md): its probes (each with a
-   * chord of two other probes, or none), stress stations, joints and motion drivers.
+   * chord of two other probes, or none; each with a driven joint's rotating frame, or none),
+   * stress stations, joints and motion drivers.
    */
   struct HistoryLayout
   {
     std::vector<std::string>               probes;
     std::vector<std::vector<unsigned int>> chords; ///< per probe: two probe indices, or empty
-    std::vector<std::string>               stations;
-    std::vector<std::string>               joints;
-    std::vector<std::string>               drivers;
+    /** Per probe: the frame of its `Rotating frame` (NAME_frame_u*), or none; may be shorter
+     *  than probes (none for the rest). */
+    std::vector<std::optional<RotatingFrame>> frames;
+    std::vector<std::string>                  stations;
+    std::vector<std::string>                  joints;
+    std::vector<std::string>                  drivers;
   };
 
   /**
    * The standard history.csv of every time-dependent analysis, FE or multibody: time, the
-   * energies, per probe u and v, a chord deflection per probe with a chord, per station von
-   * Mises, per joint angle (unwrapped), gap, tilt, reaction force and tilt moment, per driver
-   * its moment. Each column is registered once here, from a HistorySource.
+   * energies, per probe u and v, a chord deflection per probe with a chord, the displacement
+   * in its rotating frame per probe with a frame, per station von Mises, per joint angle
+   * (unwrapped), gap, tilt, reaction force and tilt moment, per driver its moment. Each column is registered once here, from a HistorySource.
    */
   class ModelHistory
   {
@@ -76,6 +82,7 @@ namespace flexmbd
     const HistorySource      &source;
     HistoryRecorder           columns;
     std::vector<Tensor<1, 3>> positions;    ///< of the probes, in this row
+    std::vector<Tensor<1, 3>> references;   ///< the probes' reference positions, in this row
     std::vector<double>       joint_angles; ///< unwrapped
     double                    last_time = -1.0;
   };

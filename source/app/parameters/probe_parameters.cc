@@ -27,6 +27,16 @@ namespace flexmbd
                       "Two other probe names: adds NAME_defl, the signed distance of this "
                       "probe's current position from the line through theirs, in the plane "
                       "normal to z (positive to the left of the chord's direction).");
+    prm.declare_entry("Rotating frame",
+                      "",
+                      Patterns::Anything(),
+                      "A joint with a motion driver (Driver amplitude): adds NAME_frame_ux, "
+                      "NAME_frame_uy, NAME_frame_uz, the probe's displacement relative to the "
+                      "driver's prescribed rigid rotation, R(theta_p)^T (x - c) - (X - c), with "
+                      "theta_p(t) = Driven rotation x A(t) about the joint's Axis through the "
+                      "reference point c of its Face (the centroid), components along the global "
+                      "axes of the reference configuration (length). E.g. a spinning beam's tip: "
+                      "its axial stretch and its lag behind the driven hub.");
   }
 
   void
@@ -38,5 +48,6 @@ namespace flexmbd
     point                   = text::parse_point(input.get(s + "Point"), where + "/Point");
     face                    = input.get(s + "Face");
     chord                   = input.get_list(s + "Chord");
+    rotating_frame          = text::trim(input.get(s + "Rotating frame"));
   }
 } // namespace flexmbd

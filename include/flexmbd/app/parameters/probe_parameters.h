@@ -11,7 +11,8 @@
 namespace flexmbd
 {
   /**
-   * A probe (`subsection Probe NAME`): a material point or a face mean, with an optional chord.
+   * A probe (`subsection Probe NAME`): a material point or a face mean, with an optional chord
+   * and an optional rotating frame (a driven joint's).
    * Declared with its patterns, read once and checked (doc/parameters.md).
    */
   struct ProbeParameters
@@ -19,7 +20,8 @@ namespace flexmbd
     std::string              name;
     dealii::Tensor<1, 3>     point; ///< reference coordinates, when no face is given
     std::string              face;
-    std::vector<std::string> chord; ///< two other probes, or none
+    std::vector<std::string> chord;          ///< two other probes, or none
+    std::string              rotating_frame; ///< a driven joint, or empty
 
     /** The entries of one such subsection (the caller enters it). */
     static void
