@@ -1,6 +1,6 @@
 """The FE spin-up of a hinged beam (prm/spin_up.prm, ws = 6 rad/s, full 20 s) on a coarser
 mesh and time step (8 Q2 elements along, dt = 0.02 s: ~15 s wall), checked for physics and
-against the converged reference tests/regression/expected/spin_up_fe_w6.csv (16 along, dt =
+against the reference tests/regression/expected/spin_up_fe_w6.csv (16 along, dt =
 0.005 s, written by benchmarks/spin_up.py; doc/benchmarks.md, "Spin-up of a hinged beam (FE)"):
 
 - the tip's transverse deflection in the rotating frame, TIP_frame_uy, stays bounded (a
