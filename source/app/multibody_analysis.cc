@@ -158,9 +158,6 @@ namespace flexmbd
         const std::string ctx = file + ": Joint " + joint.name;
         check_input(!joint.fixed,
                     ctx + "/Type: only Revolute joints are available in the multibody analysis");
-        check_input(joint.driver_amplitude.empty(),
-                    ctx + "/Driver amplitude: rotation drivers are not available in the "
-                          "multibody analysis (drive by a Moment load)");
         if (joint.nitsche)
           out << "  note: " << ctx
               << "/Enforcement is not used: multibody joints are exact constraints\n";
@@ -169,6 +166,11 @@ namespace flexmbd
         j.axis   = joint.axis;
         j.face_a = joint.face;
         j.face_b = joint.other_face;
+        if (!joint.driver_amplitude.empty())
+          {
+            j.driven_rotation = joint.driven_rotation;
+            j.driver          = model.amplitude(joint.driver_amplitude, ctx + "/Driver amplitude");
+          }
         j.body_a = use_face(j.face_a, j.axis, ctx + "/Face");
         if (!j.face_b.empty())
           j.body_b = use_face(j.face_b, j.axis, ctx + "/Other face");
@@ -385,7 +387,10 @@ namespace flexmbd
           b = end_of(j.body_b, j.face_b);
         const Tensor<1, 3> ground =
             system.bodies()[a.body].origin() + system.bodies()[a.body].interfaces()[a.face].offset;
-        system.add_joint(RevoluteConstraint(j.name, a, b, j.axis, ground));
+        RevoluteConstraint joint(j.name, a, b, j.axis, ground);
+        if (j.driver)
+          joint.drive(j.driven_rotation, j.driver);
+        system.add_joint(std::move(joint));
       }
     for (const auto &m : moment_inputs)
       {
@@ -394,6 +399,11 @@ namespace flexmbd
             {m.name, static_cast<unsigned int>(e.body), e.face, m.moment, m.amplitude});
       }
     system.setup(redundancy_tolerance);
+    for (const auto &name : system.redundant_equations())
+      check_input(name.substr(name.find('/')) != "/drive",
+                  input.file() + ": Joint " + name.substr(0, name.find('/')) +
+                      "/Driver amplitude: the driven rotation is already fixed by the other "
+                      "joints (its equation is redundant); drive another joint");
 
     out << "  multibody model: " << system.bodies().size() << " bodies, " << system.n_velocities()
         << " velocities, " << system.n_constraints() << " constraint equations kept";
@@ -566,10 +576,15 @@ namespace flexmbd
     build_system(dir);
 
     auto                     source = build_history_source();
-    std::vector<std::string> joint_names;
+    std::vector<std::string> joint_names, driver_names;
     for (const auto &j : system.joints())
-      joint_names.push_back(j.name());
-    ModelHistory history(history_input::layout(file, model.components(), joint_names, {}), *source);
+      {
+        joint_names.push_back(j.name());
+        if (j.is_driven())
+          driver_names.push_back(j.name());
+      }
+    ModelHistory history(history_input::layout(file, model.components(), joint_names, driver_names),
+                         *source);
     std::unique_ptr<Checkpoint> restart_from;
     if (options.restart)
       {

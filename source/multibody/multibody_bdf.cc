@@ -101,7 +101,7 @@ namespace flexmbd
     // Scratch of the residual.
     MultibodySystem::Evaluation eval;
     std::vector<BodyPose>       q;
-    Vector<double>              v, Bt_mu, Bt_lambda, Bv, Ma, a, Y, Yp, F;
+    Vector<double>              v, Bt_mu, Bt_lambda, Bv, Ma, a, Y, Yp, F, phi_t, c;
   };
 
   namespace
@@ -297,9 +297,10 @@ namespace flexmbd
       }
     for (unsigned int j = 0; j < n_c; ++j)
       y[L.lambda + j] = s.lambda[j];
-    y[L.work]       = s.external_work;
-    y[L.work + 1]   = s.damping_dissipation;
-    yp_[L.work]     = system.external_power(s.time, s.q, s.v);
+    y[L.work]     = s.external_work;
+    y[L.work + 1] = s.damping_dissipation;
+    yp_[L.work] =
+        system.external_power(s.time, s.q, s.v) + system.driver_power(s.time, s.q, s.v, s.lambda);
     yp_[L.work + 1] = system.damping_power(s.v);
 
     check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
@@ -426,12 +427,13 @@ namespace flexmbd
     for (unsigned int i = 0; i < n_v; ++i)
       F[L.v + i] = Ma[i] - eval.Q[i] + Bt_lambda[i];
     eval.B.vmult(Bv, v);
+    system.rheonomic_terms(t, q, v, phi_t, c);
     for (unsigned int j = 0; j < n_c; ++j)
       {
-        F[L.lambda + j] = Bv[j];
+        F[L.lambda + j] = Bv[j] + phi_t[j];
         F[L.mu + j]     = eval.phi[j];
       }
-    F[L.work]     = Yp[L.work] - system.external_power(t, q, v);
+    F[L.work] = Yp[L.work] - system.external_power(t, q, v) - system.driver_power(t, q, v, lambda);
     F[L.work + 1] = Yp[L.work + 1] - system.damping_power(v);
     return 0;
   }

@@ -71,20 +71,28 @@ namespace flexmbd
   {
     MultibodySystem::Evaluation e;
     system.evaluate(s.time, s.q, s.v, e);
-    // Initial velocities that the joints do not allow (B v0 != 0) are replaced by their
-    // M-orthogonal projection: [M B^T; B 0] [v; mu] = [M v0; 0].
+    // Initial velocities that the joints do not allow (B v0 + phi_t != 0, phi_t the drivers'
+    // rates, Eq. 10.10) are replaced by their M-orthogonal projection:
+    // [M B^T; B 0] [v; mu] = [M v0; -phi_t].
+    Vector<double> phi_t, c;
+    system.rheonomic_terms(s.time, s.q, s.v, phi_t, c);
     Vector<double> Bv(system.n_constraints());
     e.B.vmult(Bv, s.v);
+    Bv += phi_t;
     const double violation = Bv.size() ? Bv.linfty_norm() : 0.0;
     if (violation > 0.0)
       {
-        Vector<double> Mv(s.v.size()), mu;
+        Vector<double> Mv(s.v.size()), mu, minus_phi_t(phi_t);
         e.M.vmult(Mv, s.v);
-        solve_saddle(e.M, e.B, Mv, Vector<double>(Bv.size()), s.v, mu);
+        minus_phi_t *= -1.0;
+        solve_saddle(e.M, e.B, Mv, minus_phi_t, s.v, mu);
         system.evaluate(s.time, s.q, s.v, e);
+        system.rheonomic_terms(s.time, s.q, s.v, phi_t, c);
       }
-    // The acceleration-level constraint B a = -B' v, B' v by a difference along v.
-    Vector<double> g(system.n_constraints());
+    // The acceleration-level constraint B a = -(dB/dq v) v - 2 (dB/dt) v - phi_tt, the first
+    // term by a difference along v, the others from rheonomic_terms().
+    Vector<double> g(c);
+    g *= -1.0;
     if (s.v.linfty_norm() > 0.0)
       {
         const double                eps = 1e-7 / std::max(1.0, s.v.linfty_norm());
@@ -98,7 +106,7 @@ namespace flexmbd
         e.B.vmult(B0v, s.v);
         e1.B.vmult(B1v, s.v);
         for (unsigned int i = 0; i < g.size(); ++i)
-          g[i] = -(B1v[i] - B0v[i]) / eps;
+          g[i] -= (B1v[i] - B0v[i]) / eps;
       }
     solve_saddle(e.M, e.B, e.Q, g, s.a, s.lambda);
     return violation;
@@ -321,14 +329,18 @@ namespace flexmbd
             const std::string non_finite = non_finite_pose(s.time + h, q, v, a, lambda);
             if (!non_finite.empty())
               return non_finite;
-            const double P0 = system.external_power(s.time, s.q, s.v);
+            // The loads' and the drivers' power (the drivers' moments do work on the bodies).
+            const double P0 = system.external_power(s.time, s.q, s.v) +
+                              system.driver_power(s.time, s.q, s.v, s.lambda);
             const double D0 = system.damping_power(s.v);
             s.q             = q;
             s.v             = v;
             s.a             = a;
             s.lambda        = lambda;
             s.time += h;
-            s.external_work += 0.5 * h * (P0 + system.external_power(s.time, s.q, s.v));
+            s.external_work += 0.5 * h *
+                               (P0 + system.external_power(s.time, s.q, s.v) +
+                                system.driver_power(s.time, s.q, s.v, s.lambda));
             s.damping_dissipation += 0.5 * h * (D0 + system.damping_power(s.v));
             return "";
           }

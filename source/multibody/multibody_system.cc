@@ -4,6 +4,7 @@
 #include <flexmbd/multibody/rotation.h>
 
 #include <cmath>
+#include <tuple>
 
 namespace flexmbd
 {
@@ -36,37 +37,47 @@ namespace flexmbd
         offsets.push_back(n_v);
         n_v += b.n_velocities();
       }
+    first_row.clear();
+    unsigned int n_all = 0;
+    for (const auto &j : joint_list)
+      {
+        first_row.push_back(n_all);
+        n_all += j.n_equations();
+      }
     // Redundant equations at the reference configuration: a row whose part orthogonal to the
     // rows kept before it is below tolerance x its own norm depends on them.
     const auto         q0 = reference_configuration();
     Vector<double>     phi;
     FullMatrix<double> B;
-    all_constraints(q0, phi, B);
+    all_constraints(0.0, q0, phi, B);
     std::vector<Vector<double>> basis;
     active.clear();
     dropped.clear();
     row_of.assign(B.m(), -1);
-    static const char *labels[5] = {"x", "y", "z", "axis.h", "axis.k"};
-    for (unsigned int r = 0; r < B.m(); ++r)
-      {
-        Vector<double> row(n_v);
-        for (unsigned int c = 0; c < n_v; ++c)
-          row[c] = B(r, c);
-        const double norm = row.l2_norm();
-        for (unsigned int pass = 0; pass < 2; ++pass) // twice is enough (Kahan)
-          for (const auto &b : basis)
-            row.add(-(row * b), b);
-        const double rest = row.l2_norm();
-        if (norm == 0.0 || rest <= tolerance * norm)
-          {
-            dropped.push_back(joint_list[r / 5].name() + "/" + labels[r % 5]);
-            continue;
-          }
-        row /= rest;
-        basis.push_back(row);
-        row_of[r] = active.size();
-        active.push_back(r);
-      }
+    static const char *labels[RevoluteConstraint::max_equations] = {
+        "x", "y", "z", "axis.h", "axis.k", "drive"};
+    for (unsigned int j = 0; j < joint_list.size(); ++j)
+      for (unsigned int e = 0; e < joint_list[j].n_equations(); ++e)
+        {
+          const unsigned int r = first_row[j] + e;
+          Vector<double>     row(n_v);
+          for (unsigned int c = 0; c < n_v; ++c)
+            row[c] = B(r, c);
+          const double norm = row.l2_norm();
+          for (unsigned int pass = 0; pass < 2; ++pass) // twice is enough (Kahan)
+            for (const auto &b : basis)
+              row.add(-(row * b), b);
+          const double rest = row.l2_norm();
+          if (norm == 0.0 || rest <= tolerance * norm)
+            {
+              dropped.push_back(joint_list[j].name() + "/" + labels[e]);
+              continue;
+            }
+          row /= rest;
+          basis.push_back(row);
+          row_of[r] = active.size();
+          active.push_back(r);
+        }
   }
 
   std::vector<BodyPose>
@@ -101,18 +112,127 @@ namespace flexmbd
   }
 
   void
-  MultibodySystem::all_constraints(const std::vector<BodyPose> &q,
+  MultibodySystem::all_constraints(const double                 t,
+                                   const std::vector<BodyPose> &q,
                                    Vector<double>              &phi,
                                    FullMatrix<double>          &B) const
   {
-    const unsigned int m = RevoluteConstraint::n_equations * joint_list.size();
+    const unsigned int m =
+        joint_list.empty() ? 0 : first_row.back() + joint_list.back().n_equations();
     if (phi.size() != m)
       phi.reinit(m);
     if (B.m() != m || B.n() != n_v)
       B.reinit(m, n_v);
     for (unsigned int j = 0; j < joint_list.size(); ++j)
-      joint_list[j].evaluate(
-          body_list, q, offsets, phi.data() + RevoluteConstraint::n_equations * j, B, 5 * j);
+      joint_list[j].evaluate(t, body_list, q, offsets, phi.data() + first_row[j], B, first_row[j]);
+  }
+
+  void
+  MultibodySystem::rheonomic_terms(const double                 t,
+                                   const std::vector<BodyPose> &q,
+                                   const Vector<double>        &v,
+                                   Vector<double>              &phi_t,
+                                   Vector<double>              &c) const
+  {
+    phi_t.reinit(active.size());
+    c.reinit(active.size());
+    // Phi_6 is linear in (sin theta_p, cos theta_p): d/dt at fixed q is theta_p' Phi_6(theta_p
+    // + pi/2), and d^2/dt^2 adds -theta_p'^2 Phi_6 (Eq. 10.10); only theta_p', theta_p'' are
+    // differences (of the amplitude).
+    constexpr unsigned int m = RevoluteConstraint::max_equations;
+    const unsigned int     r = RevoluteConstraint::drive_equation;
+    FullMatrix<double>     B0(m, n_v), B90(m, n_v);
+    double                 p0[m], p90[m];
+    for (unsigned int j = 0; j < joint_list.size(); ++j)
+      {
+        const int k = kept_row(j, r);
+        if (k < 0)
+          continue;
+        const auto  &joint   = joint_list[j];
+        const double theta_p = joint.driven_angle(t);
+        double       rate, acceleration;
+        joint.driven_rates(t, rate, acceleration);
+        joint.evaluate_at_angle(theta_p, body_list, q, offsets, p0, B0, 0);
+        joint.evaluate_at_angle(theta_p + 0.5 * M_PI, body_list, q, offsets, p90, B90, 0);
+        double B90v = 0.0;
+        for (unsigned int i = 0; i < n_v; ++i)
+          B90v += B90(r, i) * v[i];
+        phi_t[k] = rate * p90[r];
+        c[k]     = 2.0 * rate * B90v + acceleration * p90[r] - rate * rate * p0[r];
+      }
+  }
+
+  double
+  MultibodySystem::drive_moment(const unsigned int j, const Vector<double> &lambda) const
+  {
+    // The driver's generalized force on face a's rotation about the axis is
+    // -lambda dphi/dtheta_a = -lambda cos(theta - theta_p) = -lambda (to the tolerance^2).
+    const int k = kept_row(j, RevoluteConstraint::drive_equation);
+    return k >= 0 ? -lambda[k] : 0.0;
+  }
+
+  double
+  MultibodySystem::driver_power(const double                 t,
+                                const std::vector<BodyPose> &q,
+                                const Vector<double>        &v,
+                                const Vector<double>        &lambda) const
+  {
+    constexpr unsigned int m     = RevoluteConstraint::max_equations;
+    const unsigned int     r     = RevoluteConstraint::drive_equation;
+    double                 power = 0.0;
+    FullMatrix<double>     B(m, n_v);
+    double                 phi[m];
+    for (unsigned int j = 0; j < joint_list.size(); ++j)
+      {
+        const int k = kept_row(j, r);
+        if (k < 0)
+          continue;
+        joint_list[j].evaluate(t, body_list, q, offsets, phi, B, 0);
+        double Bv = 0.0;
+        for (unsigned int i = 0; i < n_v; ++i)
+          Bv += B(r, i) * v[i];
+        power -= lambda[k] * Bv;
+      }
+    return power;
+  }
+
+  void
+  MultibodySystem::interface_loads(const double                             t,
+                                   const std::vector<BodyPose>             &q,
+                                   const Vector<double>                    &lambda,
+                                   std::vector<std::vector<InterfaceLoad>> &loads) const
+  {
+    loads.resize(body_list.size());
+    for (unsigned int b = 0; b < body_list.size(); ++b)
+      loads[b].assign(body_list[b].interfaces().size(), InterfaceLoad());
+    // The constraint forces -B^T lambda restricted to each face (Eq. 10.12): the point
+    // equations phi = x_a - x_b push face a by -lambda_0..2 and face b by +lambda_0..2 (global
+    // axes); the axis and driver equations turn a face by -lambda dphi/dtheta_face.
+    std::vector<Tensor<1, 3>> on_a, on_b;
+    for (unsigned int j = 0; j < joint_list.size(); ++j)
+      {
+        const auto &joint = joint_list[j];
+        double      l[RevoluteConstraint::max_equations];
+        for (unsigned int r = 0; r < joint.n_equations(); ++r)
+          {
+            const int k = kept_row(j, r);
+            l[r]        = k >= 0 ? lambda[k] : 0.0;
+          }
+        joint.rotation_gradients(t, body_list, q, on_a, on_b);
+        const Tensor<1, 3> f({-l[0], -l[1], -l[2]});
+        for (const auto &[end, sign, gradient] : {std::make_tuple(joint.end_a(), 1.0, &on_a),
+                                                  std::make_tuple(joint.end_b(), -1.0, &on_b)})
+          {
+            if (end.body < 0)
+              continue;
+            auto &load = loads[end.body][end.face];
+            load.force += transpose(q[end.body].A) * (sign * f);
+            for (unsigned int r = 3; r < joint.n_equations(); ++r)
+              load.moment -= l[r] * (*gradient)[r];
+          }
+      }
+    for (const auto &m : moments)
+      loads[m.body][m.face].moment += transpose(q[m.body].A) * (m.amplitude->value(t) * m.moment);
   }
 
   void
@@ -137,7 +257,7 @@ namespace flexmbd
         body_list[b].add_forces(q[b], v, r.Q, offsets[b]);
       }
     add_moment_forces(t, q, r.Q);
-    all_constraints(q, phi_all, B_all);
+    all_constraints(t, q, phi_all, B_all);
     if (r.phi.size() != active.size() || r.B.n() != n_v)
       {
         r.phi.reinit(active.size());

@@ -12,6 +12,15 @@ namespace flexmbd
       , probes(std::move(probes))
       , stations(std::move(stations))
   {
+    for (unsigned int j = 0; j < system.joints().size(); ++j)
+      if (system.joints()[j].is_driven())
+        driven.push_back(j);
+  }
+
+  double
+  MultibodyHistorySource::driver_moment(const unsigned int i) const
+  {
+    return system.drive_moment(driven[i], current->lambda);
   }
 
   EnergyAccount

@@ -7,7 +7,8 @@
 //    the same motion, at a random pose (large rotation, finite eta) and velocity;
 //  - the quadratic-velocity forces against -dr_j^T M_FE a_v, the FE inertia forces of the same
 //    motion's velocity-dependent acceleration a_v = A [w x (w x u) + 2 w x Phi eta'];
-//  - the joint constraint Jacobian B against central differences of Phi along q (+) eps dz.
+//  - the joint constraint Jacobian B (with a motion driver on the second joint) against central
+//    differences of Phi along q (+) eps dz.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
@@ -198,8 +199,10 @@ main(int argc, char **argv)
   link.add_interface(end);
   system.add_body(link);
   system.add_joint(RevoluteConstraint("GROUND", {0, 0}, {-1, 0}, z, face_A->reference_point()));
-  system.add_joint(
-      RevoluteConstraint("LINK", {0, 1}, {1, 0}, Tensor<1, 3>({0.3, 0, 1}), Tensor<1, 3>()));
+  // The second joint a motion driver (its sixth equation between two moving faces).
+  RevoluteConstraint driven("LINK", {0, 1}, {1, 0}, Tensor<1, 3>({0.3, 0, 1}), Tensor<1, 3>());
+  driven.drive(0.7, std::make_shared<ConstantAmplitude>(1.0));
+  system.add_joint(driven);
   system.setup(1e-9);
   auto q = system.reference_configuration();
   q[0]   = pose;
@@ -230,6 +233,6 @@ main(int argc, char **argv)
     }
   test::check_below("constraint Jacobian: max |B dz - FD| / max |FD|", jac / jac_scale, 1e-6);
   test::check_below(
-      "no redundant equations (10 on 2 bodies): dropped", system.redundant_equations().size(), 0);
+      "no redundant equations (11 on 2 bodies): dropped", system.redundant_equations().size(), 0);
   return test::failures == 0 ? 0 : 1;
 }

@@ -57,8 +57,10 @@ namespace flexmbd
     };
     struct JointInput
     {
-      std::string  name, face_a, face_b, body_a, body_b;
-      Tensor<1, 3> axis;
+      std::string                      name, face_a, face_b, body_a, body_b;
+      Tensor<1, 3>                     axis;
+      double                           driven_rotation = 0.0;
+      std::shared_ptr<const Amplitude> driver; ///< null: no motion driver
     };
     struct MomentInput
     {

@@ -19,7 +19,7 @@ namespace flexmbd
    *   dz = h v_n + h^2 ((1/2 - beta) a_n + beta a),    q = q_n (+) dz,
    *   v  = v_n + h ((1 - gamma) a_n + gamma a),
    *   M(q) a + (1 + alpha) [B^T lambda - Q](q, v, t) - alpha [B^T lambda - Q]_n = 0,
-   *   Phi(q) / (beta h^2) = 0,
+   *   Phi(q, t_n+1) / (beta h^2) = 0,
    *
    * beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha, alpha in [-1/3, 0]. Newton on (a, lambda)
    * with the iteration matrix [S (1+alpha) B^T; B 0], S by finite differences of the dynamic
@@ -39,9 +39,10 @@ namespace flexmbd
     MultibodyHHT(const MultibodySystem &system, const Parameters &parameters);
 
     /**
-     * A consistent start: v0 projected onto the joints' velocity constraints B v = 0 (M-
-     * orthogonally), then a and lambda from [M B^T; B 0] at (q0, v0). Returns |B v0| before
-     * the projection (0 when the given velocities fit the joints).
+     * A consistent start: v0 projected onto the joints' velocity constraints B v + phi_t = 0
+     * (M-orthogonally; phi_t from the drivers), then a and lambda from [M B^T; B 0] at
+     * (q0, v0) with the acceleration constraint of doc/theory.md Eq. 10.10. Returns
+     * |B v0 + phi_t| before the projection (0 when the given velocities fit the joints).
      */
     double
     initialize(MultibodyState &state) const;

@@ -2,6 +2,7 @@
 
 #include <flexmbd/loads/amplitude.h>
 #include <flexmbd/multibody/floating_frame_body.h>
+#include <flexmbd/multibody/interface_load.h>
 #include <flexmbd/multibody/revolute_constraint.h>
 
 #include <memory>
@@ -84,11 +85,12 @@ namespace flexmbd
     {
       return offsets[body];
     }
-    /** Row of equation @p r of joint @p j among the kept ones, or -1 where dropped. */
+    /** Row of equation @p r of joint @p j among the kept ones, or -1 where dropped (or
+     *  where the joint has no such equation: r = 5 of a joint without a driver). */
     int
     kept_row(unsigned int j, unsigned int r) const
     {
-      return row_of[RevoluteConstraint::n_equations * j + r];
+      return r < joint_list[j].n_equations() ? row_of[first_row[j] + r] : -1;
     }
 
     /** Frames at the centres of mass, parallel to the global axes, eta = 0. */
@@ -105,11 +107,48 @@ namespace flexmbd
              const Vector<double>        &v,
              Evaluation                  &result) const;
 
-    /** All 5 equations of every joint, for the outputs. */
+    /** All equations of every joint (5, or 6 with a driver) at (q, t). */
     void
-    all_constraints(const std::vector<BodyPose> &q,
+    all_constraints(double                       t,
+                    const std::vector<BodyPose> &q,
                     Vector<double>              &phi,
                     FullMatrix<double>          &B) const;
+
+    /**
+     * The explicit time dependence of the kept equations at (q, v, t) (doc/theory.md
+     * Eq. 10.10): @p phi_t = dPhi/dt at fixed q, so that the velocity constraint is
+     * B v + phi_t = 0, and @p c = 2 (dB/dt) v + phi_tt, so that the acceleration constraint is
+     * B a + (dB/dq v) v + c = 0. Exact in q; theta_p' and theta_p'' by differences of the
+     * amplitudes (RevoluteConstraint::driven_rates); zero on the scleronomic rows.
+     */
+    void
+    rheonomic_terms(double                       t,
+                    const std::vector<BodyPose> &q,
+                    const Vector<double>        &v,
+                    Vector<double>              &phi_t,
+                    Vector<double>              &c) const;
+
+    /** The driving moment of joint @p j (about its axis, on face a, the FE solver's sign:
+     *  positive when it turns face a positively about the axis) from the multipliers; 0 for
+     *  a joint without a driver. */
+    double
+    drive_moment(unsigned int j, const Vector<double> &lambda) const;
+    /** Power of the drivers' moments, -sum lambda_k (B v)_k over the driver rows, at (q, v, t). */
+    double
+    driver_power(double                       t,
+                 const std::vector<BodyPose> &q,
+                 const Vector<double>        &v,
+                 const Vector<double>        &lambda) const;
+
+    /** The loads that the joints (multipliers lambda of the kept equations, in the sign
+     *  convention of M v' + B^T lambda = Q) and the moment loads apply to every interface of
+     *  every body at (q, t), in the body's frame axes: loads[body][interface]
+     *  (doc/theory.md Eq. 10.12). */
+    void
+    interface_loads(double                                   t,
+                    const std::vector<BodyPose>             &q,
+                    const Vector<double>                    &lambda,
+                    std::vector<std::vector<InterfaceLoad>> &loads) const;
 
     /** 1/2 v^T M(q) v */
     double
@@ -132,7 +171,8 @@ namespace flexmbd
     std::vector<MomentLoad>         moments;
     std::vector<unsigned int>       offsets;
     unsigned int                    n_v = 0;
-    std::vector<unsigned int>       active; ///< kept equations (index 5 j + r)
+    std::vector<unsigned int>       first_row; ///< of each joint among all equations
+    std::vector<unsigned int>       active;    ///< kept equations (first_row[j] + r)
     std::vector<int>                row_of;
     std::vector<std::string>        dropped;
     mutable FullMatrix<double>      B_all;

@@ -15,7 +15,7 @@ namespace flexmbd
    * mean point or a material point) recovered from the frame and the modes, von Mises at the
    * stations from the modal stress shapes, and per joint the relative angle, the gap, the tilt,
    * the reaction force on face a and the moment that keeps the axes aligned (from the
-   * multipliers).
+   * multipliers), and the driving moments of the motion drivers.
    */
   class MultibodyHistorySource : public HistorySource
   {
@@ -57,16 +57,15 @@ namespace flexmbd
     station_von_mises(unsigned int i) const override;
     JointValue
     joint(unsigned int i) const override;
+    /** The driving moment of the @p i-th driven joint (MultibodySystem::drive_moment). */
     double
-    driver_moment(unsigned int) const override
-    {
-      return 0.0; // no drivers in the multibody model yet
-    }
+    driver_moment(unsigned int i) const override;
 
   private:
-    const MultibodySystem &system;
-    std::vector<Probe>     probes;
-    std::vector<Station>   stations;
-    const MultibodyState  *current = nullptr;
+    const MultibodySystem    &system;
+    std::vector<Probe>        probes;
+    std::vector<Station>      stations;
+    std::vector<unsigned int> driven; ///< the driven joints, in joint order
+    const MultibodyState     *current = nullptr;
   };
 } // namespace flexmbd

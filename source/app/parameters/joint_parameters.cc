@@ -34,8 +34,9 @@ namespace flexmbd
                       Patterns::Double(),
                       "Revolute only: a motion driver. The relative rotation about the axis "
                       "follows Driven rotation x A(t) (rad) with A the Driver amplitude, held "
-                      "by a rotational penalty kappa I_zeta; history.csv gets NAME_drive_moment "
-                      "(the driving moment on the first body, force length).");
+                      "by a rotational penalty kappa I_zeta (Analysis = Transient) or by a sixth "
+                      "joint equation (Analysis = Multibody); history.csv gets "
+                      "NAME_drive_moment (the driving moment on the first body, force length).");
     prm.declare_entry("Driver amplitude",
                       "",
                       Patterns::Anything(),
