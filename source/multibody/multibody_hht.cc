@@ -72,7 +72,7 @@ namespace flexmbd
     MultibodySystem::Evaluation e;
     system.evaluate(s.time, s.q, s.v, e);
     // Initial velocities that the joints do not allow (B v0 + phi_t != 0, phi_t the drivers'
-    // rates, Eq. 10.10) are replaced by their M-orthogonal projection:
+    // rates, Eq. 39) are replaced by their M-orthogonal projection:
     // [M B^T; B 0] [v; mu] = [M v0; -phi_t].
     Vector<double> phi_t, c;
     system.rheonomic_terms(s.time, s.q, s.v, phi_t, c);

@@ -137,7 +137,7 @@ namespace flexmbd
     phi_t.reinit(active.size());
     c.reinit(active.size());
     // Phi_6 is linear in (sin theta_p, cos theta_p): d/dt at fixed q is theta_p' Phi_6(theta_p
-    // + pi/2), and d^2/dt^2 adds -theta_p'^2 Phi_6 (Eq. 10.10); only theta_p', theta_p'' are
+    // + pi/2), and d^2/dt^2 adds -theta_p'^2 Phi_6 (Eq. 39); only theta_p', theta_p'' are
     // differences (of the amplitude).
     constexpr unsigned int m = RevoluteConstraint::max_equations;
     const unsigned int     r = RevoluteConstraint::drive_equation;
@@ -205,7 +205,7 @@ namespace flexmbd
     loads.resize(body_list.size());
     for (unsigned int b = 0; b < body_list.size(); ++b)
       loads[b].assign(body_list[b].interfaces().size(), InterfaceLoad());
-    // The constraint forces -B^T lambda restricted to each face (Eq. 10.12): the point
+    // The constraint forces -B^T lambda restricted to each face (Eq. 40): the point
     // equations phi = x_a - x_b push face a by -lambda_0..2 and face b by +lambda_0..2 (global
     // axes); the axis and driver equations turn a face by -lambda dphi/dtheta_face.
     std::vector<Tensor<1, 3>> on_a, on_b;

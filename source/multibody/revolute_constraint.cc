@@ -194,7 +194,7 @@ namespace flexmbd
     add_point_jacobian(fa, pa, 1.0, B, row, offsets[a.body]);
     add_vector_jacobian(fa, pa, e, wh, B, row + 3, offsets[a.body]);
     add_vector_jacobian(fa, pa, e, wk, B, row + 4, offsets[a.body]);
-    // The driver (Eq. 10.9): w_a(h) . d_b, d_b = -sin theta_p w_b(h) + cos theta_p w_b(k).
+    // The driver (Eq. 38): w_a(h) . d_b, d_b = -sin theta_p w_b(h) + cos theta_p w_b(k).
     const double       s = std::sin(theta_p), c = std::cos(theta_p);
     const Tensor<1, 3> wah = is_driven() ? vector(fa, pa, h) : Tensor<1, 3>();
     if (is_driven())

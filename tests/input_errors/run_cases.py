@@ -173,8 +173,11 @@ cases += [
      ['pendulum.prm', 'Time integration/Automatic increments', 'fixed']),
     ('multibody: a transient scheme', pendulum, ['--set', 'Analysis=Multibody', '--set', 'Time integration/Scheme=Newmark'], 2,
      ['pendulum.prm', 'Time integration/Scheme = Newmark', 'HHT or BDF']),
-    ('multibody: a rotation driver', os.path.join(SOURCE, 'prm', 'pendulum_motion_driver.prm'), mb, 2,
-     ['pendulum_motion_driver.prm', 'Driver amplitude', 'not available']),
+    ('multibody: a redundant driver', os.path.join(SOURCE, 'prm', 'three_bar_rigid.prm'),
+     mb + ['--set', 'Joint A/Driver amplitude=UP', '--set', 'Joint A/Driven rotation=1',
+           '--set', 'Joint D/Driver amplitude=UP', '--set', 'Joint D/Driven rotation=1',
+           '--set', 'Time integration/End time=0.001'], 2,
+     ['three_bar_rigid.prm', 'Joint D/Driver amplitude', 'already fixed by the other joints']),
     ('transient: BDF', pendulum, ['--set', 'Time integration/Scheme=BDF'], 2,
      ['pendulum.prm', 'Scheme = BDF', 'Analysis = Multibody']),
     ('frequency with a Nitsche joint', three_bar, coarse + ['--set', 'Analysis=Frequency', '--set', 'Joint B/Enforcement=Nitsche'], 2,
@@ -331,7 +334,7 @@ cases += [
 NEEDS_SOLVE = {'diverging Newton', 'explicit fixed increment above dt_crit', 'explicit at 1.5 dt_crit',
                'explicit with a Nitsche joint', 'reduction with more modes than DoFs',
                'multibody: more modes than DoFs', 'checkpoint of another model', 'restart without a checkpoint',
-               'restart of a frequency analysis'}
+               'restart of a frequency analysis', 'multibody: a redundant driver'}
 
 failures = 0
 checks = 0

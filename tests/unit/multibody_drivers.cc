@@ -1,4 +1,4 @@
-// Motion drivers and interface loads of the multibody model (doc/theory.md Eqs. 10.9-10.12):
+// Motion drivers and interface loads of the multibody model (doc/theory.md Eqs. 38-40):
 //  - a rigid bar hinged to the ground and driven through theta_p = 4 rad S(t / 0.05) (more
 //    than half a turn), started at t = 0.04 s off the joints (wrong velocities): the consistent
 //    initial conditions of MultibodyHHT::initialize give theta' = theta_p'(t) and the driving

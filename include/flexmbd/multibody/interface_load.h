@@ -9,7 +9,7 @@ namespace flexmbd
    * resultant force at the interface's mean point and the couple about it, both in the body's
    * frame axes (force: N, moment: N mm in the model's units). The moment is work-conjugate to
    * the face's small rotation theta (frame axes), which enters the vectors the face carries as
-   * w(c) = A (c + theta x c) (doc/theory.md Eq. 10.12).
+   * w(c) = A (c + theta x c) (doc/theory.md Eq. 40).
    */
   struct InterfaceLoad
   {

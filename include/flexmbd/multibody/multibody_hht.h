@@ -41,7 +41,7 @@ namespace flexmbd
     /**
      * A consistent start: v0 projected onto the joints' velocity constraints B v + phi_t = 0
      * (M-orthogonally; phi_t from the drivers), then a and lambda from [M B^T; B 0] at
-     * (q0, v0) with the acceleration constraint of doc/theory.md Eq. 10.10. Returns
+     * (q0, v0) with the acceleration constraint of doc/theory.md Eq. 39. Returns
      * |B v0 + phi_t| before the projection (0 when the given velocities fit the joints).
      */
     double

@@ -116,7 +116,7 @@ namespace flexmbd
 
     /**
      * The explicit time dependence of the kept equations at (q, v, t) (doc/theory.md
-     * Eq. 10.10): @p phi_t = dPhi/dt at fixed q, so that the velocity constraint is
+     * Eq. 39): @p phi_t = dPhi/dt at fixed q, so that the velocity constraint is
      * B v + phi_t = 0, and @p c = 2 (dB/dt) v + phi_tt, so that the acceleration constraint is
      * B a + (dB/dq v) v + c = 0. Exact in q; theta_p' and theta_p'' by differences of the
      * amplitudes (RevoluteConstraint::driven_rates); zero on the scleronomic rows.
@@ -143,7 +143,7 @@ namespace flexmbd
     /** The loads that the joints (multipliers lambda of the kept equations, in the sign
      *  convention of M v' + B^T lambda = Q) and the moment loads apply to every interface of
      *  every body at (q, t), in the body's frame axes: loads[body][interface]
-     *  (doc/theory.md Eq. 10.12). */
+     *  (doc/theory.md Eq. 40). */
     void
     interface_loads(double                                   t,
                     const std::vector<BodyPose>             &q,

@@ -21,7 +21,7 @@ namespace flexmbd
    * equation: the rotation theta of face a relative to face b about the axis (angle()) follows
    * theta_p(t) = value x A(t),
    *    w_a(h) . (-sin theta_p w_b(h) + cos theta_p w_b(k)) = sin(theta - theta_p) = 0,
-   * smooth through any number of turns (doc/theory.md Eq. 10.9). The Jacobian B of all
+   * smooth through any number of turns (doc/theory.md Eq. 38). The Jacobian B of all
    * equations, with respect to the virtual displacements (dR, dpi, deta) of each body, is exact.
    */
   class RevoluteConstraint
