@@ -1,10 +1,13 @@
-"""Benchmark (not a test): the FE spin-up of prm/spin_up.prm. Part 'convergence' runs the
-mesh / time step / enforcement variants at ws = 6; part 'rates' runs ws = 4, 6, 10 with the
-example's settings and writes the ws = 6 reference history (time, TIP_frame_ux/uy/uz,
-HUB_drive_moment every 0.02 s) to tests/regression/expected/spin_up_fe_w6.csv. Prints Markdown
-tables (doc/benchmarks.md, "Spin-up of a hinged beam (FE)").
+"""Benchmark (not a test): the spin-up of prm/spin_up.prm. Part 'convergence' runs the FE
+mesh / time step / enforcement variants at ws = 6; part 'rates' runs the FE model at ws = 4, 6,
+10 with the example's settings and writes the ws = 6 reference history (time, TIP_frame_ux/uy/uz,
+HUB_drive_moment every 0.02 s) to tests/regression/expected/spin_up_fe_w6.csv; part 'reduced'
+runs prm/spin_up_rom.prm (one reduced body) with and without geometric stiffening at the same
+rates against the FE runs of 'rates' (run first, or reused from output_root) and draws
+spin_up.png (TIP_frame_uy over time). Prints Markdown tables (doc/benchmarks.md, "Spin-up of a
+hinged beam").
 
-usage: /usr/bin/python3 benchmarks/spin_up.py build/flexmbd [output_root] [convergence|rates]"""
+usage: /usr/bin/python3 benchmarks/spin_up.py build/flexmbd [output_root] [convergence|rates|reduced]"""
 import json
 import os
 import subprocess
@@ -22,9 +25,9 @@ prm = os.path.join(here, '..', 'prm', 'spin_up.prm')
 expected = os.path.join(here, '..', 'tests', 'regression', 'expected', 'spin_up_fe_w6.csv')
 
 
-def run(name, ws, sets):
+def run(name, ws, sets, input_file=prm):
     out = os.path.join(root, 'spin_up_' + name)
-    cmd = [flexmbd, 'run', prm, '--set', f'Output directory={out}', '--set', 'Output/VTU interval=0',
+    cmd = [flexmbd, 'run', input_file, '--set', f'Output directory={out}', '--set', 'Output/VTU interval=0',
            '--set', f'Amplitude SPIN/Constants=ws={ws}, Ts=15']
     for s in sets:
         cmd += ['--set', s]
@@ -72,3 +75,42 @@ if 'rates' in parts:
                 f.write(','.join(columns) + '\n')
                 for i in range(len(h['time'])):
                     f.write(','.join(f'{h[c][i]:.7g}' for c in columns) + '\n')
+if 'reduced' in parts:
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    rom_prm = os.path.join(here, '..', 'prm', 'spin_up_rom.prm')
+    print('| ws (rad/s) | model | TIP_frame_uy min (mm) at t | residual after Ts (mm) | '
+          'peak vs FE | residual - FE (mm) | wall s (integration s) |')
+    print('|---' * 7 + '|')
+    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    for ax, ws in zip(axes, (4, 6, 10)):
+        fe_out = os.path.join(root, f'spin_up_ws{ws}')
+        if os.path.exists(os.path.join(fe_out, 'run_info.json')):
+            fe = (read_history(os.path.join(fe_out, 'history.csv')),
+                  json.load(open(os.path.join(fe_out, 'run_info.json'))))
+        else:
+            fe = run(f'ws{ws}', ws, [])
+        f = metrics(fe[0], ws)
+        ax.plot(fe[0]['time'], fe[0]['TIP_frame_uy'], 'k-', lw=2, label='FE (16 Q2 along)')
+        for label, sets, style in [('FE', None, None),
+                                   ('reduced, geometric stiffening', [], 'C0--'),
+                                   ('reduced, linear modes', ['Reduction/Geometric stiffening=false'], 'C3:')]:
+            h, info = fe if sets is None else run(f'rom_ws{ws}_' + str(len(sets)), ws, sets, rom_prm)
+            m = metrics(h, ws)
+            wall = info.get('wall_seconds', float('nan'))
+            integration = info.get('integration_seconds')
+            print(f"| {ws} | {label} | {m['uy_min']:.2f} at {m['t_min']:.2f} | {m['residual']:.3f} | "
+                  f"{(m['uy_min'] / f['uy_min'] - 1) * 100:+.2f} % | {m['residual'] - f['residual']:+.3f} | "
+                  f"{wall:.1f}" + (f" ({integration:.2f})" if integration is not None and sets is not None else '')
+                  + ' |', flush=True)
+            if style:
+                ax.plot(h['time'], h['TIP_frame_uy'], style, lw=1.5, label=label)
+        ax.set_ylim(1.5 * f['uy_min'], -0.5 * f['uy_min'])
+        ax.set_ylabel('TIP_frame_uy (mm)')
+        ax.set_title(f'ws = {ws} rad/s')
+        ax.grid(True)
+    axes[0].legend(loc='lower right')
+    axes[-1].set_xlabel('t (s)')
+    fig.tight_layout()
+    fig.savefig(os.path.join(root, 'spin_up.png'), dpi=90)

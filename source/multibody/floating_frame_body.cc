@@ -302,13 +302,14 @@ namespace flexmbd
   {
     AssertDimension(loads.size(), faces.size());
     const double        wx = v[o + 3], wy = v[o + 4], wz = v[o + 5];
-    std::vector<double> s  = {wx * wx, wy * wy, wz * wz, wx * wy, wx * wz, wy * wz};
+    std::vector<double> s = {wx * wx, wy * wy, wz * wz, wx * wy, wx * wz, wy * wz};
     for (unsigned int f = 0; f < faces.size(); ++f)
       {
         const Tensor<1, 3> &F = loads[f].force, &M = loads[f].moment;
         const Tensor<1, 3>  e_xi = cross_product_3d(faces[f].e, faces[f].e_h);
         s.insert(s.end(), {F[0], F[1], F[2], M * faces[f].e, M * faces[f].e_h, M * e_xi});
       }
+
     return s;
   }
 

@@ -393,13 +393,13 @@ namespace flexmbd
       if (!std::isfinite(Y[i]) || !std::isfinite(Yp[i]))
         return 1; // recoverable: IDA cuts the step
     unpack(Y);
-    system.evaluate(t, q, v, eval);
     Vector<double> mu(n_c), lambda(n_c);
     for (unsigned int j = 0; j < n_c; ++j)
       {
         mu[j]     = Y[L.mu + j];
         lambda[j] = Y[L.lambda + j];
       }
+    system.evaluate(t, q, v, eval, &lambda);
     eval.B.Tvmult(Bt_mu, mu);
     eval.B.Tvmult(Bt_lambda, lambda);
     for (unsigned int b = 0; b < bodies.size(); ++b)

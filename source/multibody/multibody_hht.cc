@@ -131,7 +131,7 @@ namespace flexmbd
       }
     q = s.q;
     system.advance(q, dz);
-    system.evaluate(s.time + h, q, v, eval);
+    system.evaluate(s.time + h, q, v, eval, &lambda);
     r.reinit(n + m);
     Vector<double> Ma(n), Bl(n);
     eval.M.vmult(Ma, a);
@@ -159,16 +159,24 @@ namespace flexmbd
           S(n + i, j) = eval.B(i, j);
           S(j, n + i) = (1.0 + p.alpha) * eval.B(i, j);
         }
-    Vector<double> a1(a);
+    // Columns by forward differences of the residual: of a (the first n), and, when the
+    // geometric-stiffness forces depend on the multipliers (the interface loads), of lambda too
+    // (those columns then contain the (1 + alpha) B^T set above).
+    Vector<double> a1(a), lambda1(lambda);
+    const auto     difference = [&](Vector<double> &x, const unsigned int j, const unsigned int c) {
+      const double x0  = x[j];
+      const double eps = 1e-6 * std::max(1.0, std::abs(x0));
+      x[j]             = x0 + eps;
+      residual(s, h, a1, lambda1, r1, q, v);
+      x[j] = x0;
+      for (unsigned int i = 0; i < n; ++i)
+        S(i, c) = (r1[i] - r0[i]) / eps;
+    };
+    if (system.stiffens())
+      for (unsigned int j = 0; j < m; ++j)
+        difference(lambda1, j, n + j);
     for (unsigned int j = 0; j < n; ++j)
-      {
-        const double eps = 1e-6 * std::max(1.0, std::abs(a[j]));
-        a1[j]            = a[j] + eps;
-        residual(s, h, a1, lambda, r1, q, v);
-        a1[j] = a[j];
-        for (unsigned int i = 0; i < n; ++i)
-          S(i, j) = (r1[i] - r0[i]) / eps;
-      }
+      difference(a1, j, j);
     try
       {
         S.compute_lu_factorization();
@@ -189,7 +197,7 @@ namespace flexmbd
   MultibodyHHT::start_step(const MultibodyState &s)
   {
     // [B^T lambda - Q] at the start of the step.
-    system.evaluate(s.time, s.q, s.v, eval);
+    system.evaluate(s.time, s.q, s.v, eval, &s.lambda);
     F_n.reinit(system.n_velocities());
     eval.B.Tvmult(F_n, s.lambda);
     F_n -= eval.Q;
@@ -258,6 +266,10 @@ namespace flexmbd
   MultibodyHHT::step(MultibodyState &s, const double h)
   {
     const unsigned int n = system.n_velocities(), m = system.n_constraints();
+    // What the next step's choice of matrix depends on, as it was before this step: a step
+    // that ends on a state that is not finite is not taken, and a restart from the last good
+    // state must choose as the uninterrupted run did.
+    const unsigned int iterations_before = last_iterations;
     start_step(s);
 
     NewtonSolver::Parameters np;
@@ -328,7 +340,10 @@ namespace flexmbd
           {
             const std::string non_finite = non_finite_pose(s.time + h, q, v, a, lambda);
             if (!non_finite.empty())
-              return non_finite;
+              {
+                last_iterations = iterations_before;
+                return non_finite;
+              }
             // The loads' and the drivers' power (the drivers' moments do work on the bodies).
             const double P0 = system.external_power(s.time, s.q, s.v) +
                               system.driver_power(s.time, s.q, s.v, s.lambda);

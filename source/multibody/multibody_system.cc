@@ -3,6 +3,7 @@
 #include <flexmbd/multibody/multibody_system.h>
 #include <flexmbd/multibody/rotation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -202,9 +203,7 @@ namespace flexmbd
                                    const Vector<double>                    &lambda,
                                    std::vector<std::vector<InterfaceLoad>> &loads) const
   {
-    loads.resize(body_list.size());
-    for (unsigned int b = 0; b < body_list.size(); ++b)
-      loads[b].assign(body_list[b].interfaces().size(), InterfaceLoad());
+    zero_interface_loads(loads);
     // The constraint forces -B^T lambda restricted to each face (Eq. 40): the point
     // equations phi = x_a - x_b push face a by -lambda_0..2 and face b by +lambda_0..2 (global
     // axes); the axis and driver equations turn a face by -lambda dphi/dtheta_face.
@@ -239,7 +238,8 @@ namespace flexmbd
   MultibodySystem::evaluate(const double                 t,
                             const std::vector<BodyPose> &q,
                             const Vector<double>        &v,
-                            Evaluation                  &r) const
+                            Evaluation                  &r,
+                            const Vector<double>        *lambda) const
   {
     if (r.M.m() != n_v)
       {
@@ -257,6 +257,15 @@ namespace flexmbd
         body_list[b].add_forces(q[b], v, r.Q, offsets[b]);
       }
     add_moment_forces(t, q, r.Q);
+    if (stiffens())
+      {
+        if (lambda)
+          interface_loads(t, q, *lambda, loads_scratch);
+        else
+          zero_interface_loads(loads_scratch);
+        for (unsigned int b = 0; b < body_list.size(); ++b)
+          body_list[b].add_geometric_forces(q[b], v, loads_scratch[b], r.Q, offsets[b]);
+      }
     all_constraints(t, q, phi_all, B_all);
     if (r.phi.size() != active.size() || r.B.n() != n_v)
       {
@@ -311,12 +320,37 @@ namespace flexmbd
     return 0.5 * M.matrix_norm_square(v);
   }
 
+  void
+  MultibodySystem::zero_interface_loads(std::vector<std::vector<InterfaceLoad>> &loads) const
+  {
+    loads.resize(body_list.size());
+    for (unsigned int b = 0; b < body_list.size(); ++b)
+      loads[b].assign(body_list[b].interfaces().size(), InterfaceLoad());
+  }
+
+  bool
+  MultibodySystem::stiffens() const
+  {
+    return std::any_of(body_list.begin(), body_list.end(), [](const FloatingFrameBody &b) {
+      return b.stiffens();
+    });
+  }
+
   double
-  MultibodySystem::strain_energy(const std::vector<BodyPose> &q) const
+  MultibodySystem::strain_energy(const std::vector<BodyPose> &q,
+                                 const double                 t,
+                                 const Vector<double>        *v,
+                                 const Vector<double>        *lambda) const
   {
     double e = 0.0;
     for (unsigned int b = 0; b < body_list.size(); ++b)
       e += body_list[b].strain_energy(q[b]);
+    if (v && lambda && stiffens())
+      {
+        interface_loads(t, q, *lambda, loads_scratch);
+        for (unsigned int b = 0; b < body_list.size(); ++b)
+          e += body_list[b].geometric_energy(q[b], *v, loads_scratch[b], offsets[b]);
+      }
     return e;
   }
 

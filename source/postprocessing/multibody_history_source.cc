@@ -30,7 +30,7 @@ namespace flexmbd
     EnergyAccount         e;
     e.external_work       = s.external_work;
     e.kinetic             = system.kinetic_energy(s.q, s.v);
-    e.internal            = system.strain_energy(s.q);
+    e.internal            = system.strain_energy(s.q, s.time, &s.v, &s.lambda);
     e.damping_dissipation = s.damping_dissipation;
     return e;
   }

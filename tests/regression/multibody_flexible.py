@@ -2,15 +2,21 @@
 1. One flexible bar hinged to the ground and driven by the moment rise (prm/pendulum.prm, 8 Q2,
    HHT dt = 2.5e-4, 0.05 s; reduced: 4 normal modes, no modal damping): tip displacement and
    hinge angle within 0.5 % of their motion, kinetic energy within 0.2 %, the tip's elastic
-   deflection (from the line of the hinge angle) within 6 % of its range. The reduced model's
-   linear modes have no centrifugal (geometric) stiffening: as the bar spins up to 50 rad/s the
-   reduced bending oscillation lags the FE one, which is most of that 6 %.
+   deflection (from the line of the hinge angle) within 2 % of its range with geometric
+   stiffening (measured 0.9 %; the linear modes alone lag the FE bending oscillation as the bar
+   spins up to 50 rad/s: 6 %, checked above 3 %).
    The reduced-model file written by the first run, read back by a second: the same history.
 2. The three-bar (16 Q2 per bar, 0.25 s, HHT dt = 2.5e-4; reduced: prm/three_bar_rom.prm, 4
    normal modes per bar): B and C displacement histories within 3 % of their motion, peak von
-   Mises at P1, Q1, L1 within 10 %; the same with BDF (IDA), whose energy balance
-   |E_kin + E_int - W_ext| / W_ext stays below 1e-5; and with Adams' modal damping (BDF), the
-   balance with the damping's dissipation E_damp (about 1 % of W_ext) below 1e-5."""
+   Mises at P1, Q1, L1 within 10 %; the midpoint chord deflections P1, Q1, L1 (RMS of the
+   difference over the FE peak): with geometric stiffening P1 and Q1 within 3 %, L1 within 4.5 %
+   (measured 3.8 % on the 32-element mesh: issue 14's 3 % is not met for L1), and each smaller
+   than without stiffening (HHT against HHT at the same step; BDF's integration error differs
+   from HHT's by 1-3 % of these vibrations). The same with BDF (IDA). Energy balance |E_kin + E_int - W_ext| /
+   W_ext of the BDF run: below 1e-5 with the linear modes (the integrator's own balance), and
+   with Adams' modal damping with its dissipation E_damp (about 1 % of W_ext); with stiffening
+   below 1e-3 (the first-order K_g(s) forces are not conservative: the work of the changing load
+   factors, 1/2 int eta^T dK_g/dt eta dt, measured 1.7e-4)."""
 import os
 import numpy as np
 from _harness import run, prm, check_below, finish
@@ -27,11 +33,14 @@ def motion(h, c):
     return h[c].max() - h[c].min()
 
 
-for h in (fe, rom):
+linear = run(prm('pendulum.prm'), 'mb_pendulum_rom_linear', rom_sets + ['Reduction/Geometric stiffening=false'])
+for h in (fe, rom, linear):
     th = h['HINGE_angle']
     h['defl'] = -np.sin(th) * (400 + h['TIP_ux']) + np.cos(th) * h['TIP_uy']
-for c, bound in [('TIP_ux', 5e-3), ('TIP_uy', 5e-3), ('HINGE_angle', 5e-3), ('defl', 0.06)]:
+for c, bound in [('TIP_ux', 5e-3), ('TIP_uy', 5e-3), ('HINGE_angle', 5e-3), ('defl', 0.02)]:
     check_below(f'pendulum {c}: max |ROM - FE| / FE range', abs(rom[c] - fe[c]).max() / motion(fe, c), bound)
+check_below('pendulum defl, linear modes (no stiffening): -max |ROM - FE| / FE range (lags, > 3 %)',
+            -abs(linear['defl'] - fe['defl']).max() / motion(fe, 'defl'), -0.03)
 check_below('pendulum E_kin at the end: |ROM / FE - 1|', abs(rom['E_kin'][-1] / fe['E_kin'][-1] - 1), 2e-3)
 worst = max(abs(again[c] - rom[c]).max() / max(abs(rom[c]).max(), 1e-30) for c in ['TIP_ux', 'TIP_uy', 'E_kin', 'E_int'])
 check_below('reduced-model file read back: max relative history difference', worst, 1e-12)
@@ -39,8 +48,23 @@ check_below('reduced-model file read back: max relative history difference', wor
 # 2. The three-bar, reduced against full FE on the same 16-element mesh.
 coarse = ['Mesh/Elements along=16', 'Output/VTU interval=0']
 fe = run(prm('three_bar.prm'), 'mb_three_bar_fe', coarse)
+
+
+def rms_over_peak(h, c):
+    return np.sqrt(np.mean((np.interp(fe['time'], h['time'], h[c]) - fe[c])**2)) / abs(fe[c]).max()
+
+
 for scheme in ['Multibody HHT', 'Multibody BDF']:
-    rom = run(prm('three_bar_rom.prm'), 'mb_three_bar_' + scheme.split()[1], coarse + ['Analysis=Multibody', 'Time integration/Scheme=' + scheme.split()[1]])
+    sets = coarse + ['Analysis=Multibody', 'Time integration/Scheme=' + scheme.split()[1]]
+    rom = run(prm('three_bar_rom.prm'), 'mb_three_bar_' + scheme.split()[1], sets)
+    linear = run(prm('three_bar_rom.prm'), 'mb_three_bar_linear_' + scheme.split()[1],
+                 sets + ['Reduction/Geometric stiffening=false'])
+    # The deflections against the FE HHT run with the same HHT step only: their 100-200 Hz
+    # vibration carries HHT's period error (0.3 % a period at 35 steps), which BDF does not share.
+    for c, bound in ([('P1_defl', 0.03), ('Q1_defl', 0.03), ('L1_defl', 0.045)] if scheme == 'Multibody HHT' else []):
+        e, e_linear = rms_over_peak(rom, c), rms_over_peak(linear, c)
+        check_below(f'{scheme}: {c} RMS |ROM - FE| / FE peak, stiffening (linear modes: {e_linear:.4f})', e, bound)
+        check_below(f'{scheme}: {c} the same, stiffening / linear modes', e / e_linear, 0.9)
     for c in ['B_ux', 'B_uy', 'C_ux', 'C_uy']:
         d = abs(np.interp(fe['time'], rom['time'], rom[c]) - fe[c]).max()
         check_below(f'{scheme}: {c} max |ROM - FE| / FE motion', d / motion(fe, c), 0.03)
@@ -48,9 +72,13 @@ for scheme in ['Multibody HHT', 'Multibody BDF']:
         check_below(f'{scheme}: peak von Mises {s}: |ROM / FE - 1| (ROM {rom[s + "_vm"].max():.2f}, FE {fe[s + "_vm"].max():.2f} MPa)',
                     abs(rom[s + '_vm'].max() / fe[s + '_vm'].max() - 1), 0.10)
     if scheme == 'Multibody BDF':
-        check_below('BDF energy balance max |E_total| / max W_ext', abs(rom['E_total']).max() / rom['W_ext'].max(), 1e-5)
+        check_below('BDF energy balance, linear modes: max |E_total| / max W_ext',
+                    abs(linear['E_total']).max() / linear['W_ext'].max(), 1e-5)
+        check_below('BDF energy balance, geometric stiffening: max |E_total| / max W_ext',
+                    abs(rom['E_total']).max() / rom['W_ext'].max(), 1e-3)
 damped = run(prm('three_bar_rom.prm'), 'mb_three_bar_damped',
-             coarse + ['Analysis=Multibody', 'Time integration/Scheme=BDF', 'Reduction/Modal damping=Adams'])
+             coarse + ['Analysis=Multibody', 'Time integration/Scheme=BDF', 'Reduction/Modal damping=Adams',
+                       'Reduction/Geometric stiffening=false'])
 check_below('Adams modal damping: -E_damp / W_ext (dissipation, expected about 1 %)',
             -damped['E_damp'][-1] / damped['W_ext'].max(), -1e-3)
 check_below('Adams modal damping: energy balance with E_damp, max |E_total| / max W_ext',

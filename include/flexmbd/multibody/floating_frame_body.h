@@ -205,20 +205,20 @@ namespace flexmbd
     void
     deformed_moments(const Vector<double> &eta, Tensor<2, 3> &U, std::vector<double> &Y) const;
 
-    std::string                 body_name;
-    unsigned int                n = 0;
-    double                      m = 0.0;
-    Tensor<1, 3>                X0;
-    std::vector<double>         G; ///< int rho f_a,i f_b,j, (n+1)^2 x 9
-    std::vector<double>         S; ///< int rho f_a,i, (n+1) x 3 (S_0 = 0: X0 is the centre)
-    std::vector<double>         stiffness, damping_coefficient;
-    std::vector<Interface>      faces;
+    std::string                     body_name;
+    unsigned int                    n = 0;
+    double                          m = 0.0;
+    Tensor<1, 3>                    X0;
+    std::vector<double>             G; ///< int rho f_a,i f_b,j, (n+1)^2 x 9
+    std::vector<double>             S; ///< int rho f_a,i, (n+1) x 3 (S_0 = 0: X0 is the centre)
+    std::vector<double>             stiffness, damping_coefficient;
+    std::vector<Interface>          faces;
     std::vector<FullMatrix<double>> geometric; ///< K_g,k over the flexible modes
     /** K_g(s) for the loads at (v, loads). */
     FullMatrix<double>
-    geometric_stiffness(const Vector<double>             &v,
-                        unsigned int                      offset,
-                        const std::vector<InterfaceLoad> &loads) const;
+                                geometric_stiffness(const Vector<double>             &v,
+                                                    unsigned int                      offset,
+                                                    const std::vector<InterfaceLoad> &loads) const;
     mutable Tensor<2, 3>        U_scratch;
     mutable std::vector<double> Y_scratch;
   };

@@ -101,11 +101,19 @@ namespace flexmbd
     void
     advance(std::vector<BodyPose> &q, const Vector<double> &dz) const;
 
+    /** M, Q, Phi, B at (q, v, t); the geometric-stiffness forces of the reduced bodies that
+     *  stiffen (doc/theory.md Sec. 9.3) take their interface loads from @p lambda (none: no
+     *  interface loads, only the centrifugal cases). */
     void
     evaluate(double                       t,
              const std::vector<BodyPose> &q,
              const Vector<double>        &v,
-             Evaluation                  &result) const;
+             Evaluation                  &result,
+             const Vector<double>        *lambda = nullptr) const;
+
+    /** Whether a body has geometric stiffness (its forces then depend on lambda). */
+    bool
+    stiffens() const;
 
     /** All equations of every joint (5, or 6 with a driver) at (q, t). */
     void
@@ -156,12 +164,20 @@ namespace flexmbd
     /** Power of the moment loads at (q, v, t). */
     double
     external_power(double t, const std::vector<BodyPose> &q, const Vector<double> &v) const;
+    /** The modal strain energy; with @p v and @p lambda also the geometric part
+     *  1/2 eta^T K_g(s) eta of the bodies that stiffen, in the stress of the current loads. */
     double
-    strain_energy(const std::vector<BodyPose> &q) const;
+    strain_energy(const std::vector<BodyPose> &q,
+                  double                       t      = 0.0,
+                  const Vector<double>        *v      = nullptr,
+                  const Vector<double>        *lambda = nullptr) const;
     double
     damping_power(const Vector<double> &v) const;
 
   private:
+    /** @p loads sized to the bodies' interfaces, all zero. */
+    void
+    zero_interface_loads(std::vector<std::vector<InterfaceLoad>> &loads) const;
     /** The moment loads' generalized forces at (q, t), added to @p Q. */
     void
     add_moment_forces(double t, const std::vector<BodyPose> &q, Vector<double> &Q) const;
@@ -176,6 +192,7 @@ namespace flexmbd
     std::vector<int>                row_of;
     std::vector<std::string>        dropped;
     mutable FullMatrix<double>      B_all;
-    mutable Vector<double>          phi_all;
+    mutable std::vector<std::vector<InterfaceLoad>> loads_scratch;
+    mutable Vector<double>                          phi_all;
   };
 } // namespace flexmbd
