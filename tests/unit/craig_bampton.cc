@@ -16,6 +16,7 @@
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 #include <flexmbd/postprocessing/stress_station.h>
 #include <flexmbd/rom/craig_bampton.h>
+#include <flexmbd/rom/geometric_stiffness.h>
 #include <flexmbd/rom/modal_analysis.h>
 #include <flexmbd/rom/reduced_model.h>
 #include <flexmbd/rom/saddle_point_solver.h>
@@ -24,6 +25,7 @@
 
 #include "check.h"
 #include "free_bar.h"
+#include <hdf5.h>
 
 using namespace dealii;
 using namespace flexmbd;
@@ -181,6 +183,14 @@ main(int argc, char **argv)
                     largest_vm,
                     6 * M0 / std::pow(a, 3),
                     0.01);
+  {
+    std::vector<Vector<double>> basis;
+    for (unsigned int k = 0; k < rom.size(); ++k)
+      basis.push_back(rom.basis_vector(k));
+    const GeometricStiffness stiffening(model, 1, K, none, interfaces, basis);
+    file_model.geometric_load_cases = stiffening.case_names();
+    file_model.geometric_stiffness  = stiffening.matrices();
+  }
   file_model.save("bar.rom.h5");
   const ReducedModel back    = ReducedModel::load("bar.rom.h5");
   double             largest = 0.0;
@@ -203,6 +213,34 @@ main(int argc, char **argv)
       stress_difference =
           std::max(stress_difference, std::abs(back.station_stresses[0](i, j) - shapes(i, j)));
   test::check_below("file round trip: station stress shapes", stress_difference, 0.0);
+  double geometric_difference =
+      back.geometric_load_cases == file_model.geometric_load_cases ? 0 : 1;
+  for (unsigned int c = 0; c < file_model.geometric_stiffness.size(); ++c)
+    for (unsigned int i = 0; i < rom.size(); ++i)
+      for (unsigned int j = 0; j < rom.size(); ++j)
+        geometric_difference = std::max(
+            geometric_difference,
+            std::abs(back.geometric_stiffness[c](i, j) - file_model.geometric_stiffness[c](i, j)));
+  test::check_below("file round trip: 18 load cases' names and K_g,k (format 2)",
+                    geometric_difference + std::abs(back.geometric_stiffness.size() - 18.0),
+                    0.0);
+  {
+    // A file of format 1 (written before the geometric stiffness existed) reads as a body
+    // without it.
+    {
+      // Overwrite the attribute in place (the HDF5 C library; deal.II only creates them).
+      const hid_t file      = H5Fopen("bar.rom.h5", H5F_ACC_RDWR, H5P_DEFAULT);
+      const hid_t attribute = H5Aopen(file, "format_version", H5P_DEFAULT);
+      const int   one       = 1;
+      H5Awrite(attribute, H5T_NATIVE_INT, &one);
+      H5Aclose(attribute);
+      H5Fclose(file);
+    }
+    const ReducedModel v1 = ReducedModel::load("bar.rom.h5");
+    test::check_below("format 1 file: read, version 1, no K_g,k (0 = yes)",
+                      (v1.file_format_version == 1 ? 0 : 1) + double(v1.geometric_stiffness.size()),
+                      0.0);
+  }
   const auto expect_input_error = [](const std::string &what, const std::string &file) {
     bool caught = false;
     try
