@@ -7,32 +7,22 @@ against the joint penalty factor. Prints Markdown tables for doc/benchmarks.md.
 
 usage: /usr/bin/python3 benchmarks/explicit_three_bar.py build/flexmbd [output_root] [gamma]
 (with 'gamma': the dt_crit table only)"""
-import json
 import re
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, '..', 'scripts'))
-from history import read_history  # noqa: E402
+from three_bar_quantities import crank_angle, run_flexmbd  # noqa: E402
 
 flexmbd = sys.argv[1]
 root = sys.argv[2] if len(sys.argv) > 2 else 'output/benchmarks'
 
 
 def run(prm, out, sets=()):
-    cmd = [flexmbd, 'run', os.path.join(here, '..', 'prm', prm), '--set', f'Output directory={out}']
-    for s in sets:
-        cmd += ['--set', s]
-    p = subprocess.run(cmd, capture_output=True, text=True,
-                       env=dict(os.environ, OPENBLAS_NUM_THREADS='1'))
-    if p.returncode != 0:
-        raise SystemExit(p.stdout[-2000:] + p.stderr)
-    return (read_history(os.path.join(out, 'history.csv')),
-            json.load(open(os.path.join(out, 'run_info.json'))), p.stdout)
+    return run_flexmbd(flexmbd, os.path.join(here, '..', 'prm', prm), out, sets)
 
 
 def compare(runs):
@@ -61,7 +51,7 @@ print('| scheme | increments | mean dt (s) | max abs(E_total) / max W_ext | E_vi
 print('|---|---|---|---|---|---|---|---|---|---|')
 for name, (h, info, _) in runs.items():
     t = h['time']
-    crank = np.degrees(np.unwrap(np.arctan2(400 + h['B_uy'], h['B_ux'])))
+    crank = crank_angle(h)
     at = ' / '.join(f'{crank[int(np.argmin(abs(t - x)))]:.2f}' for x in (0.10, 0.15, 0.25))
     vm = ' / '.join(f'{h[s + "_vm"].max():.1f}' for s in ('P1', 'Q1', 'L1'))
     defl = ' / '.join(f'{h[s + "_defl"][np.argmax(abs(h[s + "_defl"]))]:.2f}' for s in ('P1', 'Q1', 'L1'))

@@ -10,16 +10,14 @@ crank angles, the energy balance and the timings (reduction and integration sepa
 Writes rom_vs_fe.png (B_ux, P1_defl, P1_vm and Q1_vm over time, and their differences).
 
 usage: /usr/bin/python3 benchmarks/multibody_three_bar.py build/flexmbd [output_root] [--reuse-fe]"""
-import json
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, '..', 'scripts'))
-from history import read_history  # noqa: E402
+from three_bar_quantities import crank_angle as crank, read_run, run_flexmbd  # noqa: E402
 
 flexmbd = sys.argv[1]
 root = sys.argv[2] if len(sys.argv) > 2 and not sys.argv[2].startswith('--') else 'output/benchmarks'
@@ -30,17 +28,8 @@ prm_dir = os.path.join(here, '..', 'prm')
 def run(name, prm, sets=()):
     out = os.path.join(root, 'mb_' + name)
     if not (reuse and name == 'fe' and os.path.exists(os.path.join(out, 'run_info.json'))):
-        cmd = [flexmbd, 'run', os.path.join(prm_dir, prm), '--set', f'Output directory={out}']
-        for s in sets:
-            cmd += ['--set', s]
-        p = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, OPENBLAS_NUM_THREADS='1'))
-        if p.returncode != 0:
-            raise SystemExit(p.stdout[-2000:] + p.stderr)
-    return read_history(os.path.join(out, 'history.csv')), json.load(open(os.path.join(out, 'run_info.json')))
-
-
-def crank(h):
-    return np.degrees(np.unwrap(np.arctan2(400 + h['B_uy'], h['B_ux'])))
+        return run_flexmbd(flexmbd, os.path.join(prm_dir, prm), out, sets)[:2]
+    return read_run(out)
 
 
 fe, fe_info = run('fe', 'three_bar.prm')

@@ -5,31 +5,22 @@ the largest difference between the two histories; the front speed from a line th
 arrivals; increments and wall times. Writes stress_wave.png (von Mises at P2, P1, P3).
 
 usage: /usr/bin/python3 benchmarks/stress_wave.py build/flexmbd [output_root]"""
-import json
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, '..', 'scripts'))
-from history import read_history  # noqa: E402
+from three_bar_quantities import (DILATATIONAL_WAVE_SPEED as c_d, SHEAR_WAVE_SPEED as c_s,  # noqa: E402
+                                  WAVE_STATIONS as stations, arrival_time, front_speed, run_flexmbd)
 
 flexmbd = sys.argv[1]
 root = sys.argv[2] if len(sys.argv) > 2 else 'output/benchmarks'
-E, nu, rho = 70000.0, 0.29, 7.8e-9
-c_s = np.sqrt(E / (2 * (1 + nu)) / rho) / 1e3
-c_d = np.sqrt(E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / rho) / 1e3
 runs = {}
 for name, prm in [('explicit', 'three_bar_wave.prm'), ('HHT', 'three_bar_wave_hht.prm')]:
     out = os.path.join(root, 'wave_' + name)
-    p = subprocess.run([flexmbd, 'run', os.path.join(here, '..', 'prm', prm), '--set', f'Output directory={out}'],
-                       capture_output=True, text=True, env=dict(os.environ, OPENBLAS_NUM_THREADS='1'))
-    if p.returncode != 0:
-        raise SystemExit(p.stdout[-2000:] + p.stderr)
-    runs[name] = (read_history(os.path.join(out, 'history.csv')), json.load(open(os.path.join(out, 'run_info.json'))))
-stations = [('P_s050', 50), ('P2', 100), ('P_s150', 150), ('P1', 200), ('P_s250', 250), ('P3', 300), ('P_s350', 350)]
+    runs[name] = run_flexmbd(flexmbd, os.path.join(here, '..', 'prm', prm), out)[:2]
 print('| station | s (mm) | peak explicit / HHT (MPa) | arrival explicit / HHT (us) | max abs difference (MPa) | at (us) |')
 print('|---|---|---|---|---|---|')
 arrivals = {k: [] for k in runs}
@@ -37,7 +28,7 @@ he, hi = runs['explicit'][0], runs['HHT'][0]
 t = he['time']
 for st, s in stations:
     e, i = he[st + '_vm'], hi[st + '_vm']
-    a = [h['time'][np.argmax(h[st + '_vm'] > 0.01 * h[st + '_vm'].max())] for h in (he, hi)]
+    a = [arrival_time(h['time'], h[st + '_vm']) for h in (he, hi)]
     for k, x in zip(runs, a):
         arrivals[k].append(x)
     k = np.argmax(np.abs(e - i))
@@ -45,8 +36,7 @@ for st, s in stations:
           f'{np.abs(e - i).max():.1f} | {t[k] * 1e6:.0f} |')
 print()
 for k, a in arrivals.items():
-    slope = np.polyfit([s for _, s in stations], a, 1)[0]
-    v = 1e-3 / slope
+    v = front_speed([s for _, s in stations], a)
     info = runs[k][1]
     print(f'- {k}: front speed {v:.0f} m/s = {v / c_s:.3f} c_s = {v / c_d:.3f} c_d; '
           f'{info["increments"]} increments, max |E_total| / max W_ext '

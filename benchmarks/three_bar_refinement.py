@@ -4,15 +4,13 @@ Tabulates DoFs, increments, Newton iterations, factorizations, wall time, crank 
 0.25 s, peak von Mises at P1, Q1, L1 and peak midpoint deflections (Markdown).
 
 usage: /usr/bin/python3 benchmarks/three_bar_refinement.py build/flexmbd [output_root] [sizes]"""
-import json
 import os
-import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts'))
-from history import read_history  # noqa: E402
+from three_bar_quantities import crank_angle, run_flexmbd  # noqa: E402
 
 flexmbd = sys.argv[1]
 root = sys.argv[2] if len(sys.argv) > 2 else 'output/benchmarks'
@@ -24,14 +22,10 @@ print('|---|---|---|---|---|---|---|---|---|---|')
 for k, n in enumerate(sizes):
     for degree in (1, 2):
         out = os.path.join(root, f'three_bar_{n}_Q{degree}')
-        cmd = [flexmbd, 'run', prm, '--set', f'Output directory={out}',
-               '--set', f'Mesh/Elements along={n}', '--set', f'Discretization/Polynomial degree={degree}',
-               '--set', 'Output/VTU interval=0']
-        subprocess.run(cmd, check=True, capture_output=True,
-                       env=dict(os.environ, OPENBLAS_NUM_THREADS='1'))
-        h = read_history(os.path.join(out, 'history.csv'))
-        info = json.load(open(os.path.join(out, 'run_info.json')))
-        crank = np.degrees(np.unwrap(np.arctan2(400 + h['B_uy'], h['B_ux'])))
+        h, info, _ = run_flexmbd(flexmbd, prm, out, [f'Mesh/Elements along={n}',
+                                                     f'Discretization/Polynomial degree={degree}',
+                                                     'Output/VTU interval=0'])
+        crank = crank_angle(h)
         vm = ' / '.join(f'{h[s + "_vm"].max():.1f}' for s in ('P1', 'Q1', 'L1'))
         defl = ' / '.join(f'{np.abs(h[s + "_defl"]).max():.2f}' for s in ('P1', 'Q1', 'L1'))
         print(f'| #{k + 1}-{degree} | {n} x Q{degree} | {info["dofs"]} | {info["increments"]} | '
