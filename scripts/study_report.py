@@ -448,15 +448,16 @@ class Report:
 
     def write(self):
         self.header()
-        self.meshes()
-        self.settings()
-        self.tables_11_13()
-        self.figures_long()
-        self.figure_wave()
-        self.differences()
-        self.convergence()
-        self.paraview()
-        self.find()
+        if self.long:
+            self.meshes()
+            self.settings()
+            self.tables_11_13()
+            self.figures_long()
+            self.figure_wave()
+            self.differences()
+            self.convergence()
+            self.paraview()
+            self.find()
         text = '\n'.join(self.md)
         with open(os.path.join(self.root, 'report.md.tmp'), 'w') as f:
             f.write(text)
