@@ -4,7 +4,7 @@ skipping runs whose results are up to date, side by side up to --jobs, then writ
 (scripts/study_report.py) and the ParaView frames of the stress wave (scripts/paraview_wave.py).
 
 usage: study.py [--quick] [--jobs N] [--set "Sub/Entry=value"]... [--output DIR] [--flexmbd EXE]
-                [--no-report] [--no-paraview]
+                [--no-report] [--no-paraview] [--publish DIR]
 
 A run is up to date when its folder holds a stamp (stamp.json, written only after the run
 succeeded) whose input hash (the .prm text, the --set list, every file the .prm names that
@@ -30,12 +30,15 @@ from three_bar_quantities import run_command, solver_environment  # noqa: E402
 ROOT = os.path.dirname(here)
 PRM = os.path.join(ROOT, 'prm')
 
-# Cost model for the ETA before a run has a measured wall time (seconds per DoF and increment,
-# measured on the project's machine, doc/benchmarks.md): HHT with modified Newton and KLU,
-# central differences (matrix-free sweep plus outputs), and multibody runs as a fixed cost.
+# Cost model for the ETA before a run has a measured wall time, from runs on the project's
+# machine (doc/benchmarks.md, doc/study.md): HHT with modified Newton and KLU 9.5 us per DoF and
+# increment; central differences 0.05 us per DoF and increment (the matrix-free sweep) plus
+# 20 us per increment (joints, loads, vector updates); multibody runs a fixed cost.
 SECONDS_PER_DOF_INCREMENT = {'implicit': 9.5e-6, 'explicit': 5.0e-8}
-# Explicit increment: 0.9 dt_crit, set by the smallest node spacing (7.23e-7 s at 5 mm).
-EXPLICIT_INCREMENT_PER_MM = 7.23e-7 / 5.0
+SECONDS_PER_EXPLICIT_INCREMENT = 2.0e-5
+# Explicit increment: 0.9 dt_crit, proportional to the smallest node spacing (s per mm; Q2:
+# 7.23e-7 s at 5 mm on 32 x Q2, Q1: 2.0e-6 s at 10 mm on 16 x Q1).
+EXPLICIT_INCREMENT_PER_MM = {1: 2.0e-7, 2: 1.45e-7}
 
 
 class Run:
@@ -61,10 +64,10 @@ class Run:
             return self.fixed_cost
         if self.step is None:  # explicit: the increment follows the smallest node spacing
             spacing = min(10.0 / self.degree, 400.0 / self.along / self.degree)
-            kind, increments = 'explicit', self.end_time / (EXPLICIT_INCREMENT_PER_MM * spacing)
-        else:
-            kind, increments = 'implicit', self.end_time / self.step
-        return 1.0 + SECONDS_PER_DOF_INCREMENT[kind] * increments * self.dofs()
+            increments = self.end_time / (EXPLICIT_INCREMENT_PER_MM[self.degree] * spacing)
+            return 1.0 + increments * (SECONDS_PER_EXPLICIT_INCREMENT
+                                       + SECONDS_PER_DOF_INCREMENT['explicit'] * self.dofs())
+        return 1.0 + SECONDS_PER_DOF_INCREMENT['implicit'] * self.end_time / self.step * self.dofs()
 
     def describe(self):
         return {'name': self.name, 'group': self.group, 'method': self.method, 'prm': self.prm,
@@ -250,8 +253,7 @@ def execute(todo, flexmbd, runs_dir, exe_hash, user_sets, jobs, costs):
                                  f' (its screen output: {partial}/screen.log)')
         # The estimates of each kind scaled by what that kind's finished runs took (the
         # machine's load and the runs side by side change it).
-        total = sum(actual_done.values()) / max(sum(estimate_done.values()), 1e-9) if done else 1.0
-        scale = {k: actual_done[k] / estimate_done[k] if estimate_done[k] > 0 else total for k in actual_done}
+        scale = {k: actual_done[k] / estimate_done[k] if estimate_done[k] > 0 else 1.0 for k in actual_done}
         remaining = sum(costs[r.name] * scale[r.kind()] for r, _ in pending) + sum(
             max(costs[r.name] * scale[r.kind()] - (time.time() - s), 0.0) for r, _, s, _, _ in running.values())
         progress.show(done, len(todo), [v[0] for v in running.values()], remaining,
@@ -260,6 +262,31 @@ def execute(todo, flexmbd, runs_dir, exe_hash, user_sets, jobs, costs):
     if progress.tty:
         sys.stderr.write('\n')
     return failed
+
+
+def dry_run(runs, flexmbd, runs_dir, user_sets):
+    """Every run's input checked by flexmbd (--dry-run) into NAME.check/, removed after."""
+    bad = 0
+    for run in runs:
+        folder = os.path.join(runs_dir, run.name + '.check')
+        cmd = run_command(flexmbd, os.path.join(PRM, run.prm), folder, user_sets + run.sets) + ['--dry-run']
+        p = subprocess.run(cmd, capture_output=True, text=True, env=solver_environment(), cwd=ROOT)
+        dofs = re.search(r'DoFs\s+(\d+)', p.stdout)
+        print(f'study: {run.name}: ' + (f'input ok{", " + dofs.group(1) + " DoFs" if dofs else ""}' if p.returncode == 0
+                                         else f'FAILED: {(p.stderr or p.stdout).strip()[-500:]}'), flush=True)
+        bad += p.returncode != 0
+        shutil.rmtree(folder, ignore_errors=True)
+    print(f'study: checked {len(runs)} runs, {bad} failed', flush=True)
+    return 1 if bad else 0
+
+
+def publish(out, target):
+    """The report and its figures (links are relative) into target, replacing what was there."""
+    os.makedirs(target, exist_ok=True)
+    for name in ('report.md', 'report.html'):
+        shutil.copy2(os.path.join(out, name), os.path.join(target, name))
+    shutil.rmtree(os.path.join(target, 'figures'), ignore_errors=True)
+    shutil.copytree(os.path.join(out, 'figures'), os.path.join(target, 'figures'))
 
 
 def main():
@@ -272,6 +299,10 @@ def main():
     ap.add_argument('--flexmbd', default=os.path.join(ROOT, 'build', 'flexmbd'))
     ap.add_argument('--no-report', action='store_true')
     ap.add_argument('--no-paraview', action='store_true')
+    ap.add_argument('--dry-run', action='store_true',
+                    help='only check every run\'s input (flexmbd run --dry-run: parse, mesh, count DoFs)')
+    ap.add_argument('--publish', metavar='DIR',
+                    help='copy report.md, report.html and figures/ to DIR (e.g. doc/study) afterwards')
     args = ap.parse_args()
     if args.jobs < 1:
         ap.error('--jobs must be at least 1')
@@ -286,6 +317,8 @@ def main():
     os.makedirs(runs_dir, exist_ok=True)
 
     runs = matrix(args.quick)
+    if args.dry_run:
+        return dry_run(runs, flexmbd, runs_dir, args.sets)
     exe_hash = file_hash(flexmbd)
     todo, costs = [], {}
     for run in runs:
@@ -317,6 +350,9 @@ def main():
                 status = 1
         study_report.write(out)
         print(f'study: report {os.path.join(out, "report.md")} and report.html', flush=True)
+        if args.publish:
+            publish(out, os.path.abspath(args.publish))
+            print(f'study: report copied to {args.publish}', flush=True)
     print(f'study: ran {len(todo)} of {len(runs)} runs, {len(failed)} failed; '
           f'ParaView frames {"rendered" if rendered else "up to date or skipped"}', flush=True)
     return status

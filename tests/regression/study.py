@@ -1,4 +1,5 @@
 """The comparison study (scripts/study.py, doc/study.md), quick matrix:
+- the input hash changes with the .prm, the --set list and the mesh geometry it names;
 - a fresh run makes every run of the matrix; a rerun with nothing changed makes none and does
   not render the ParaView frames again;
 - a variant whose input is bad fails every run with flexmbd's message, exits non-zero and
@@ -45,6 +46,29 @@ def check(what, ok, detail=''):
     if not ok:
         failures.append(what)
 
+
+# 0. What makes a run out of date: the .prm, the --set list and the files it names (the .geo).
+sys.path.insert(0, os.path.join(SOURCE, 'scripts'))
+import study as driver_module  # noqa: E402
+copy = os.path.join(os.getcwd(), 'regression_output', 'study_hash')
+shutil.rmtree(copy, ignore_errors=True)
+os.makedirs(os.path.join(copy, 'prm'))
+shutil.copytree(os.path.join(SOURCE, 'meshes'), os.path.join(copy, 'meshes'))
+shutil.copy(os.path.join(SOURCE, 'prm', 'three_bar.prm'), os.path.join(copy, 'prm'))
+prm_copy = os.path.join(copy, 'prm', 'three_bar.prm')
+named = driver_module.referenced_files(prm_copy, [])
+check('the stamp covers the mesh geometry the .prm names', named == [os.path.join(copy, 'meshes', 'three_bar.geo')],
+      str(named))
+base = driver_module.input_hash(prm_copy, ['Mesh/Elements along=8'])
+check('another --set value changes the input hash', base != driver_module.input_hash(prm_copy, ['Mesh/Elements along=9']))
+with open(os.path.join(copy, 'meshes', 'three_bar.geo'), 'a') as f:
+    f.write('// changed\n')
+changed_geo = driver_module.input_hash(prm_copy, ['Mesh/Elements along=8'])
+check('a changed .geo changes the input hash', changed_geo != base)
+with open(prm_copy, 'a') as f:
+    f.write('# changed\n')
+check('a changed .prm changes the input hash',
+      driver_module.input_hash(prm_copy, ['Mesh/Elements along=8']) != changed_geo)
 
 # 1. Fresh, then again with nothing changed.
 p, ran, total, failed = study()
