@@ -19,6 +19,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -199,6 +200,16 @@ class Progress:
         sys.stderr.flush()
 
 
+def resumable(partial, start):
+    """Whether partial/ holds a checkpoint of an attempt with the same input and executable."""
+    try:
+        with open(os.path.join(partial, 'start.json')) as f:
+            same = json.load(f) == start
+        return same and any(n.endswith('.h5') for n in os.listdir(os.path.join(partial, 'checkpoints')))
+    except (OSError, ValueError):
+        return False
+
+
 def execute(todo, flexmbd, runs_dir, exe_hash, user_sets, jobs, costs):
     """Runs `todo` ([(run, input_hash)]), longest first, up to `jobs` at once. Returns the
     names of the failed runs with their messages."""
@@ -209,56 +220,90 @@ def execute(todo, flexmbd, runs_dir, exe_hash, user_sets, jobs, costs):
     estimate_done = {k: 0.0 for k in ('implicit', 'explicit', 'multibody')}
     actual_done = dict(estimate_done)
     progress = Progress(sum(costs[r.name] for r, _ in todo), jobs)
-    while pending or running:
-        while pending and len(running) < jobs:
-            run, ihash = pending.pop(0)
-            partial = os.path.join(runs_dir, run.name + '.partial')
-            shutil.rmtree(partial, ignore_errors=True)
-            os.makedirs(partial)
-            log = open(os.path.join(partial, 'screen.log'), 'w')
-            cmd = run_command(flexmbd, os.path.join(PRM, run.prm), partial, user_sets + run.sets)
-            p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=solver_environment(),
-                                 cwd=ROOT)
-            running[p] = (run, ihash, time.time(), partial, log)
-        for p in list(running):
-            # wait4, not poll: the process's CPU time too (multibody runs do not report it).
-            pid, status, usage = os.wait4(p.pid, os.WNOHANG)
-            if pid == 0:
-                continue
-            p.returncode = os.waitstatus_to_exitcode(status)
-            run, ihash, started, partial, log = running.pop(p)
-            log.close()
-            wall = time.time() - started
-            done += 1
-            estimate_done[run.kind()] += costs[run.name]
-            actual_done[run.kind()] += wall
-            if p.returncode == 0:
-                write_json(os.path.join(partial, 'stamp.json'),
-                           {'input_hash': ihash, 'executable_hash': exe_hash, 'wall_seconds': wall,
-                            'cpu_seconds': usage.ru_utime + usage.ru_stime,
-                            'jobs': jobs, 'prm': run.prm, 'sets': user_sets + run.sets})
-                final = os.path.join(runs_dir, run.name)
-                old = final + '.old'
-                shutil.rmtree(old, ignore_errors=True)
-                if os.path.exists(final):
-                    os.replace(final, old)
-                os.replace(partial, final)
-                shutil.rmtree(old, ignore_errors=True)
-                progress.message(f'study: {run.name} done in {wall:.1f} s')
-            else:
-                text = open(os.path.join(partial, 'screen.log')).read()
-                errors = [line for line in text.splitlines() if line.startswith('flexmbd:')]
-                failed[run.name] = (errors[-1] if errors else text.strip()[-500:])
-                progress.message(f'study: {run.name} FAILED (exit {p.returncode}): {failed[run.name]}'
-                                 f' (its screen output: {partial}/screen.log)')
-        # The estimates of each kind scaled by what that kind's finished runs took (the
-        # machine's load and the runs side by side change it).
-        scale = {k: actual_done[k] / estimate_done[k] if estimate_done[k] > 0 else 1.0 for k in actual_done}
-        remaining = sum(costs[r.name] * scale[r.kind()] for r, _ in pending) + sum(
-            max(costs[r.name] * scale[r.kind()] - (time.time() - s), 0.0) for r, _, s, _, _ in running.values())
-        progress.show(done, len(todo), [v[0] for v in running.values()], remaining,
-                      force=not (pending or running))
-        time.sleep(0.2)
+    terminated = []
+
+    def on_sigterm(signum, frame):
+        terminated.append(signum)
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, on_sigterm)
+    try:
+        while pending or running:
+            while pending and len(running) < jobs:
+                run, ihash = pending.pop(0)
+                partial = os.path.join(runs_dir, run.name + '.partial')
+                start = {'input_hash': ihash, 'executable_hash': exe_hash}
+                cmd = run_command(flexmbd, os.path.join(PRM, run.prm), partial, user_sets + run.sets)
+                resume = resumable(partial, start)
+                if resume:
+                    # An interrupted or failed attempt of the same input and executable left a
+                    # checkpoint: continue from it (flexmbd's restart equals an uninterrupted run).
+                    cmd.append('--restart')
+                    progress.message(f'study: {run.name} continues from its checkpoint in {partial}')
+                else:
+                    shutil.rmtree(partial, ignore_errors=True)
+                    os.makedirs(partial)
+                    write_json(os.path.join(partial, 'start.json'), start)
+                log = open(os.path.join(partial, 'screen.log'), 'a' if resume else 'w')
+                p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=solver_environment(),
+                                     cwd=ROOT)
+                running[p] = (run, ihash, time.time(), partial, log, resume)
+            for p in list(running):
+                # wait4, not poll: the process's CPU time too (multibody runs do not report it).
+                pid, status, usage = os.wait4(p.pid, os.WNOHANG)
+                if pid == 0:
+                    continue
+                p.returncode = os.waitstatus_to_exitcode(status)
+                run, ihash, started, partial, log, resumed = running.pop(p)
+                log.close()
+                wall = time.time() - started
+                done += 1
+                estimate_done[run.kind()] += costs[run.name]
+                actual_done[run.kind()] += wall
+                if p.returncode == 0:
+                    write_json(os.path.join(partial, 'stamp.json'),
+                               {'input_hash': ihash, 'executable_hash': exe_hash, 'wall_seconds': wall,
+                                'cpu_seconds': usage.ru_utime + usage.ru_stime,
+                                'jobs': jobs, 'restarted': resumed, 'prm': run.prm, 'sets': user_sets + run.sets})
+                    final = os.path.join(runs_dir, run.name)
+                    old = final + '.old'
+                    shutil.rmtree(old, ignore_errors=True)
+                    # No interruption between the two renames (delivered right after).
+                    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+                    if os.path.exists(final):
+                        os.replace(final, old)
+                    os.replace(partial, final)
+                    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+                    shutil.rmtree(old, ignore_errors=True)
+                    progress.message(f'study: {run.name} done in {wall:.1f} s')
+                else:
+                    text = open(os.path.join(partial, 'screen.log')).read()
+                    errors = [line for line in text.splitlines() if line.startswith('flexmbd:')]
+                    failed[run.name] = (errors[-1] if errors else text.strip()[-500:])
+                    progress.message(f'study: {run.name} FAILED (exit {p.returncode}): {failed[run.name]}'
+                                     f' (its screen output: {partial}/screen.log)')
+            # The estimates of each kind scaled by what that kind's finished runs took (the
+            # machine's load and the runs side by side change it).
+            scale = {k: actual_done[k] / estimate_done[k] if estimate_done[k] > 0 else 1.0 for k in actual_done}
+            remaining = sum(costs[r.name] * scale[r.kind()] for r, _ in pending) + sum(
+                max(costs[r.name] * scale[r.kind()] - (time.time() - s), 0.0) for r, _, s, *_ in running.values())
+            progress.show(done, len(todo), [v[0] for v in running.values()], remaining,
+                          force=not (pending or running))
+            time.sleep(0.2)
+    except KeyboardInterrupt:
+        # Ctrl-C reached the runs too (same process group); a SIGTERM of the driver is passed
+        # on. Each run finishes its increment, writes a checkpoint and exits; the next
+        # run_study.sh continues it from there (resumable).
+        progress.message('study: interrupted; the runs under way write their checkpoints')
+        for p in running:
+            if terminated:
+                p.send_signal(signal.SIGTERM)
+        for p in running:
+            try:
+                p.wait(timeout=300)
+            except subprocess.TimeoutExpired:
+                p.kill()
+        raise SystemExit(130)
     if progress.tty:
         sys.stderr.write('\n')
     return failed
@@ -299,6 +344,7 @@ def main():
     ap.add_argument('--flexmbd', default=os.path.join(ROOT, 'build', 'flexmbd'))
     ap.add_argument('--no-report', action='store_true')
     ap.add_argument('--no-paraview', action='store_true')
+    ap.add_argument('--only', metavar='NAME,...', help='make only these runs of the matrix (names as in runs/)')
     ap.add_argument('--dry-run', action='store_true',
                     help='only check every run\'s input (flexmbd run --dry-run: parse, mesh, count DoFs)')
     ap.add_argument('--publish', metavar='DIR',
@@ -317,25 +363,37 @@ def main():
     os.makedirs(runs_dir, exist_ok=True)
 
     runs = matrix(args.quick)
+    selected = {r.name for r in runs}
+    if args.only:
+        selected = set(args.only.split(','))
+        unknown = selected - {r.name for r in runs}
+        if unknown:
+            ap.error(f'--only: no run {", ".join(sorted(unknown))} in the matrix; its runs: '
+                     + ', '.join(r.name for r in runs))
     if args.dry_run:
         return dry_run(runs, flexmbd, runs_dir, args.sets)
     exe_hash = file_hash(flexmbd)
-    todo, costs = [], {}
+    todo, costs, stale = [], {}, set()
     for run in runs:
         ihash = input_hash(os.path.join(PRM, run.prm), args.sets + run.sets)
         stamp = read_stamp(os.path.join(runs_dir, run.name))
         costs[run.name] = stamp['wall_seconds'] if stamp else run.estimated_seconds()
-        if not (stamp and stamp['input_hash'] == ihash and stamp['executable_hash'] == exe_hash):
+        current = stamp and stamp['input_hash'] == ihash and stamp['executable_hash'] == exe_hash
+        if not current and run.name in selected:
             todo.append((run, ihash))
+        elif not current:
+            stale.add(run.name)
     print(f'study: {len(runs)} runs in the {"quick" if args.quick else "full"} matrix, '
-          f'{len(runs) - len(todo)} up to date, {len(todo)} to run with {args.jobs} side by side '
+          f'{len(runs) - len(todo) - len(stale)} up to date, '
+          + (f'{len(stale)} out of date but not selected, ' if stale else '')
+          + f'{len(todo)} to run with {args.jobs} side by side '
           f'(estimate {sum(costs[r.name] for r, _ in todo) / args.jobs:.0f} s)', flush=True)
     failed = execute(todo, flexmbd, runs_dir, exe_hash, args.sets, args.jobs, costs)
     ran = {r.name for r, _ in todo}
     write_json(os.path.join(out, 'study.json'),
                {'quick': args.quick, 'sets': args.sets, 'flexmbd': flexmbd,
-                'runs': [dict(r.describe(), status='failed' if r.name in failed else
-                              'ran' if r.name in ran else 'up to date') for r in runs],
+                'runs': [dict(r.describe(), status='failed' if r.name in failed else 'ran' if r.name in ran
+                              else 'not made' if r.name in stale else 'up to date') for r in runs],
                 'failed': failed})
 
     rendered = False

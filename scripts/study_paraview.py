@@ -6,9 +6,22 @@ import json
 import os
 import shutil
 import subprocess
+import time
 
 here = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.join(here, 'paraview_wave.py')
+
+
+def pvbatch(arguments, attempts=4):
+    """xvfb-run -a pvbatch paraview_wave.py ARGUMENTS. Retried when pvbatch finds no X server:
+    seen here: one of three back-to-back starts failed with 'bad X server
+    connection' (xvfb-run -a reuses the display number before the last server is gone)."""
+    for attempt in range(attempts):
+        p = subprocess.run(['xvfb-run', '-a', 'pvbatch', SCRIPT] + list(arguments), capture_output=True, text=True)
+        if p.returncode == 0 or 'bad X server connection' not in p.stdout + p.stderr:
+            return p
+        time.sleep(1.0 + attempt)
+    return p
 
 
 def wave_run(runs):
@@ -38,8 +51,7 @@ def render(out, runs):
         return False, f'ParaView frames not made: {" and ".join(missing)} missing (scripts/setup.sh installs them)'
     partial = target + '.partial'
     shutil.rmtree(partial, ignore_errors=True)
-    p = subprocess.run(['xvfb-run', '-a', 'pvbatch', SCRIPT, os.path.join(folder, 'solution.pvd'), partial],
-                       capture_output=True, text=True)
+    p = pvbatch([os.path.join(folder, 'solution.pvd'), partial])
     if p.returncode != 0 or not os.path.exists(os.path.join(partial, 'render.json')):
         return False, f'ParaView frames failed (exit {p.returncode}): {(p.stdout + p.stderr).strip()[-800:]}'
     info = json.load(open(os.path.join(partial, 'render.json')))

@@ -113,7 +113,7 @@ class Report:
     def __init__(self, root):
         self.root = root
         self.study = json.load(open(os.path.join(root, 'study.json')))
-        self.runs = [StudyRun(root, e) for e in self.study['runs'] if e['status'] != 'failed'
+        self.runs = [StudyRun(root, e) for e in self.study['runs'] if e['status'] in ('ran', 'up to date')
                      and os.path.exists(os.path.join(root, 'runs', e['name'], 'stamp.json'))]
         self.long = [r for r in self.runs if r.group == 'long']
         self.short = [r for r in self.runs if r.group == 'short']
@@ -146,6 +146,10 @@ class Report:
                  f'{len(self.runs)} of {len(s["runs"])} runs of the {"quick" if s["quick"] else "full"} '
                  'matrix. Every number and figure below is read from the runs\' history.csv, '
                  'run_info.json and parameters.prm.\n')
+        missing = [e['name'] for e in s['runs'] if e['status'] == 'not made']
+        if missing:
+            self.add('**Runs not made (no up-to-date results; left out below):** '
+                     + ', '.join(f'`{n}`' for n in missing) + '\n')
         if s['failed']:
             self.add('**Failed runs (left out below):**\n\n' + ''.join(
                 f'- `{n}`: {m}\n' for n, m in s['failed'].items()))
@@ -186,13 +190,15 @@ class Report:
         rows = []
         for r in runs:
             i = r.info
-            rows.append([r.method, r.mesh or '—', i.get('dofs', '—'), fmt(float(r.h['time'][-1]), 3),
+            rows.append([r.method + (' (restarted)' if r.stamp.get('restarted') else ''), r.mesh or '—',
+                         i.get('dofs', '—'), fmt(float(r.h['time'][-1]), 3),
                          i.get('increments', '—'), i.get('newton_iterations', i.get('jacobians', '—')),
                          fmt(i['wall_seconds']), fmt(i.get('cpu_seconds')), fmt(r.stamp.get('cpu_seconds'))])
         return table(['method', 'mesh', 'DoFs', 'end time (s)', 'increments', 'Newton iterations (BDF: Jacobians)',
                       'wall (s)', 'CPU (s)', 'process CPU (s)'], rows) + (
             '\nwall and CPU: the solver\'s own account (run_info.json; multibody runs give no CPU time); '
-            'process CPU: the whole process (set-up, meshing, reduction included), measured by the study. '
+            'process CPU: the whole process (set-up, meshing, reduction included), measured by the study; '
+            'for a run continued from a checkpoint (restarted) only its last part. '
             f'{self.jobs_note()}\n')
 
     def jobs_note(self):

@@ -4,6 +4,8 @@
   not render the ParaView frames again;
 - a variant whose input is bad fails every run with flexmbd's message, exits non-zero and
   leaves the earlier results whole (the next rerun makes none again);
+- runs stopped by SIGTERM (theirs, or the study's, passed on) continue from their checkpoints at
+  the next study and end with the uninterrupted runs' history, row for row;
 - the report holds every section, table and figure; each PNG is a real image of plausible size
   (its header decoded), the GIF too;
 - numbers of the tables equal what the runs' history.csv and run_info.json give, recomputed
@@ -16,9 +18,11 @@ import json
 import os
 import re
 import shutil
+import signal
 import struct
 import subprocess
 import sys
+import time
 
 import numpy as np
 
@@ -89,6 +93,41 @@ after = {d: open(os.path.join(out, 'runs', d, 'stamp.json')).read() for d in sta
 check('earlier results untouched by the failed runs', after == stamps)
 p, ran, total, failed = study()
 check('rerun after the failed variant makes no run', p.returncode == 0 and ran == 0, f'{ran} of {total}')
+
+# 2b. Interrupted runs continue from their checkpoints, and end as the uninterrupted ones did.
+def data_rows(path):
+    return [line for line in open(path) if not line.startswith('#')]
+
+
+resumed = os.path.join(os.getcwd(), 'regression_output', 'study_resume')
+shutil.rmtree(resumed, ignore_errors=True)
+only = ['--output', resumed, '--no-report', '--only']
+p = subprocess.run(driver + only + ['fe_hht_n8_q1,rom_hht'], capture_output=True, text=True,
+                   env=dict(os.environ, FLEXMBD_TEST_SIGNAL_AT_INCREMENT='100'))
+check('runs stopped by SIGTERM after increment 100: exit non-zero, checkpoints kept', p.returncode != 0 and all(
+    os.listdir(os.path.join(resumed, 'runs', n + '.partial', 'checkpoints')) for n in ('fe_hht_n8_q1', 'rom_hht')))
+p = subprocess.run(driver + only + ['fe_hht_n8_q1,rom_hht'], capture_output=True, text=True)
+check('the next study continues them from their checkpoints', p.returncode == 0 and
+      p.stderr.count('continues from its checkpoint') == 2, p.stderr[-1000:])
+# The driver itself stopped (SIGTERM) while a run steps: passed on, the run checkpoints, exit 130.
+proc = subprocess.Popen(driver + only + ['fe_hht_n8_q2'], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+info_path = os.path.join(resumed, 'runs', 'fe_hht_n8_q2.partial', 'run_info.json')
+for _ in range(600):
+    if os.path.exists(info_path) and '"running"' in open(info_path).read():
+        break
+    time.sleep(0.1)
+time.sleep(1.0)
+proc.send_signal(signal.SIGTERM)
+proc.communicate(timeout=300)
+check('the study stopped by SIGTERM exits 130', proc.returncode == 130, str(proc.returncode))
+p = subprocess.run(driver + only + ['fe_hht_n8_q2'], capture_output=True, text=True)
+check('... and the next one continues the run from its checkpoint', p.returncode == 0
+      and 'continues from its checkpoint' in p.stderr, p.stderr[-1000:])
+for n in ('fe_hht_n8_q1', 'rom_hht', 'fe_hht_n8_q2'):
+    check(f'{n} continued from a checkpoint has the uninterrupted history, row for row',
+          data_rows(os.path.join(resumed, 'runs', n, 'history.csv')) ==
+          data_rows(os.path.join(out, 'runs', n, 'history.csv')))
+    check(f'{n}: the stamp says restarted', json.load(open(os.path.join(resumed, 'runs', n, 'stamp.json')))['restarted'])
 
 # 3. The report: sections, tables, figures.
 report = open(os.path.join(out, 'report.md')).read()
@@ -205,8 +244,8 @@ for f in render['frames'][::10]:
           kind == 'PNG' and [fw, fh] == render['size'], f'{kind} {fw} x {fh}')
 check('ParaView state file', '<ServerManagerState' in open(os.path.join(out, 'figures', 'wave', 'wave.pvsm')).read())
 given = os.path.join(out, 'given_range')
-p = subprocess.run(['xvfb-run', '-a', 'pvbatch', os.path.join(SOURCE, 'scripts', 'paraview_wave.py'), pvd, given,
-                    '--range', '0,50', '--until', '2e-5'], capture_output=True, text=True)
+import study_paraview  # noqa: E402
+p = study_paraview.pvbatch([pvd, given, '--range', '0,50', '--until', '2e-5'])
 r = json.load(open(os.path.join(given, 'render.json'))) if p.returncode == 0 else {'range': None}
 check('ParaView: a given range is used as given', r['range'] == [0.0, 50.0] and r.get('range_source') == 'given',
       str(r['range']) + p.stderr[-500:])
