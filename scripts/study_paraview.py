@@ -14,8 +14,8 @@ SCRIPT = os.path.join(here, 'paraview_wave.py')
 
 def pvbatch(arguments, attempts=4):
     """xvfb-run -a pvbatch paraview_wave.py ARGUMENTS. Retried when pvbatch finds no X server:
-    seen here: one of three back-to-back starts failed with 'bad X server
-    connection' (xvfb-run -a reuses the display number before the last server is gone)."""
+    seen here, one of three back-to-back starts failed with 'bad X server connection'
+    (DISPLAY=:99; the cause, some race of xvfb-run -a, is not pinned down)."""
     for attempt in range(attempts):
         p = subprocess.run(['xvfb-run', '-a', 'pvbatch', SCRIPT] + list(arguments), capture_output=True, text=True)
         if p.returncode == 0 or 'bad X server connection' not in p.stdout + p.stderr:
