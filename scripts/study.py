@@ -402,7 +402,8 @@ def main():
         import study_report
         if not args.no_paraview:
             import study_paraview
-            rendered, message = study_paraview.render(out, runs)
+            current = [r for r in runs if r.name not in failed and r.name not in stale]
+            rendered, message = study_paraview.render(out, current)
             if message:
                 print('study: ' + message, flush=True)
                 status = 1

@@ -386,8 +386,7 @@ class Report:
             e_hht = np.abs(hht.h['E_total']).max() / hht.h['W_ext'].max()
             say(f'Energy balance of the explicit run ({ex.label}): max |E_total| / max W_ext = {e_ex:.2e}, '
                 f'against {e_hht:.2e} for {hht.label} (HHT\'s numerical dissipation); the explicit balance '
-                + ('holds, as the thesis\' explicit runs did.' if e_ex < 1e-3 else
-                   'does not hold to 1e-3: this contradicts the thesis\' explicit runs.'))
+                + ('holds to 1e-3 of W_ext.' if e_ex < 1e-3 else 'does not hold to 1e-3 of W_ext.'))
             ratio = ex.cpu_seconds() / max(hht.cpu_seconds(), 1e-9)
             lo = THESIS_TABLE_11['Abaqus/Explicit'][0] / THESIS_TABLE_11['Abaqus/Standard'][0]
             hi = THESIS_TABLE_11['Abaqus/Explicit'][1] / THESIS_TABLE_11['Abaqus/Standard'][1]
