@@ -172,16 +172,4 @@ namespace flexmbd
         for (unsigned int b = 0; b < a; ++b)
           Kk(b, a) = Kk(a, b);
   }
-
-  FullMatrix<double>
-  GeometricStiffness::combine(const std::vector<FullMatrix<double>> &cases,
-                              const std::vector<double>             &s)
-  {
-    AssertDimension(cases.size(), s.size());
-    FullMatrix<double> sum(cases.empty() ? 0 : cases[0].m(), cases.empty() ? 0 : cases[0].n());
-    for (unsigned int k = 0; k < cases.size(); ++k)
-      if (s[k] != 0.0)
-        sum.add(s[k], cases[k]);
-    return sum;
-  }
 } // namespace flexmbd

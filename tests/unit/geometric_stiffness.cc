@@ -131,7 +131,8 @@ main(int argc, char **argv)
   };
   const auto frequencies_rom = [&](const std::vector<double> &s) {
     FullMatrix<double> K = rom.reduced_stiffness();
-    K.add(1.0, GeometricStiffness::combine(stiffening.matrices(), s));
+    for (unsigned int c = 0; c < s.size(); ++c)
+      K.add(s[c], stiffening.matrices()[c]); // K^ + sum_c s_c K^_g,c
     return held_eigenvalues(K, rom.reduced_mass(), 2);
   };
 

@@ -67,10 +67,6 @@ namespace flexmbd
     {
       return u[k];
     }
-    /** sum_k s_k K_g,k */
-    static dealii::FullMatrix<double>
-    combine(const std::vector<dealii::FullMatrix<double>> &cases, const std::vector<double> &s);
-
     static constexpr unsigned int n_centrifugal = 6;
 
   private:
