@@ -33,7 +33,7 @@ namespace flexmbd
     cp.shift_frequency = settings.shift_frequency;
     try
       {
-        rom = std::make_unique<CraigBampton>(K, solid.mass(), excluded, interfaces, cp);
+        rom = std::make_unique<CraigBampton>(K, solid.serial_mass(), excluded, interfaces, cp);
       }
     catch (const InputError &e)
       {

@@ -440,7 +440,7 @@ namespace flexmbd
   {
     const std::string file = prm.file();
     IntegrationState  state;
-    state.u.reinit(solid_model->n_dofs());
+    solid_model->initialize_vector(state.u);
     solid_model->interpolate_rigid_velocity(initial_conditions.velocity,
                                             initial_conditions.angular_velocity,
                                             initial_conditions.center,
@@ -448,7 +448,8 @@ namespace flexmbd
     const std::string &field = initial_conditions.velocity_field;
     if (!field.empty())
       {
-        Vector<double> extra(solid_model->n_dofs());
+        FieldVector extra;
+        solid_model->initialize_vector(extra);
         VectorTools::interpolate(
             solid_model->reference_mapping(),
             solid_model->dof_handler(),
@@ -490,12 +491,15 @@ namespace flexmbd
   {
     // The tangent at the initial prescribed values (zero stress): the elements, with or
     // without the joints' and drivers' penalty Hessians.
-    Vector<double> u(solid_model->n_dofs());
+    // A serial copy for the reductions, which run on one rank.
+    FieldVector u;
+    solid_model->initialize_vector(u);
     solid_model->set_prescribed_values(0.0, u);
     SystemForces        forces;
     TangentCoefficients stiffness_only{0.0, 0.0, 1.0, with_couplings};
-    solid_model->evaluate(0.0, u, Vector<double>(), forces, &stiffness_only);
-    return solid_model->last_tangent();
+    solid_model->evaluate(0.0, u, FieldVector(), forces, &stiffness_only);
+    stiffness_copy = std::make_unique<SerialMatrix>(solid_model->last_tangent());
+    return stiffness_copy->matrix();
   }
 
 } // namespace flexmbd

@@ -74,7 +74,7 @@ namespace flexmbd
     try
       {
         modes =
-            std::make_unique<ModalAnalysis>(K, solid.mass(), solid.prescribed_dofs(), parameters);
+            std::make_unique<ModalAnalysis>(K, solid.serial_mass(), solid.prescribed_dofs(), parameters);
       }
     catch (const InputError &e)
       {
@@ -87,10 +87,11 @@ namespace flexmbd
       {
         Tensor<1, 3> unit;
         unit[d] = 1.0;
-        Vector<double> r;
-        solid.interpolate_rigid_velocity(unit, Tensor<1, 3>(), Tensor<1, 3>(), r);
+        FieldVector rigid;
+        solid.interpolate_rigid_velocity(unit, Tensor<1, 3>(), Tensor<1, 3>(), rigid);
+        const Vector<double> r = serial_vector(rigid);
         translation[d].reinit(r.size());
-        solid.mass().vmult(translation[d], r);
+        solid.serial_mass().vmult(translation[d], r);
       }
     std::ofstream table(dir + "/frequencies.csv");
     table << "# flexmbd " << FLEXMBD_VERSION << "\n# input: " << file
@@ -116,9 +117,9 @@ namespace flexmbd
             << '\n';
         if (vtu)
           {
-            Vector<double> shape(phi);
+            FieldVector shape = serial_field(phi);
             shape /= shape.linfty_norm();
-            vtu->write(k + 1, shape, Vector<double>());
+            vtu->write(k + 1, shape, FieldVector());
           }
       }
     const double wall = seconds_since(start);

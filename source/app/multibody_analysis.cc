@@ -363,7 +363,7 @@ namespace flexmbd
     const auto        layout = solid.nodal_layout();
     FloatingFrameBody body(name,
                            X0,
-                           solid.mass(),
+                           solid.serial_mass(),
                            layout.component,
                            layout.x_dof,
                            on_body,
@@ -488,7 +488,7 @@ namespace flexmbd
             p.modes.reinit(3, modes.size());
             for (unsigned int k = 0; k < modes.size(); ++k)
               {
-                const Tensor<1, 3> value = sampler.value(modes[k]);
+                const Tensor<1, 3> value = sampler.value(serial_field(modes[k]));
                 for (unsigned int d = 0; d < 3; ++d)
                   p.modes(d, k) = value[d];
               }
@@ -665,7 +665,7 @@ namespace flexmbd
         {
           Vector<double> u, v;
           fields.evaluate(state, u, v);
-          vtu->write(state.time, u, v);
+          vtu->write(state.time, serial_field(u), serial_field(v));
         }
     };
 

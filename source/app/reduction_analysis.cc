@@ -95,9 +95,9 @@ namespace flexmbd
         VtuWriter vtu(model.solid(), dir, "reduced_modes");
         for (unsigned int k = 0; k < rom->size(); ++k)
           {
-            Vector<double> shape = rom->modal_shape(k);
+            FieldVector shape = serial_field(rom->modal_shape(k));
             shape /= shape.linfty_norm();
-            vtu.write(k + 1, shape, Vector<double>());
+            vtu.write(k + 1, shape, FieldVector());
           }
       }
     out << "  reduced " << body << ": " << rom->n_boundary() << " constraint + " << rom->n_normal()

@@ -209,6 +209,7 @@ namespace flexmbd
         probes.push_back(std::move(p));
       }
     history_source = std::make_unique<FeHistorySource>(
+        solid,
         std::move(probes),
         history_input::build_stations(input.file(), model.components(), solid),
         model.joints(),

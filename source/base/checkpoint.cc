@@ -150,6 +150,18 @@ namespace flexmbd
   }
 
   void
+  Checkpoint::put(const std::string &name, const FieldVector &values)
+  {
+    // Owned ranges are contiguous and ordered by rank: gathered, they are the global order.
+    const std::vector<double> owned(values.begin(), values.begin() + values.locally_owned_size());
+    const auto parts = dealii::Utilities::MPI::all_gather(values.get_mpi_communicator(), owned);
+    auto      &all   = arrays[name];
+    all.clear();
+    for (const auto &part : parts)
+      all.insert(all.end(), part.begin(), part.end());
+  }
+
+  void
   Checkpoint::put(const std::string &name, const double value)
   {
     arrays[name] = {value};
@@ -194,6 +206,18 @@ namespace flexmbd
     std::copy(a.begin(), a.end(), values.begin());
   }
 
+  void
+  Checkpoint::get(const std::string &name, FieldVector &values) const
+  {
+    const auto &a = get(name);
+    check_input(a.size() == values.size(),
+                "the checkpoint " + source + " has " + std::to_string(a.size()) + " values in '" +
+                    name + "', the model " + std::to_string(values.size()));
+    const auto first = values.get_partitioner()->local_range().first;
+    for (unsigned int i = 0; i < values.locally_owned_size(); ++i)
+      values.local_element(i) = a[first + i];
+  }
+
   double
   Checkpoint::number(const std::string &name) const
   {
@@ -211,6 +235,27 @@ namespace flexmbd
 
   std::string
   Checkpoint::write(const std::string &directory, const unsigned long sequence) const
+  {
+    // Rank 0 writes; its outcome is broadcast, so every rank returns or throws alike.
+    std::string file, failure;
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      try
+        {
+          file = write_file(directory, sequence);
+        }
+      catch (const SolverError &e)
+        {
+          failure = e.what();
+        }
+    file    = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, file);
+    failure = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, failure);
+    if (!failure.empty())
+      throw SolverError(failure);
+    return file;
+  }
+
+  std::string
+  Checkpoint::write_file(const std::string &directory, const unsigned long sequence) const
   {
     const std::filesystem::path folder = std::filesystem::path(directory) / "checkpoints";
     std::error_code             ec;

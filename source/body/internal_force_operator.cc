@@ -64,6 +64,9 @@ namespace flexmbd
     data.tasks_parallel_scheme = MatrixFree<3, double>::AdditionalData::none; // see apply()
     data.mapping_update_flags  = update_gradients | update_JxW_values;
     matrix_free.reinit(mapping, dofs, no_constraints, QGauss<1>(degree + 1), data);
+    for (FieldVector *w :
+         {&sweep.u, &sweep.v, &sweep.elastic, &sweep.damping, &sweep.bulk_viscosity})
+      matrix_free.initialize_dof_vector(*w);
 
     const unsigned int n_batches = matrix_free.n_cell_batches();
     // One range of cells per thread, at least 8 batches each.
@@ -95,44 +98,67 @@ namespace flexmbd
   }
 
   double
-  InternalForceOperator::apply(const Vector<double> &u,
-                               const Vector<double> &v,
-                               Vector<double>       &elastic,
-                               Vector<double>       &damping,
-                               Vector<double>       &bulk_viscosity) const
+  InternalForceOperator::apply(const FieldVector &u,
+                               const FieldVector &v,
+                               FieldVector       &elastic,
+                               FieldVector       &damping,
+                               FieldVector       &bulk_viscosity) const
   {
-    return degree == 1 ? apply_degree<1>(u, v, elastic, damping, bulk_viscosity, bulk.quadratic)
-                       : apply_degree<2>(u, v, elastic, damping, bulk_viscosity, bulk.quadratic);
+    const double energy =
+        degree == 1 ? apply_degree<1>(u, v, bulk.quadratic) : apply_degree<2>(u, v, bulk.quadratic);
+    copy_out(sweep.elastic, elastic);
+    copy_out(sweep.damping, damping);
+    copy_out(sweep.bulk_viscosity, bulk_viscosity);
+    return energy;
   }
 
   void
-  InternalForceOperator::apply_linear_damping(const Vector<double> &u,
-                                              const Vector<double> &v,
-                                              Vector<double>       &out) const
+  InternalForceOperator::copy_out(const FieldVector &from, FieldVector &to) const
   {
-    Vector<double> elastic, bulk_viscosity;
+    if (to.locally_owned_size() != from.locally_owned_size() || to.size() != from.size())
+      to.reinit(from.get_partitioner());
+    to.copy_locally_owned_data_from(from);
+  }
+
+  void
+  InternalForceOperator::apply_linear_damping(const FieldVector &u,
+                                              const FieldVector &v,
+                                              FieldVector       &out) const
+  {
     if (degree == 1)
-      apply_degree<1>(u, v, elastic, out, bulk_viscosity, 0.0);
+      apply_degree<1>(u, v, 0.0);
     else
-      apply_degree<2>(u, v, elastic, out, bulk_viscosity, 0.0);
-    out += bulk_viscosity;
+      apply_degree<2>(u, v, 0.0);
+    sweep.damping += sweep.bulk_viscosity;
+    copy_out(sweep.damping, out);
   }
 
   template <int fe_degree>
   double
-  InternalForceOperator::apply_degree(const Vector<double> &u,
-                                      const Vector<double> &v,
-                                      Vector<double>       &elastic,
-                                      Vector<double>       &damping,
-                                      Vector<double>       &bulk_viscosity,
-                                      const double          b2) const
+  InternalForceOperator::apply_degree(const FieldVector &u_in,
+                                      const FieldVector &v_in,
+                                      const double       b2) const
   {
-    using VA             = VectorizedArray<double>;
-    using Gradient       = Tensor<2, 3, VA>;
-    using Eval           = FEEvaluation<3, fe_degree, fe_degree + 1, 3, double>;
-    const unsigned int n = u.size();
-    for (Vector<double> *f : {&elastic, &damping, &bulk_viscosity})
-      f->reinit(n);
+    using VA       = VectorizedArray<double>;
+    using Gradient = Tensor<2, 3, VA>;
+    using Eval     = FEEvaluation<3, fe_degree, fe_degree + 1, 3, double>;
+    // The sweep reads and writes vectors of MatrixFree's own layout (its ghosts are the DoFs
+    // of the owned cells): the caller's owned values are copied in, the ghosts exchanged.
+    FieldVector &u = sweep.u, &v = sweep.v;
+    u.copy_locally_owned_data_from(u_in);
+    u.update_ghost_values();
+    if (v_in.size() == u_in.size())
+      v.copy_locally_owned_data_from(v_in);
+    else
+      v = 0.0;
+    v.update_ghost_values();
+    FieldVector &elastic = sweep.elastic, &damping = sweep.damping,
+                &bulk_viscosity = sweep.bulk_viscosity;
+    for (FieldVector *f : {&elastic, &damping, &bulk_viscosity})
+      *f = 0.0;
+    // Owned and ghost entries: the threads' parts are summed over both before the ghosts'
+    // contributions go to their owners.
+    const unsigned int  n = u.locally_owned_size() + u.get_partitioner()->n_ghost_indices();
     const bool          with_damping = beta_R != 0.0;
     const bool          with_bulk    = bulk.linear != 0.0 || b2 != 0.0;
     const bool          linear       = linear_kinematics;
@@ -144,11 +170,11 @@ namespace flexmbd
     // built with oneTBB; private vectors need no coloring and cost one sum per step.)
     const auto worker = [&](const MatrixFree<3, double>                 &data,
                             const std::pair<unsigned int, unsigned int> &range,
-                            Vector<double>                              &f_elastic,
-                            Vector<double>                              &damping,
-                            Vector<double>                              &bulk_viscosity) {
-      const Vector<double> &displacement = u;
-      Eval                  phi_u(data), phi_v(data), phi_d(data), phi_b(data);
+                            FieldVector                                 &f_elastic,
+                            FieldVector                                 &damping,
+                            FieldVector                                 &bulk_viscosity) {
+      const FieldVector &displacement = u;
+      Eval               phi_u(data), phi_v(data), phi_d(data), phi_b(data);
       for (unsigned int batch = range.first; batch < range.second; ++batch)
         {
           phi_u.reinit(batch);
@@ -283,8 +309,12 @@ namespace flexmbd
     for (unsigned int k = 1; k < n_parts; ++k)
       {
         ThreadForces &f = thread_forces[k - 1];
-        for (Vector<double> *v : {&f.elastic, &f.damping, &f.bulk_viscosity})
-          v->reinit(n);
+        for (FieldVector *w : {&f.elastic, &f.damping, &f.bulk_viscosity})
+          {
+            if (w->size() != u.size())
+              matrix_free.initialize_dof_vector(*w);
+            *w = 0.0;
+          }
         tasks += Threads::new_task([&, k]() {
           worker(matrix_free,
                  {k * n_batches / n_parts, (k + 1) * n_batches / n_parts},
@@ -299,16 +329,21 @@ namespace flexmbd
       for (unsigned int i = 0; i < n; ++i)
         {
           // Plain loops: threaded vector operations cost more than they save at this size.
-          elastic[i] += f.elastic[i];
-          damping[i] += f.damping[i];
-          bulk_viscosity[i] += f.bulk_viscosity[i];
+          elastic.local_element(i) += f.elastic.local_element(i);
+          damping.local_element(i) += f.damping.local_element(i);
+          bulk_viscosity.local_element(i) += f.bulk_viscosity.local_element(i);
         }
-    if (inverted)
+    for (FieldVector *f : {&elastic, &damping, &bulk_viscosity})
+      f->compress(VectorOperation::add);
+    u.zero_out_ghost_values();
+    v.zero_out_ghost_values();
+    // Every rank stops alike when an element inverts on any of them.
+    if (Utilities::MPI::max(inverted ? 1 : 0, u.get_mpi_communicator()) > 0)
       throw SolverError("explicit sweep: an element inverted (det F <= 0)");
     double strain_energy = 0.0;
     for (const double e : batch_energy)
       strain_energy += e;
-    return strain_energy;
+    return Utilities::MPI::sum(strain_energy, u.get_mpi_communicator());
   }
 
 } // namespace flexmbd

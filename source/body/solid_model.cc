@@ -5,8 +5,10 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q_eulerian.h>
+#include <deal.II/grid/filtered_iterator.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/utilities.h>
 #include <deal.II/lac/vector_memory.h>
 
@@ -17,6 +19,10 @@
 #include <chrono>
 #include <functional>
 #include <mutex>
+#include <set>
+
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_Map.h>
 
 namespace flexmbd
 {
@@ -28,6 +34,30 @@ namespace flexmbd
     seconds_since(const std::chrono::steady_clock::time_point &start)
     {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+
+    /** The cells this rank assembles (all of them on a serial mesh). */
+    using OwnedCell = FilteredIterator<DoFHandler<3>::active_cell_iterator>;
+    OwnedCell
+    owned_begin(const DoFHandler<3> &dofs)
+    {
+      return OwnedCell(IteratorFilters::LocallyOwnedCell(), dofs.begin_active());
+    }
+    OwnedCell
+    owned_end(const DoFHandler<3> &dofs)
+    {
+      return OwnedCell(IteratorFilters::LocallyOwnedCell(), dofs.end());
+    }
+    IteratorRange<OwnedCell>
+    owned_cells(const DoFHandler<3> &dofs)
+    {
+      return {owned_begin(dofs), owned_end(dofs)};
+    }
+
+    bool
+    any_rank(const bool value, const MPI_Comm comm)
+    {
+      return Utilities::MPI::max(value ? 1 : 0, comm) > 0;
     }
   } // namespace
 
@@ -46,6 +76,7 @@ namespace flexmbd
       , quadrature(degree + 1)
       , face_quadrature(degree + 1)
       , dofs(triangulation)
+      , mpi_communicator(triangulation.get_communicator())
       , solver(linear_solver)
   {
     check_input(degree == 1 || degree == 2,
@@ -54,9 +85,13 @@ namespace flexmbd
     for (const auto &b : body_list)
       materials[b.id] = b.material.get();
     for (const auto &cell : triangulation.active_cell_iterators())
-      check_input(materials.count(cell->material_id()) > 0,
+      check_input(!cell->is_locally_owned() || materials.count(cell->material_id()) > 0,
                   "the mesh has cells of volume tag " + std::to_string(cell->material_id()) +
                       " that no body claims (list every body's physical group in Bodies)");
+    check_input(linear_solver.type != "UMFPACK" ||
+                    Utilities::MPI::n_mpi_processes(mpi_communicator) == 1,
+                "Linear solver/Type: UMFPACK runs on one MPI rank; with several use MUMPS, KLU "
+                "or CG+AMG");
   }
 
   const Material &
@@ -100,18 +135,19 @@ namespace flexmbd
   {
     dofs.distribute_dofs(fe);
     DoFRenumbering::Cuthill_McKee(dofs);
-    const unsigned int n = dofs.n_dofs();
+    owned_dofs = dofs.locally_owned_dofs();
+    DoFTools::extract_locally_relevant_dofs(dofs, relevant_dofs);
 
-    // Prescribed DoFs: gather them per motion with their support points and components.
-    std::vector<Point<3>> support_points(n);
+    // Prescribed DoFs: gather them per motion with their support points and components, on
+    // this rank's own cells (the ranks' lists together hold each prescribed DoF once).
+    std::map<types::global_dof_index, Point<3>> support_points;
     DoFTools::map_dofs_to_support_points(mapping, dofs, support_points);
-    prescribed.assign(n, false);
     std::vector<types::global_dof_index> local(fe.n_dofs_per_face());
     for (auto &m : motions)
       {
-        std::vector<bool> taken(n, false);
-        bool              found_face = false;
-        for (const auto &cell : dofs.active_cell_iterators())
+        std::set<types::global_dof_index> taken;
+        bool                              found_face = false;
+        for (const auto &cell : owned_cells(dofs))
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == m.face)
               {
@@ -120,52 +156,90 @@ namespace flexmbd
                 for (unsigned int i = 0; i < local.size(); ++i)
                   {
                     const unsigned int c = fe.face_system_to_component_index(i, f).first;
-                    if (m.mask[c] && !taken[local[i]])
+                    if (m.mask[c] && owned_dofs.is_element(local[i]) &&
+                        taken.insert(local[i]).second)
                       {
-                        taken[local[i]] = true;
                         m.dofs.push_back(local[i]);
                         m.components.push_back(c);
-                        m.points.push_back(support_points[local[i]]);
-                        prescribed[local[i]] = true;
+                        m.points.push_back(support_points.at(local[i]));
                       }
                   }
               }
-        check_input(found_face,
+        check_input(any_rank(found_face, mpi_communicator),
                     "a boundary condition names face tag " + std::to_string(m.face) +
                         " that has no faces on the mesh boundary");
       }
     if (solver.is_iterative())
       {
-        std::vector<unsigned int>            component(n);
+        // Location and component of each owned DoF, in the owned order.
+        std::vector<Point<3>>                location(owned_dofs.n_elements());
+        std::vector<unsigned int>            component(owned_dofs.n_elements());
         std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
-        for (const auto &cell : dofs.active_cell_iterators())
+        for (const auto &cell : owned_cells(dofs))
           {
             cell->get_dof_indices(cell_dofs);
             for (unsigned int i = 0; i < cell_dofs.size(); ++i)
-              component[cell_dofs[i]] = fe.system_to_component_index(i).first;
+              if (owned_dofs.is_element(cell_dofs[i]))
+                {
+                  const auto k = owned_dofs.index_within_set(cell_dofs[i]);
+                  component[k] = fe.system_to_component_index(i).first;
+                  location[k]  = support_points.at(cell_dofs[i]);
+                }
           }
-        solver.set_rigid_body_modes(support_points, component);
+        solver.set_rigid_body_modes(location, component);
       }
     build_sparsity();
     assemble_loads();
   }
 
   void
+  SolidModel::build_partitioner()
+  {
+    IndexSet ghosts = relevant_dofs;
+    for (const auto &block : coupled_dofs)
+      for (const unsigned int i : block)
+        ghosts.add_index(i);
+    partitioner =
+        std::make_shared<Utilities::MPI::Partitioner>(owned_dofs, ghosts, mpi_communicator);
+
+    // The prescribed flags of the owned DoFs, carried to every rank that reads them.
+    FieldVector flags(partitioner);
+    for (const auto &m : motions)
+      for (const auto i : m.dofs)
+        flags(i) = 1.0;
+    flags.update_ghost_values();
+    const unsigned int n_local = partitioner->locally_owned_size() + partitioner->n_ghost_indices();
+    prescribed.assign(n_local, false);
+    prescribed_owned.clear();
+    for (unsigned int k = 0; k < n_local; ++k)
+      if (flags.local_element(k) != 0.0)
+        {
+          prescribed[k] = true;
+          if (k < partitioner->locally_owned_size())
+            prescribed_owned.push_back(k);
+        }
+    ghost_u.reinit(partitioner);
+    ghost_v.reinit(partitioner);
+  }
+
+  void
   SolidModel::build_sparsity()
   {
-    const unsigned int     n = dofs.n_dofs();
-    DynamicSparsityPattern dsp(n, n);
+    build_partitioner();
+    DynamicSparsityPattern dsp(relevant_dofs);
     DoFTools::make_sparsity_pattern(dofs, dsp);
     for (const auto &block : coupled_dofs)
       for (const unsigned int i : block)
-        for (const unsigned int j : block)
-          dsp.add(i, j);
-    sparsity.copy_from(dsp);
-    mass_matrix.reinit(sparsity);
-    tangent_matrix.reinit(sparsity);
-    constrained_matrix.reinit(sparsity);
+        if (owned_dofs.is_element(i))
+          for (const unsigned int j : block)
+            dsp.add(i, j);
+    SparsityTools::distribute_sparsity_pattern(dsp, owned_dofs, mpi_communicator, relevant_dofs);
+    mass_matrix.reinit(owned_dofs, owned_dofs, dsp, mpi_communicator);
+    tangent_matrix.reinit(owned_dofs, owned_dofs, dsp, mpi_communicator);
+    constrained_matrix.reinit(owned_dofs, owned_dofs, dsp, mpi_communicator);
     tangent_assembled  = false;
     tangent_factorized = false;
+    mass_copy.reset();
     assemble_mass();
   }
 
@@ -216,7 +290,7 @@ namespace flexmbd
     std::vector<types::global_dof_index> indices(n_local);
     cell_lumped.resize(triangulation.n_active_cells());
     cell_mass_scale.resize(triangulation.n_active_cells(), 1.0);
-    for (const auto &cell : dofs.active_cell_iterators())
+    for (const auto &cell : owned_cells(dofs))
       {
         fe_values.reinit(cell);
         cell_mass        = 0.0;
@@ -236,7 +310,7 @@ namespace flexmbd
         // HRZ lumping (theory Eq. 25): the diagonal, scaled per component so that each
         // component carries the element's mass. Positive for Q2 (for an affine Q2 cell it
         // equals nodal Gauss-Lobatto quadrature), exact in total.
-        Vector<double> &diagonal = cell_lumped[cell->active_cell_index()];
+        dealii::Vector<double> &diagonal = cell_lumped[cell->active_cell_index()];
         diagonal.reinit(n_local);
         for (unsigned int c = 0; c < 3; ++c)
           {
@@ -253,21 +327,23 @@ namespace flexmbd
                 diagonal[i] = cell_mass(i, i) * element_mass / diagonal_sum;
           }
       }
+    mass_matrix.compress(VectorOperation::add);
     assemble_lumped_mass();
   }
 
   void
   SolidModel::assemble_lumped_mass()
   {
-    lumped.reinit(dofs.n_dofs());
+    lumped.reinit(partitioner);
     std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
-    for (const auto &cell : dofs.active_cell_iterators())
+    for (const auto &cell : owned_cells(dofs))
       {
         const unsigned int k = cell->active_cell_index();
         cell->get_dof_indices(indices);
         for (unsigned int i = 0; i < indices.size(); ++i)
-          lumped[indices[i]] += cell_mass_scale[k] * cell_lumped[k][i];
+          lumped(indices[i]) += cell_mass_scale[k] * cell_lumped[k][i];
       }
+    lumped.compress(VectorOperation::add);
   }
 
   void
@@ -279,9 +355,9 @@ namespace flexmbd
     std::vector<types::global_dof_index> indices(n_local);
     for (const auto &load : pending_loads)
       {
-        DeadLoad dead{Vector<double>(dofs.n_dofs()), load.amplitude};
+        DeadLoad dead{FieldVector(partitioner), load.amplitude};
         bool     found = false;
-        for (const auto &cell : dofs.active_cell_iterators())
+        for (const auto &cell : owned_cells(dofs))
           {
             cell->get_dof_indices(indices);
             if (load.is_traction)
@@ -293,7 +369,7 @@ namespace flexmbd
                       fe_face.reinit(cell, f);
                       for (unsigned int q = 0; q < face_quadrature.size(); ++q)
                         for (unsigned int i = 0; i < n_local; ++i)
-                          dead.unit_vector[indices[i]] +=
+                          dead.unit_vector(indices[i]) +=
                               load.vector[fe.system_to_component_index(i).first] *
                               fe_face.shape_value(i, q) * fe_face.JxW(q);
                     }
@@ -304,12 +380,13 @@ namespace flexmbd
                 fe_values.reinit(cell);
                 for (unsigned int q = 0; q < quadrature.size(); ++q)
                   for (unsigned int i = 0; i < n_local; ++i)
-                    dead.unit_vector[indices[i]] +=
+                    dead.unit_vector(indices[i]) +=
                         load.vector[fe.system_to_component_index(i).first] *
                         fe_values.shape_value(i, q) * fe_values.JxW(q);
               }
           }
-        check_input(found,
+        dead.unit_vector.compress(VectorOperation::add);
+        check_input(any_rank(found, mpi_communicator),
                     std::string(load.is_traction ? "a traction names face tag "
                                                  : "a body force names volume tag ") +
                         std::to_string(load.id) + " that has no " +
@@ -322,22 +399,23 @@ namespace flexmbd
   SolidModel::interpolate_rigid_velocity(const Tensor<1, 3> &translation,
                                          const Tensor<1, 3> &angular_velocity,
                                          const Tensor<1, 3> &center,
-                                         Vector<double>     &v) const
+                                         FieldVector        &v) const
   {
-    std::vector<Point<3>> points(dofs.n_dofs());
+    std::map<types::global_dof_index, Point<3>> points;
     DoFTools::map_dofs_to_support_points(mapping, dofs, points);
-    v.reinit(dofs.n_dofs());
+    v.reinit(partitioner);
     std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
-    for (const auto &cell : dofs.active_cell_iterators())
+    for (const auto &cell : owned_cells(dofs))
       {
         cell->get_dof_indices(indices);
         for (unsigned int i = 0; i < indices.size(); ++i)
-          {
-            const unsigned int c = fe.system_to_component_index(i).first;
-            const Tensor<1, 3> vel =
-                translation + cross_product_3d(angular_velocity, points[indices[i]] - center);
-            v[indices[i]] = vel[c];
-          }
+          if (v.in_local_range(indices[i]))
+            {
+              const unsigned int c = fe.system_to_component_index(i).first;
+              const Tensor<1, 3> vel =
+                  translation + cross_product_3d(angular_velocity, points.at(indices[i]) - center);
+              v(indices[i]) = vel[c];
+            }
       }
   }
 
@@ -366,16 +444,17 @@ namespace flexmbd
   double
   SolidModel::mass_of(const material_id body) const
   {
-    Vector<double>                       ones(dofs.n_dofs()), Mones(dofs.n_dofs());
+    FieldVector                          ones(partitioner), Mones(partitioner);
     std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
-    for (const auto &cell : dofs.active_cell_iterators())
+    for (const auto &cell : owned_cells(dofs))
       if (cell->material_id() == body)
         {
           cell->get_dof_indices(indices);
           for (unsigned int i = 0; i < indices.size(); ++i)
             if (fe.system_to_component_index(i).first == 0)
-              ones[indices[i]] = 1.0;
+              ones(indices[i]) = 1.0;
         }
+    ones.compress(VectorOperation::max);
     mass_matrix.vmult(Mones, ones);
     return ones * Mones;
   }
@@ -387,54 +466,95 @@ namespace flexmbd
   }
 
   void
-  SolidModel::set_prescribed_values(const double t, Vector<double> &u) const
+  SolidModel::initialize_vector(FieldVector &v) const
+  {
+    v.reinit(partitioner);
+  }
+
+  const FieldVector &
+  SolidModel::ghosted(const FieldVector &u) const
+  {
+    ghost_u.copy_locally_owned_data_from(u);
+    ghost_u.update_ghost_values();
+    return ghost_u;
+  }
+
+  const SparseMatrix<double> &
+  SolidModel::serial_mass() const
+  {
+    if (!mass_copy)
+      mass_copy = std::make_unique<SerialMatrix>(mass_matrix);
+    return mass_copy->matrix();
+  }
+
+  std::vector<bool>
+  SolidModel::prescribed_dofs() const
+  {
+    AssertThrow(Utilities::MPI::n_mpi_processes(mpi_communicator) == 1,
+                ExcMessage("prescribed_dofs() over all DoFs is for one rank"));
+    return std::vector<bool>(prescribed.begin(), prescribed.begin() + dofs.n_dofs());
+  }
+
+  void
+  SolidModel::set_prescribed_values(const double t, FieldVector &u) const
   {
     for (const auto &m : motions)
       {
         m.value->set_time(t);
         const double A = m.amplitude->value(t);
         for (unsigned int k = 0; k < m.dofs.size(); ++k)
-          u[m.dofs[k]] = A * m.value->value(m.points[k], m.components[k]);
+          u(m.dofs[k]) = A * m.value->value(m.points[k], m.components[k]);
       }
   }
 
   void
-  SolidModel::zero_prescribed_entries(Vector<double> &r) const
+  SolidModel::zero_prescribed_entries(FieldVector &r) const
   {
-    for (unsigned int i = 0; i < r.size(); ++i)
-      if (prescribed[i])
-        r[i] = 0.0;
+    for (const unsigned int k : prescribed_owned)
+      r.local_element(k) = 0.0;
   }
 
   bool
   SolidModel::is_prescribed(const unsigned int i) const
   {
-    return prescribed[i];
+    return prescribed[partitioner->global_to_local(i)];
   }
 
   void
-  SolidModel::mass_vmult(Vector<double> &out, const Vector<double> &in) const
+  SolidModel::mass_vmult(FieldVector &out, const FieldVector &in) const
   {
     mass_matrix.vmult(out, in);
   }
 
   void
   SolidModel::evaluate(const double               t,
-                       const Vector<double>      &u,
-                       const Vector<double>      &v,
+                       const FieldVector         &u_owned,
+                       const FieldVector         &v_owned,
                        SystemForces              &forces,
                        const TangentCoefficients *tangent)
   {
     const auto         start = std::chrono::steady_clock::now();
     const unsigned int n     = dofs.n_dofs();
-    forces.reinit(n);
+    if (forces.internal.size() != n)
+      forces.reinit(ghost_u);
+    else
+      for (FieldVector *f : {&forces.internal, &forces.damping, &forces.external})
+        *f = 0.0;
     forces.strain_energy = 0.0;
+    // The cells and couplings read ghost entries: ghosted copies of u and v.
+    const FieldVector &u = ghosted(u_owned);
+    if (v_owned.size() == n)
+      {
+        ghost_v.copy_locally_owned_data_from(v_owned);
+        ghost_v.update_ghost_values();
+      }
+    const FieldVector &v = v_owned.size() == n ? ghost_v : v_owned;
     if (tangent == nullptr && residual_forces)
       {
-        const Vector<double> &velocity = v.size() == n ? v : zero_velocity;
+        const FieldVector &velocity = v.size() == n ? v : zero_velocity;
         forces.strain_energy =
             residual_forces->apply(u, velocity, forces.internal, forces.damping, no_bulk_viscosity);
-        add_mass_damping(v, forces);
+        add_mass_damping(v_owned, forces);
         add_loads_and_couplings(t, u, forces, 0.0);
         assembly_seconds += seconds_since(start);
         return;
@@ -455,12 +575,14 @@ namespace flexmbd
     if (assemble_matrix)
       tangent_matrix = 0.0;
 
-    const bool                           current = kinematics->uses_current_configuration();
-    std::unique_ptr<MappingQEulerian<3>> eulerian;
+    const bool current = kinematics->uses_current_configuration();
+    std::unique_ptr<MappingQEulerian<3, FieldVector>> eulerian;
     if (current)
       {
         current_displacement = u;
-        eulerian = std::make_unique<MappingQEulerian<3>>(fe.degree, dofs, current_displacement);
+        current_displacement.update_ghost_values();
+        eulerian = std::make_unique<MappingQEulerian<3, FieldVector>>(
+            fe.degree, dofs, current_displacement);
       }
     const Mapping<3> &cell_mapping = current ? static_cast<const Mapping<3> &>(*eulerian) : mapping;
     const unsigned int        n_local     = fe.n_dofs_per_cell();
@@ -572,9 +694,7 @@ namespace flexmbd
         }
     };
 
-    const auto worker = [&](const typename DoFHandler<3>::active_cell_iterator &cell,
-                            Scratch                                            &scratch,
-                            Copy                                               &copy) {
+    const auto worker = [&](const OwnedCell &cell, Scratch &scratch, Copy &copy) {
       copy.indices.resize(n_local);
       copy.internal.reinit(n_local);
       copy.damping.reinit(n_local);
@@ -591,8 +711,8 @@ namespace flexmbd
           cell->get_dof_indices(copy.indices);
           for (unsigned int i = 0; i < n_local; ++i)
             {
-              scratch.local_u[i] = u[copy.indices[i]];
-              scratch.local_v[i] = v.size() ? v[copy.indices[i]] : 0.0;
+              scratch.local_u[i] = u(copy.indices[i]);
+              scratch.local_v[i] = v.size() ? v(copy.indices[i]) : 0.0;
             }
           const Material &mat = material(cell->material_id());
           for (unsigned int q = 0; q < n_q; ++q)
@@ -657,41 +777,65 @@ namespace flexmbd
       forces.strain_energy += copy.energy;
       for (unsigned int i = 0; i < n_local; ++i)
         {
-          forces.internal[copy.indices[i]] += copy.internal[i];
-          forces.damping[copy.indices[i]] += copy.damping[i];
+          forces.internal(copy.indices[i]) += copy.internal[i];
+          forces.damping(copy.indices[i]) += copy.damping[i];
         }
       if (with_matrix)
         tangent_matrix.add(copy.indices, copy.matrix);
     };
-    WorkStream::run(dofs.begin_active(),
-                    dofs.end(),
+    WorkStream::run(owned_begin(dofs),
+                    owned_end(dofs),
                     worker,
                     copier,
                     Scratch(cell_mapping, fe, quadrature),
                     Copy());
-    if (!failure.empty())
-      throw SolverError(failure);
+    // Every rank stops alike when an element inverts on any of them.
+    std::string failures;
+    for (const auto &f : Utilities::MPI::all_gather(mpi_communicator, failure))
+      if (failures.empty())
+        failures = f;
+    if (!failures.empty())
+      throw SolverError(failures);
+    forces.internal.compress(VectorOperation::add);
+    forces.damping.compress(VectorOperation::add);
+    forces.strain_energy = Utilities::MPI::sum(forces.strain_energy, mpi_communicator);
 
-    add_mass_damping(v, forces);
+    add_mass_damping(v_owned, forces);
     add_loads_and_couplings(
         t, u, forces, assemble_matrix && tangent->couplings ? c_geometric : 0.0);
 
     if (assemble_matrix)
       {
+        // The cells' entries of rows other ranks own travel to them here.
+        tangent_matrix.compress(VectorOperation::add);
         const double c_mass = tangent->mass + tangent->damping * damping.mass_coefficient;
         if (c_mass != 0.0)
           tangent_matrix.add(c_mass, mass_matrix);
         // The matrix that is factorized: prescribed rows and columns replaced by the identity
-        // (scaled like the diagonal), so the free DoFs see a symmetric system.
+        // (scaled like the diagonal), so the free DoFs see a symmetric system. Each rank
+        // edits its own rows, in place in Trilinos' storage.
         constrained_matrix.copy_from(tangent_matrix);
         double diagonal_scale = 0.0;
-        for (unsigned int i = 0; i < n; ++i)
+        for (const auto i : owned_dofs)
           diagonal_scale = std::max(diagonal_scale, std::abs(tangent_matrix.diag_element(i)));
-        for (unsigned int i = 0; i < n; ++i)
-          for (auto entry = constrained_matrix.begin(i); entry != constrained_matrix.end(i);
-               ++entry)
-            if (prescribed[i] || prescribed[entry->column()])
-              entry->value() = (entry->column() == i) ? diagonal_scale : 0.0;
+        diagonal_scale = Utilities::MPI::max(diagonal_scale, mpi_communicator);
+        auto &epetra   = const_cast<Epetra_CrsMatrix &>(constrained_matrix.trilinos_matrix());
+        const Epetra_Map &columns = epetra.ColMap();
+        for (int row = 0; row < epetra.NumMyRows(); ++row)
+          {
+            const auto i = static_cast<types::global_dof_index>(epetra.GRID(row));
+            int        length;
+            double    *values;
+            int       *indices;
+            epetra.ExtractMyRowView(row, length, values, indices);
+            const bool row_prescribed = prescribed[partitioner->global_to_local(i)];
+            for (int k = 0; k < length; ++k)
+              {
+                const auto j = static_cast<types::global_dof_index>(columns.GID(indices[k]));
+                if (row_prescribed || prescribed[partitioner->global_to_local(j)])
+                  values[k] = (j == i) ? diagonal_scale : 0.0;
+              }
+          }
         // Factorized on the first solve: the last Newton evaluation of a step needs none.
         tangent_factorized      = false;
         tangent_assembled       = true;
@@ -701,21 +845,21 @@ namespace flexmbd
   }
 
   void
-  SolidModel::add_mass_damping(const Vector<double> &v, SystemForces &forces) const
+  SolidModel::add_mass_damping(const FieldVector &v, SystemForces &forces) const
   {
     // Mass-proportional damping alpha_R M v (consistent mass).
     if (damping.mass_coefficient == 0.0 || v.size() != dofs.n_dofs())
       return;
-    Vector<double> Mv(v.size());
+    FieldVector Mv(partitioner);
     mass_matrix.vmult(Mv, v);
     forces.damping.add(damping.mass_coefficient, Mv);
   }
 
   void
-  SolidModel::add_loads_and_couplings(const double          t,
-                                      const Vector<double> &u,
-                                      SystemForces         &forces,
-                                      const double          tangent_factor)
+  SolidModel::add_loads_and_couplings(const double       t,
+                                      const FieldVector &u,
+                                      SystemForces      &forces,
+                                      const double       tangent_factor)
   {
     for (const auto &load : loads)
       forces.external.add(load.amplitude->value(t), load.unit_vector);
@@ -773,7 +917,7 @@ namespace flexmbd
                                                 materials,
                                                 damping.stiffness_coefficient,
                                                 InternalForceOperator::BulkViscosity{0.0, 0.0});
-    zero_velocity.reinit(dofs.n_dofs());
+    zero_velocity.reinit(partitioner);
   }
 
   void
@@ -801,7 +945,7 @@ namespace flexmbd
     LAPACKFullMatrix<double>           scaled(n_local, n_local);
     std::vector<SymmetricTensor<2, 3>> B(n_local);
     cell_frequency_squared.assign(triangulation.n_active_cells(), 0.0);
-    for (const auto &cell : dofs.active_cell_iterators())
+    for (const auto &cell : owned_cells(dofs))
       {
         fe_values.reinit(cell);
         const SymmetricTensor<4, 3> C = material(cell->material_id()).linear_elasticity_tensor();
@@ -821,12 +965,12 @@ namespace flexmbd
                   K(i, j) += (CB * B[j]) * fe_values.JxW(q);
               }
           }
-        const Vector<double> &m = cell_lumped[cell->active_cell_index()];
+        const dealii::Vector<double> &m = cell_lumped[cell->active_cell_index()];
         for (unsigned int i = 0; i < n_local; ++i)
           for (unsigned int j = 0; j < n_local; ++j)
             scaled(i, j) = K(i, j) / std::sqrt(m[i] * m[j]);
-        Vector<double>     eigenvalues;
-        FullMatrix<double> eigenvectors;
+        dealii::Vector<double> eigenvalues;
+        FullMatrix<double>     eigenvectors;
         scaled.compute_eigenvalues_symmetric(
             -1.0, std::numeric_limits<double>::max(), 0.0, eigenvalues, eigenvectors);
         cell_frequency_squared[cell->active_cell_index()] =
@@ -839,7 +983,7 @@ namespace flexmbd
   {
     Assert(explicit_forces, ExcMessage("setup_explicit() first"));
     double added = 0.0;
-    for (const auto &cell : dofs.active_cell_iterators())
+    for (const auto &cell : owned_cells(dofs))
       {
         const unsigned int k      = cell->active_cell_index();
         const double       dt_e   = 2.0 / std::sqrt(cell_frequency_squared[k]);
@@ -848,22 +992,22 @@ namespace flexmbd
         added += (cell_mass_scale[k] - 1.0) * element_mass;
       }
     assemble_lumped_mass();
-    return added;
+    return Utilities::MPI::sum(added, mpi_communicator);
   }
 
   double
   SolidModel::largest_eigenvalue(
-      const std::function<void(Vector<double> &, const Vector<double> &)> &A) const
+      const std::function<void(FieldVector &, const FieldVector &)> &A) const
   {
     const unsigned int lanczos_steps = 40;
     // The operator D^-1/2 A D^-1/2 over the free DoFs: similar to M_L^-1 A, and symmetric.
     struct ScaledOperator
     {
-      const std::function<void(Vector<double> &, const Vector<double> &)> &A;
-      Vector<double>                                                       inverse_sqrt_mass;
-      mutable Vector<double>                                               scaled;
+      const std::function<void(FieldVector &, const FieldVector &)> &A;
+      FieldVector                                                    inverse_sqrt_mass;
+      mutable FieldVector                                            scaled;
       void
-      vmult(Vector<double> &dst, const Vector<double> &src) const
+      vmult(FieldVector &dst, const FieldVector &src) const
       {
         scaled = src;
         scaled.scale(inverse_sqrt_mass);
@@ -871,19 +1015,20 @@ namespace flexmbd
         dst.scale(inverse_sqrt_mass);
       }
     };
-    const unsigned int n = dofs.n_dofs();
-    ScaledOperator     op{A, Vector<double>(n), Vector<double>(n)};
-    Vector<double>     start(n);
-    for (unsigned int i = 0; i < n; ++i)
-      if (!prescribed[i])
+    ScaledOperator op{A, FieldVector(partitioner), FieldVector(partitioner)};
+    FieldVector    start(partitioner);
+    const auto     first = partitioner->local_range().first;
+    for (unsigned int k = 0; k < partitioner->locally_owned_size(); ++k)
+      if (!prescribed[k])
         {
-          op.inverse_sqrt_mass[i] = 1.0 / std::sqrt(lumped[i]);
-          // A fixed pseudo-random start, so runs repeat exactly.
-          start[i] = 1.0 + 0.5 * std::sin(12.9898 * i + 78.233);
+          op.inverse_sqrt_mass.local_element(k) = 1.0 / std::sqrt(lumped.local_element(k));
+          // A fixed pseudo-random start, so runs repeat exactly (by the global DoF index).
+          const double i         = static_cast<double>(first + k);
+          start.local_element(k) = 1.0 + 0.5 * std::sin(12.9898 * i + 78.233);
         }
-    GrowingVectorMemory<Vector<double>> memory;
-    std::vector<double>                 ritz_values;
-    const double bound = Utilities::LinearAlgebra::lanczos_largest_eigenvalue(
+    GrowingVectorMemory<FieldVector> memory;
+    std::vector<double>              ritz_values;
+    const double                     bound = Utilities::LinearAlgebra::lanczos_largest_eigenvalue(
         op, start, lanczos_steps, memory, &ritz_values);
     // The largest Ritz value: it converges from below, to 1e-6 in 40 steps on these models
     // (tests/unit/explicit_operator.cc), while the bound above it is 10-25 % loose. The
@@ -893,15 +1038,17 @@ namespace flexmbd
   }
 
   FrequencyEstimate
-  SolidModel::estimate_frequencies(const double t, const Vector<double> &u, const bool global)
+  SolidModel::estimate_frequencies(const double t, const FieldVector &u_owned, const bool global)
   {
     Assert(explicit_forces, ExcMessage("setup_explicit() first"));
     FrequencyEstimate estimate;
-    const auto        matrix = [this](Vector<double> &dst, const Vector<double> &src) {
+    const auto        matrix = [this](FieldVector &dst, const FieldVector &src) {
       tangent_matrix.vmult(dst, src);
     };
     for (unsigned int k = 0; k < cell_frequency_squared.size(); ++k)
       estimate.element = std::max(estimate.element, cell_frequency_squared[k] / cell_mass_scale[k]);
+    estimate.element     = Utilities::MPI::max(estimate.element, mpi_communicator);
+    const FieldVector &u = ghosted(u_owned);
     if (!joints.empty() || !drivers.empty())
       {
         // The couplings on their own: their penalty Hessians against the lumped mass.
@@ -910,6 +1057,7 @@ namespace flexmbd
           joint->add_tangent(u, 1.0, tangent_matrix);
         for (const auto &driver : drivers)
           driver->add_tangent(t, u, 1.0, tangent_matrix);
+        tangent_matrix.compress(VectorOperation::add);
         estimate.couplings = largest_eigenvalue(matrix);
         estimate.element   = std::max(estimate.element, estimate.couplings);
       }
@@ -919,17 +1067,18 @@ namespace flexmbd
         // current stress) and couplings together.
         SystemForces        scratch;
         TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
-        evaluate(t, u, Vector<double>(), scratch, &stiffness_only);
+        evaluate(t, u_owned, FieldVector(), scratch, &stiffness_only);
         estimate.global = largest_eigenvalue(matrix);
       }
     if (explicit_forces->has_damping() || damping.mass_coefficient != 0.0)
       {
         // The damping operator C(u) v: Rayleigh plus the linear bulk viscosity, whose
         // highest mode sets xi (with Q2's 27 points it damps more than b1 alone).
-        const auto damping_operator = [&](Vector<double> &dst, const Vector<double> &src) {
-          explicit_forces->apply_linear_damping(u, src, dst);
-          for (unsigned int i = 0; i < src.size(); ++i)
-            dst[i] += damping.mass_coefficient * lumped[i] * src[i];
+        const auto damping_operator = [&](FieldVector &dst, const FieldVector &src) {
+          explicit_forces->apply_linear_damping(u_owned, src, dst);
+          for (unsigned int k = 0; k < src.locally_owned_size(); ++k)
+            dst.local_element(k) +=
+                damping.mass_coefficient * lumped.local_element(k) * src.local_element(k);
         };
         estimate.damping = largest_eigenvalue(damping_operator);
       }
@@ -937,25 +1086,30 @@ namespace flexmbd
   }
 
   void
-  SolidModel::evaluate_explicit(const double          t,
-                                const Vector<double> &u,
-                                const Vector<double> &v,
-                                SystemForces         &forces)
+  SolidModel::evaluate_explicit(const double       t,
+                                const FieldVector &u,
+                                const FieldVector &v,
+                                SystemForces      &forces)
   {
     Assert(explicit_forces, ExcMessage("setup_explicit() first"));
     const auto start = std::chrono::steady_clock::now();
-    forces.external.reinit(dofs.n_dofs()); // the others are overwritten by the sweep
+    // The others are overwritten by the sweep.
+    if (forces.external.size() != dofs.n_dofs())
+      forces.external.reinit(partitioner);
+    else
+      forces.external = 0.0;
     forces.strain_energy =
         explicit_forces->apply(u, v, forces.internal, forces.damping, forces.bulk_viscosity);
     if (damping.mass_coefficient != 0.0)
-      for (unsigned int i = 0; i < v.size(); ++i)
-        forces.damping[i] += damping.mass_coefficient * lumped[i] * v[i];
-    add_loads_and_couplings(t, u, forces, 0.0);
+      for (unsigned int k = 0; k < v.locally_owned_size(); ++k)
+        forces.damping.local_element(k) +=
+            damping.mass_coefficient * lumped.local_element(k) * v.local_element(k);
+    add_loads_and_couplings(t, ghosted(u), forces, 0.0);
     assembly_seconds += seconds_since(start);
   }
 
   void
-  SolidModel::solve_tangent(Vector<double> &x, const Vector<double> &b)
+  SolidModel::solve_tangent(FieldVector &x, const FieldVector &b)
   {
     Assert(tangent_assembled, ExcMessage("solve_tangent() before a tangent was assembled"));
     const auto start = std::chrono::steady_clock::now();
@@ -965,21 +1119,19 @@ namespace flexmbd
         tangent_factorized = true;
       }
     // Lift the prescribed correction: b_free - A_free,prescribed x_prescribed.
-    Vector<double> lifted(b), x_prescribed(x.size());
-    for (unsigned int i = 0; i < x.size(); ++i)
-      if (prescribed[i])
-        x_prescribed[i] = x[i];
+    FieldVector lifted(b), x_prescribed(partitioner);
+    for (const unsigned int k : prescribed_owned)
+      x_prescribed.local_element(k) = x.local_element(k);
     if (x_prescribed.linfty_norm() > 0.0)
       {
-        Vector<double> coupling(x.size());
+        FieldVector coupling(partitioner);
         tangent_matrix.vmult(coupling, x_prescribed);
         lifted -= coupling;
       }
     zero_prescribed_entries(lifted);
     solver.solve(x, lifted);
-    for (unsigned int i = 0; i < x.size(); ++i)
-      if (prescribed[i])
-        x[i] = x_prescribed[i];
+    for (const unsigned int k : prescribed_owned)
+      x.local_element(k) = x_prescribed.local_element(k);
     solver_seconds += seconds_since(start);
   }
 } // namespace flexmbd

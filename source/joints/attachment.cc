@@ -4,6 +4,7 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/joints/attachment.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -30,25 +31,50 @@ namespace flexmbd
                             update_values | update_quadrature_points | update_JxW_values |
                                 update_normal_vectors);
     std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+    // Each rank integrates over its own cells' faces; the sums and the DoF weights are then
+    // combined, so every rank holds the whole attachment.
+    const MPI_Comm comm = dofs.get_triangulation().get_communicator();
 
     // Pass 1: area, centroid, mean normal, cell height, the body.
     Tensor<1, 3>                 first_moment, normal_sum;
     double                       cell_volume = 0;
     std::set<types::material_id> bodies;
     for (const auto &cell : dofs.active_cell_iterators())
-      for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
-          {
-            fe_face.reinit(cell, f);
-            for (unsigned int q = 0; q < quadrature.size(); ++q)
-              {
-                face_area += fe_face.JxW(q);
-                first_moment += fe_face.JxW(q) * fe_face.quadrature_point(q);
-                normal_sum += fe_face.JxW(q) * fe_face.normal_vector(q);
-              }
-            cell_volume += cell->measure();
-            bodies.insert(cell->material_id());
-          }
+      if (cell->is_locally_owned())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
+            {
+              fe_face.reinit(cell, f);
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                {
+                  face_area += fe_face.JxW(q);
+                  first_moment += fe_face.JxW(q) * fe_face.quadrature_point(q);
+                  normal_sum += fe_face.JxW(q) * fe_face.normal_vector(q);
+                }
+              cell_volume += cell->measure();
+              bodies.insert(cell->material_id());
+            }
+    {
+      std::array<double, 8> sums = {face_area,
+                                    first_moment[0],
+                                    first_moment[1],
+                                    first_moment[2],
+                                    normal_sum[0],
+                                    normal_sum[1],
+                                    normal_sum[2],
+                                    cell_volume};
+      Utilities::MPI::sum(ArrayView<const double>(sums), comm, ArrayView<double>(sums));
+      face_area   = sums[0];
+      cell_volume = sums[7];
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          first_moment[d] = sums[1 + d];
+          normal_sum[d]   = sums[4 + d];
+        }
+      const std::vector<unsigned int> mine(bodies.begin(), bodies.end());
+      for (const auto &part : Utilities::MPI::all_gather(comm, mine))
+        bodies.insert(part.begin(), part.end());
+    }
     check_input(face_area > 0.0,
                 "Attachment " + name + ": face tag " + std::to_string(face) +
                     " has no faces on the mesh boundary");
@@ -76,7 +102,8 @@ namespace flexmbd
     std::map<unsigned int, Weight> by_dof;
     for (const auto &cell : dofs.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
+        if (cell->is_locally_owned() && cell->face(f)->at_boundary() &&
+            cell->face(f)->boundary_id() == face)
           {
             fe_face.reinit(cell, f);
             cell->get_dof_indices(indices);
@@ -100,6 +127,27 @@ namespace flexmbd
                   }
               }
           }
+    if (Utilities::MPI::n_mpi_processes(comm) > 1)
+      {
+        I_zeta = Utilities::MPI::sum(I_zeta, comm);
+        I_eta  = Utilities::MPI::sum(I_eta, comm);
+        // A DoF on the edge between two ranks' faces has a part from each: summed in rank
+        // order, so every rank gets the same weights.
+        std::vector<std::array<double, 5>> mine;
+        for (const auto &[dof, wt] : by_dof)
+          mine.push_back({double(dof), double(wt.component), wt.translation, wt.axial, wt.inplane});
+        by_dof.clear();
+        for (const auto &part : Utilities::MPI::all_gather(comm, mine))
+          for (const auto &w : part)
+            {
+              Weight &wt   = by_dof[static_cast<unsigned int>(w[0])];
+              wt.dof       = static_cast<unsigned int>(w[0]);
+              wt.component = static_cast<unsigned int>(w[1]);
+              wt.translation += w[2];
+              wt.axial += w[3];
+              wt.inplane += w[4];
+            }
+      }
     check_input(I_zeta > 1e-12 * face_area,
                 "Attachment " + name +
                     ": the face has no extent along the axis, so the axis director is undefined "
@@ -124,43 +172,43 @@ namespace flexmbd
   }
 
   Tensor<1, 3>
-  Attachment::functional(const Vector<double> &u,
+  Attachment::functional(const FieldVector &u,
                          double Weight::    *weight,
                          const Tensor<1, 3> &offset) const
   {
     Tensor<1, 3> result = offset;
     for (const auto &w : dof_weights)
-      result[w.component] += w.*weight * u[w.dof];
+      result[w.component] += w.*weight * u(w.dof);
     return result;
   }
 
   Tensor<1, 3>
-  Attachment::translation(const Vector<double> &u) const
+  Attachment::translation(const FieldVector &u) const
   {
     return functional(u, &Weight::translation, Tensor<1, 3>());
   }
 
   Tensor<1, 3>
-  Attachment::axis_director(const Vector<double> &u) const
+  Attachment::axis_director(const FieldVector &u) const
   {
     return functional(u, &Weight::axial, e);
   }
 
   Tensor<1, 3>
-  Attachment::inplane_director(const Vector<double> &u) const
+  Attachment::inplane_director(const FieldVector &u) const
   {
     return functional(u, &Weight::inplane, e_h);
   }
 
   double
-  Attachment::angle(const Vector<double> &u) const
+  Attachment::angle(const FieldVector &u) const
   {
     const Tensor<1, 3> d = inplane_director(u);
     return std::atan2(d * cross_product_3d(e, e_h), d * e_h);
   }
 
   Tensor<1, 3>
-  Attachment::angle_gradient(const Vector<double> &u, Tensor<2, 3> *hessian) const
+  Attachment::angle_gradient(const FieldVector &u, Tensor<2, 3> *hessian) const
   {
     // theta = atan2(y, x), x = d.e_h, y = d.e_perp: grad = (x e_perp - y e_h) / r^2.
     const Tensor<1, 3> d      = inplane_director(u);

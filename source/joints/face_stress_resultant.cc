@@ -87,7 +87,7 @@ namespace flexmbd
   }
 
   void
-  FaceStressResultant::evaluate(const Vector<double>               &u,
+  FaceStressResultant::evaluate(const FieldVector                  &u,
                                 Tensor<1, 3>                       &force,
                                 Tensor<1, 3>                       &moment,
                                 std::map<unsigned int, Derivative> *derivatives) const
@@ -101,7 +101,7 @@ namespace flexmbd
       {
         Tensor<2, 3> H;
         for (unsigned int i = 0; i < p.dofs.size(); ++i)
-          H[p.components[i]] += u[p.dofs[i]] * p.gradients[i];
+          H[p.components[i]] += u(p.dofs[i]) * p.gradients[i];
         SymmetricTensor<2, 3> S;
         SymmetricTensor<4, 3> C;
         Tensor<2, 3>          P, F = I + H;

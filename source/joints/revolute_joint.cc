@@ -60,16 +60,16 @@ namespace flexmbd
   }
 
   double
-  RevoluteJoint::value(const Row &row, const Vector<double> &u) const
+  RevoluteJoint::value(const Row &row, const FieldVector &u) const
   {
     double g = 0;
     for (const auto &[dof, c] : row.entries)
-      g += c * u[dof];
+      g += c * u(dof);
     return g;
   }
 
   void
-  RevoluteJoint::multipliers(const Vector<double>                        &u,
+  RevoluteJoint::multipliers(const FieldVector                           &u,
                              std::vector<double>                         &lambda,
                              std::vector<std::map<unsigned int, double>> *gradients) const
   {
@@ -103,7 +103,7 @@ namespace flexmbd
   }
 
   double
-  RevoluteJoint::energy(const Vector<double> &u) const
+  RevoluteJoint::energy(const FieldVector &u) const
   {
     double pi = 0;
     for (const auto &row : rows)
@@ -122,7 +122,7 @@ namespace flexmbd
   }
 
   void
-  RevoluteJoint::add_force(const Vector<double> &u, Vector<double> &f) const
+  RevoluteJoint::add_force(const FieldVector &u, FieldVector &f) const
   {
     std::vector<double>                         lambda(6, 0.0);
     std::vector<std::map<unsigned int, double>> dlambda;
@@ -133,20 +133,24 @@ namespace flexmbd
         const double g      = value(rows[k], u);
         const double factor = rows[k].kappa * g - (k < 6 ? lambda[k] : 0.0);
         for (const auto &[dof, c] : rows[k].entries)
-          f[dof] += factor * c;
+          add_to_owned(f, dof, factor * c);
         if (is_nitsche() && k < 6)
           for (const auto &[dof, dl] : dlambda[k])
-            f[dof] -= g * dl;
+            add_to_owned(f, dof, -g * dl);
       }
   }
 
   void
-  RevoluteJoint::add_tangent(const Vector<double> &u, const double c, SparseMatrix<double> &A) const
+  RevoluteJoint::add_tangent(const FieldVector              &u,
+                             const double                    c,
+                             TrilinosWrappers::SparseMatrix &A) const
   {
+    // Each rank adds the rows it owns (every rank evaluates the joint alike).
     for (const auto &row : rows)
       for (const auto &[i, ci] : row.entries)
-        for (const auto &[j, cj] : row.entries)
-          A.add(i, j, c * row.kappa * ci * cj);
+        if (A.in_local_range(i))
+          for (const auto &[j, cj] : row.entries)
+            A.add(i, j, c * row.kappa * ci * cj);
     if (!is_nitsche())
       return;
     std::vector<double>                         lambda;
@@ -157,8 +161,10 @@ namespace flexmbd
         for (const auto &[j, lj] : dlambda[k])
           {
             // -(dg dlambda^T + dlambda dg^T)
-            A.add(i, j, -c * gi * lj);
-            A.add(j, i, -c * gi * lj);
+            if (A.in_local_range(i))
+              A.add(i, j, -c * gi * lj);
+            if (A.in_local_range(j))
+              A.add(j, i, -c * gi * lj);
           }
   }
 
@@ -176,7 +182,7 @@ namespace flexmbd
   }
 
   double
-  RevoluteJoint::gap(const Vector<double> &u) const
+  RevoluteJoint::gap(const FieldVector &u) const
   {
     double g2 = 0;
     for (unsigned int k = 0; k < 3; ++k)
@@ -185,7 +191,7 @@ namespace flexmbd
   }
 
   double
-  RevoluteJoint::tilt(const Vector<double> &u) const
+  RevoluteJoint::tilt(const FieldVector &u) const
   {
     // The axis misalignment proper: the part of g_d normal to the axis. (Its part along e is
     // the difference of the two faces' through-thickness strain, which the director rows also
@@ -197,7 +203,7 @@ namespace flexmbd
   }
 
   Tensor<1, 3>
-  RevoluteJoint::reaction_force(const Vector<double> &u) const
+  RevoluteJoint::reaction_force(const FieldVector &u) const
   {
     Tensor<1, 3> f;
     for (unsigned int k = 0; k < 3; ++k)
@@ -206,7 +212,7 @@ namespace flexmbd
   }
 
   double
-  RevoluteJoint::reaction_moment(const Vector<double> &u) const
+  RevoluteJoint::reaction_moment(const FieldVector &u) const
   {
     // The moment that holds the axes aligned: the penalty on the normal part of g_d (tilt()).
     Tensor<1, 3> m;
@@ -216,7 +222,7 @@ namespace flexmbd
   }
 
   double
-  RevoluteJoint::relative_angle(const Vector<double> &u) const
+  RevoluteJoint::relative_angle(const FieldVector &u) const
   {
     const double theta = a->angle(u) - (b ? b->angle(u) : 0.0);
     return std::remainder(theta, 2.0 * M_PI);

@@ -12,22 +12,20 @@ namespace flexmbd
   }
 
   void
-  FaceMoment::add_force(const double                  t,
-                        const dealii::Vector<double> &u,
-                        dealii::Vector<double>       &f) const
+  FaceMoment::add_force(const double t, const FieldVector &u, FieldVector &f) const
   {
     const double       M    = moment * amplitude->value(t);
     const Tensor<1, 3> grad = face->angle_gradient(u);
     // d theta / d u_i = grad . d(d_h)/du_i = grad[c_i] * inplane weight of i.
     for (const auto &w : face->weights())
-      f[w.dof] += M * grad[w.component] * w.inplane;
+      add_to_owned(f, w.dof, M * grad[w.component] * w.inplane);
   }
 
   void
-  FaceMoment::add_tangent(const double                  t,
-                          const dealii::Vector<double> &u,
-                          const double                  c,
-                          dealii::SparseMatrix<double> &A) const
+  FaceMoment::add_tangent(const double                            t,
+                          const FieldVector                      &u,
+                          const double                            c,
+                          dealii::TrilinosWrappers::SparseMatrix &A) const
   {
     const double M = moment * amplitude->value(t);
     if (M == 0.0)
@@ -35,9 +33,11 @@ namespace flexmbd
     Tensor<2, 3> hessian;
     face->angle_gradient(u, &hessian);
     for (const auto &wi : face->weights())
-      for (const auto &wj : face->weights())
-        A.add(
-            wi.dof, wj.dof, -c * M * hessian[wi.component][wj.component] * wi.inplane * wj.inplane);
+      if (A.in_local_range(wi.dof))
+        for (const auto &wj : face->weights())
+          A.add(wi.dof,
+                wj.dof,
+                -c * M * hessian[wi.component][wj.component] * wi.inplane * wj.inplane);
   }
 
   std::vector<unsigned int>

@@ -22,20 +22,20 @@ namespace flexmbd
   }
 
   double
-  RotationDriver::error(const double t, const dealii::Vector<double> &u) const
+  RotationDriver::error(const double t, const FieldVector &u) const
   {
     const double relative = a->angle(u) - (b ? b->angle(u) : 0.0);
     return std::remainder(relative - value * amplitude->value(t), 2.0 * M_PI);
   }
 
   double
-  RotationDriver::moment(const double t, const dealii::Vector<double> &u) const
+  RotationDriver::moment(const double t, const FieldVector &u) const
   {
     return -kappa_theta * error(t, u);
   }
 
   std::vector<std::pair<unsigned int, double>>
-  RotationDriver::angle_gradient(const dealii::Vector<double> &u) const
+  RotationDriver::angle_gradient(const FieldVector &u) const
   {
     std::vector<std::pair<unsigned int, double>> g;
     const Tensor<1, 3>                           ga = a->angle_gradient(u);
@@ -51,27 +51,26 @@ namespace flexmbd
   }
 
   void
-  RotationDriver::add_force(const double                  t,
-                            const dealii::Vector<double> &u,
-                            dealii::Vector<double>       &f) const
+  RotationDriver::add_force(const double t, const FieldVector &u, FieldVector &f) const
   {
     const double M = moment(t, u);
     for (const auto &[dof, g] : angle_gradient(u))
-      f[dof] += M * g;
+      add_to_owned(f, dof, M * g);
   }
 
   void
-  RotationDriver::add_tangent(const double                  t,
-                              const dealii::Vector<double> &u,
-                              const double                  c,
-                              dealii::SparseMatrix<double> &A) const
+  RotationDriver::add_tangent(const double                            t,
+                              const FieldVector                      &u,
+                              const double                            c,
+                              dealii::TrilinosWrappers::SparseMatrix &A) const
   {
     // -df/du = kappa_theta (grad theta grad theta^T + e d2theta/du2).
     const double e    = error(t, u);
     const auto   grad = angle_gradient(u);
     for (const auto &[i, gi] : grad)
-      for (const auto &[j, gj] : grad)
-        A.add(i, j, c * kappa_theta * gi * gj);
+      if (A.in_local_range(i))
+        for (const auto &[j, gj] : grad)
+          A.add(i, j, c * kappa_theta * gi * gj);
     for (const auto &[face, sign] : {std::make_pair(a, 1.0), std::make_pair(b, -1.0)})
       {
         if (!face)
@@ -79,11 +78,12 @@ namespace flexmbd
         Tensor<2, 3> hessian;
         face->angle_gradient(u, &hessian);
         for (const auto &wi : face->weights())
-          for (const auto &wj : face->weights())
-            A.add(wi.dof,
-                  wj.dof,
-                  c * kappa_theta * e * sign * hessian[wi.component][wj.component] * wi.inplane *
-                      wj.inplane);
+          if (A.in_local_range(wi.dof))
+            for (const auto &wj : face->weights())
+              A.add(wi.dof,
+                    wj.dof,
+                    c * kappa_theta * e * sign * hessian[wi.component][wj.component] * wi.inplane *
+                        wj.inplane);
       }
   }
 

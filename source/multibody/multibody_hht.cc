@@ -336,7 +336,7 @@ namespace flexmbd
             }
           return NewtonSolver::Verdict::iterate;
         };
-        if (newton.solve(problem, n + m, true).converged)
+        if (newton.solve(problem, Vector<double>(n + m), true).converged)
           {
             const std::string non_finite = non_finite_pose(s.time + h, q, v, a, lambda);
             if (!non_finite.empty())

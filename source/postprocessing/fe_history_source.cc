@@ -2,11 +2,13 @@
 
 namespace flexmbd
 {
-  FeHistorySource::FeHistorySource(std::vector<Probe>                                 probes,
+  FeHistorySource::FeHistorySource(const SolidModel                                  &model,
+                                   std::vector<Probe>                                 probes,
                                    std::vector<StressStation>                         stations,
                                    std::vector<std::shared_ptr<const RevoluteJoint>>  joints,
                                    std::vector<std::shared_ptr<const RotationDriver>> drivers)
-      : probes(std::move(probes))
+      : model(model)
+      , probes(std::move(probes))
       , stations(std::move(stations))
       , joints(std::move(joints))
       , drivers(std::move(drivers))
@@ -18,6 +20,21 @@ namespace flexmbd
   {
     state          = &s;
     energy_account = &e;
+  }
+
+  void
+  FeHistorySource::begin_row() const
+  {
+    for (const auto &[from, to] : {std::make_pair(&state->u, &u), std::make_pair(&state->v, &v)})
+      {
+        if (to->size() != model.n_dofs())
+          model.initialize_vector(*to);
+        if (from->size() == to->size())
+          to->copy_locally_owned_data_from(*from);
+        else
+          *to = 0.0;
+        to->update_ghost_values();
+      }
   }
 
   double
@@ -33,7 +50,7 @@ namespace flexmbd
   }
 
   Tensor<1, 3>
-  FeHistorySource::probe_value(const Probe &p, const dealii::Vector<double> &field) const
+  FeHistorySource::probe_value(const Probe &p, const FieldVector &field) const
   {
     return p.point ? p.point->value(field) : p.face->translation(field);
   }
@@ -42,8 +59,8 @@ namespace flexmbd
   FeHistorySource::probe(const unsigned int i) const
   {
     ProbeValue value;
-    value.displacement = probe_value(probes[i], state->u);
-    value.velocity     = probe_value(probes[i], state->v);
+    value.displacement = probe_value(probes[i], u);
+    value.velocity     = probe_value(probes[i], v);
     value.position     = probes[i].X + value.displacement;
     return value;
   }
@@ -51,7 +68,7 @@ namespace flexmbd
   double
   FeHistorySource::station_von_mises(const unsigned int i) const
   {
-    return stations[i].von_mises(state->u);
+    return stations[i].von_mises(u);
   }
 
   HistorySource::JointValue
@@ -59,17 +76,17 @@ namespace flexmbd
   {
     const auto &j = *joints[i];
     JointValue  value;
-    value.angle       = j.relative_angle(state->u);
-    value.force       = j.reaction_force(state->u);
-    value.gap         = j.gap(state->u);
-    value.tilt        = j.tilt(state->u);
-    value.tilt_moment = j.reaction_moment(state->u);
+    value.angle       = j.relative_angle(u);
+    value.force       = j.reaction_force(u);
+    value.gap         = j.gap(u);
+    value.tilt        = j.tilt(u);
+    value.tilt_moment = j.reaction_moment(u);
     return value;
   }
 
   double
   FeHistorySource::driver_moment(const unsigned int i) const
   {
-    return drivers[i]->moment(state->time, state->u);
+    return drivers[i]->moment(state->time, u);
   }
 } // namespace flexmbd

@@ -25,12 +25,24 @@ namespace flexmbd
       {
         found.first = model.dof_handler().end();
       }
+    // Evaluated on one rank: the lowest whose own cell holds the point (a point on the
+    // boundary between two ranks' cells is found by both).
+    const MPI_Comm     comm      = model.communicator();
+    const unsigned int rank      = Utilities::MPI::this_mpi_process(comm);
+    const bool         mine      = found.first != model.dof_handler().end() &&
+                        found.first->is_locally_owned();
+    const unsigned int n_ranks   = Utilities::MPI::n_mpi_processes(comm);
+    const unsigned int evaluator = Utilities::MPI::min(mine ? rank : n_ranks, comm);
     std::ostringstream p;
     p << X;
-    check_input(found.first != model.dof_handler().end(),
-                what + ": point (" + p.str() + ") is not inside any body");
+    check_input(evaluator < n_ranks, what + ": point (" + p.str() + ") is not inside any body");
+    body_id  = Utilities::MPI::broadcast(comm, mine ? found.first->material_id() : 0, evaluator);
+    owner    = evaluator;
+    is_here  = evaluator == rank;
+    distributed = n_ranks > 1;
+    if (!is_here)
+      return;
     const auto &cell = found.first;
-    body_id          = cell->material_id();
     const auto &fe   = model.dof_handler().get_fe();
     // Clamp the unit-cell point: a point on a face may come back a round-off outside.
     Point<3> xi = found.second;
@@ -51,26 +63,46 @@ namespace flexmbd
   }
 
   Tensor<1, 3>
-  FieldSampler::value(const Vector<double> &field) const
+  FieldSampler::local_value(const FieldVector &field) const
   {
     Tensor<1, 3> result;
     for (unsigned int i = 0; i < dofs.size(); ++i)
-      result[components[i]] += values[i] * field[dofs[i]];
+      result[components[i]] += values[i] * field(dofs[i]);
     return result;
   }
 
   Tensor<2, 3>
-  FieldSampler::gradient(const Vector<double> &field) const
+  FieldSampler::local_gradient(const FieldVector &field) const
   {
     Tensor<2, 3> result;
     for (unsigned int i = 0; i < dofs.size(); ++i)
-      result[components[i]] += field[dofs[i]] * gradients[i];
+      result[components[i]] += field(dofs[i]) * gradients[i];
     return result;
   }
 
+  Tensor<1, 3>
+  FieldSampler::value(const FieldVector &field) const
+  {
+    const Tensor<1, 3> result = local_value(field);
+    return distributed ? Utilities::MPI::sum(result, model->communicator()) : result;
+  }
+
+  Tensor<2, 3>
+  FieldSampler::gradient(const FieldVector &field) const
+  {
+    const Tensor<2, 3> result = local_gradient(field);
+    return distributed ? Utilities::MPI::sum(result, model->communicator()) : result;
+  }
+
   SymmetricTensor<2, 3>
-  FieldSampler::cauchy_stress(const Vector<double> &u) const
+  FieldSampler::cauchy_stress(const FieldVector &u) const
   {
     return model->kernel().cauchy_stress(model->material(body_id), gradient(u));
+  }
+
+  SymmetricTensor<2, 3>
+  FieldSampler::local_cauchy_stress(const FieldVector &u) const
+  {
+    return model->kernel().cauchy_stress(model->material(body_id), local_gradient(u));
   }
 } // namespace flexmbd

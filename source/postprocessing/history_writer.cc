@@ -1,3 +1,5 @@
+#include <deal.II/base/mpi.h>
+
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/postprocessing/history_writer.h>
 
@@ -16,10 +18,11 @@ namespace flexmbd
                                const std::vector<std::string> &provenance,
                                const std::vector<std::string> &columns)
       : file(file)
-      , fd(::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644))
+      , writes(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      , fd(writes ? ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644) : -1)
       , n_columns(columns.size())
   {
-    check_input(fd >= 0, "cannot write '" + file + "': " + std::strerror(errno));
+    check_input(!writes || fd >= 0, "cannot write '" + file + "': " + std::strerror(errno));
     std::string header;
     for (const auto &line : provenance)
       header += "# " + line + '\n';
@@ -33,9 +36,16 @@ namespace flexmbd
                                const std::string  &note,
                                const std::size_t   n_columns)
       : file(file)
-      , fd(::open(file.c_str(), O_WRONLY))
+      , writes(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      , fd(writes ? ::open(file.c_str(), O_WRONLY) : -1)
       , n_columns(n_columns)
   {
+    if (!writes)
+      {
+        bytes = kept;
+        append("# " + note + '\n');
+        return;
+      }
     check_input(fd >= 0,
                 "cannot continue '" + file + "' from the checkpoint: " + std::strerror(errno));
     struct stat status;
@@ -63,6 +73,12 @@ namespace flexmbd
   void
   HistoryWriter::append(const std::string &text)
   {
+    if (!writes)
+      {
+        // The other ranks count what rank 0 writes, so their checkpoints agree.
+        bytes += text.size();
+        return;
+      }
     std::size_t done = 0;
     while (done < text.size())
       {

@@ -146,6 +146,7 @@ namespace flexmbd
   ModelHistory::write_row()
   {
     last_time = source.time();
+    source.begin_row();
     columns.write_row();
   }
 

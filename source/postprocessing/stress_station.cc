@@ -39,11 +39,15 @@ namespace flexmbd
   }
 
   double
-  StressStation::von_mises(const Vector<double> &u) const
+  StressStation::von_mises(const FieldVector &u) const
   {
     double vm = 0.0;
+    // The samples this rank evaluates, then the largest over the ranks: one reduction.
     for (const auto &s : samples)
-      vm = std::max(vm, von_mises_stress(s.cauchy_stress(u)));
+      if (s.is_local())
+        vm = std::max(vm, von_mises_stress(s.local_cauchy_stress(u)));
+    if (!samples.empty())
+      vm = Utilities::MPI::max(vm, samples.front().communicator());
     return vm;
   }
 
@@ -51,11 +55,18 @@ namespace flexmbd
   StressStation::stress_shapes(const std::vector<dealii::Vector<double>> &fields,
                                const SymmetricTensor<4, 3>               &C0) const
   {
+    // The reductions' fields are serial (one rank): each as a FieldVector of the same size.
     dealii::FullMatrix<double> shapes(fields.size(), 6 * samples.size());
+    FieldVector                field;
     for (unsigned int k = 0; k < fields.size(); ++k)
       for (unsigned int p = 0; p < samples.size(); ++p)
         {
-          const SymmetricTensor<2, 3> sigma = C0 * symmetrize(samples[p].gradient(fields[k]));
+          if (p == 0)
+            {
+              field.reinit(fields[k].size());
+              std::copy(fields[k].begin(), fields[k].end(), field.begin());
+            }
+          const SymmetricTensor<2, 3> sigma = C0 * symmetrize(samples[p].gradient(field));
           const double                c[6]  = {
                               sigma[0][0], sigma[1][1], sigma[2][2], sigma[0][1], sigma[0][2], sigma[1][2]};
           for (unsigned int i = 0; i < 6; ++i)

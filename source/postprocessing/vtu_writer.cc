@@ -77,13 +77,29 @@ namespace flexmbd
       : model(model)
       , directory(output_directory)
       , base(base_name)
+      , rank(Utilities::MPI::this_mpi_process(model.communicator()))
+      , n_ranks(Utilities::MPI::n_mpi_processes(model.communicator()))
   {
-    std::filesystem::create_directories(directory + "/" + base);
+    if (rank == 0)
+      std::filesystem::create_directories(directory + "/" + base);
+    MPI_Barrier(model.communicator());
   }
 
   void
-  VtuWriter::write(const double time, const Vector<double> &u, const Vector<double> &v)
+  VtuWriter::write(const double time, const FieldVector &u_owned, const FieldVector &v_owned)
   {
+    // DataOut reads the DoFs of this rank's cells: ghosted copies.
+    FieldVector u, v;
+    model.initialize_vector(u);
+    u.copy_locally_owned_data_from(u_owned);
+    u.update_ghost_values();
+    const bool with_velocity = v_owned.size() == u_owned.size();
+    if (with_velocity)
+      {
+        model.initialize_vector(v);
+        v.copy_locally_owned_data_from(v_owned);
+        v.update_ghost_values();
+      }
     const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_kind(
         3, DataComponentInterpretation::component_is_part_of_vector);
     StressPostprocessor stresses(model);
@@ -91,26 +107,48 @@ namespace flexmbd
     data_out.attach_dof_handler(model.dof_handler());
     data_out.add_data_vector(
         u, std::vector<std::string>(3, "displacement"), DataOut<3>::type_dof_data, vector_kind);
-    if (v.size() == u.size())
+    if (with_velocity)
       data_out.add_data_vector(
           v, std::vector<std::string>(3, "velocity"), DataOut<3>::type_dof_data, vector_kind);
     data_out.add_data_vector(u, stresses);
-    Vector<float> body(model.dof_handler().get_triangulation().n_active_cells());
+    const auto   &triangulation = model.dof_handler().get_triangulation();
+    Vector<float> body(triangulation.n_active_cells()), owner(triangulation.n_active_cells());
     for (const auto &cell : model.dof_handler().active_cell_iterators())
-      body[cell->active_cell_index()] = cell->material_id();
+      {
+        body[cell->active_cell_index()]  = cell->material_id();
+        owner[cell->active_cell_index()] = cell->subdomain_id();
+      }
     data_out.add_data_vector(body, "body_id");
+    if (n_ranks > 1)
+      data_out.add_data_vector(owner, "rank");
     data_out.build_patches(model.reference_mapping(), model.degree());
 
-    const std::string name = frame_name(record.size());
     // Each file is written whole and renamed into place, and a frame enters the PVD record
-    // only once its file is complete: solution.pvd never lists a partial VTU file.
-    const std::string vtu_file = directory + "/" + name;
-    {
-      std::ofstream vtu(vtu_file + ".tmp");
-      data_out.write_vtu(vtu);
-    }
-    std::filesystem::rename(vtu_file + ".tmp", vtu_file);
-    record.emplace_back(time, name);
+    // only once its files are complete: solution.pvd never lists a partial file.
+    const std::size_t index = record.size();
+    const auto        write_whole = [](const std::string &file, const auto &write) {
+      {
+        std::ofstream out(file + ".tmp");
+        write(out);
+      }
+      std::filesystem::rename(file + ".tmp", file);
+    };
+    write_whole(directory + "/" + piece_name(index, rank),
+                [&](std::ofstream &out) { data_out.write_vtu(out); });
+    if (n_ranks > 1)
+      {
+        // The parallel record that lists every rank's piece, once all pieces are there.
+        MPI_Barrier(model.communicator());
+        if (rank == 0)
+          {
+            std::vector<std::string> pieces;
+            for (unsigned int r = 0; r < n_ranks; ++r)
+              pieces.push_back(std::filesystem::path(piece_name(index, r)).filename().string());
+            write_whole(directory + "/" + frame_name(index),
+                        [&](std::ofstream &out) { data_out.write_pvtu_record(out, pieces); });
+          }
+      }
+    record.emplace_back(time, frame_name(index));
     write_pvd();
   }
 
@@ -118,13 +156,27 @@ namespace flexmbd
   VtuWriter::frame_name(const std::size_t index) const
   {
     std::ostringstream name;
-    name << base << "/" << base << "_" << std::setw(5) << std::setfill('0') << index << ".vtu";
+    name << base << "/" << base << "_" << std::setw(5) << std::setfill('0') << index
+         << (n_ranks > 1 ? ".pvtu" : ".vtu");
+    return name.str();
+  }
+
+  std::string
+  VtuWriter::piece_name(const std::size_t index, const unsigned int piece_rank) const
+  {
+    if (n_ranks == 1)
+      return frame_name(index);
+    std::ostringstream name;
+    name << base << "/" << base << "_" << std::setw(5) << std::setfill('0') << index << ".rank"
+         << std::setw(4) << piece_rank << ".vtu";
     return name.str();
   }
 
   void
   VtuWriter::write_pvd() const
   {
+    if (rank != 0)
+      return;
     const std::string pvd_file = directory + "/" + base + ".pvd";
     {
       std::ofstream pvd(pvd_file + ".tmp");

@@ -19,7 +19,7 @@ namespace flexmbd
                                          const std::vector<InterfaceCoordinates> &interfaces,
                                          const std::vector<Vector<double>>       &basis)
   {
-    const SparseMatrix<double> &M      = solid.mass();
+    const SparseMatrix<double> &M      = solid.serial_mass();
     const unsigned int          n_dofs = M.m();
     const auto                  layout = solid.nodal_layout();
 

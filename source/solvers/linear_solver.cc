@@ -17,7 +17,6 @@
 #include <Epetra_CrsMatrix.h>
 #include <Epetra_LinearProblem.h>
 #include <Epetra_Map.h>
-#include <Epetra_MpiComm.h>
 #include <Epetra_MultiVector.h>
 #include <Epetra_Vector.h>
 #include <Teuchos_ParameterList.hpp>
@@ -57,7 +56,7 @@ namespace flexmbd
   }
 
   void
-  LinearSolver::factorize(const dealii::SparseMatrix<double> &A)
+  LinearSolver::factorize(const dealii::TrilinosWrappers::SparseMatrix &A)
   {
     // A singular tangent (a mechanism, an inverted element) is the increment's failure, not
     // the run's: the integrator cuts back.
@@ -79,91 +78,46 @@ namespace flexmbd
   }
 
   void
-  LinearSolver::set_up_pattern(const dealii::SparsityPattern &pattern)
+  LinearSolver::set_up_pattern(const dealii::TrilinosWrappers::SparseMatrix &A)
   {
     direct.reset();
     amg.reset();
     problem.reset();
     rigid_body_modes.reset();
+    umfpack_copy.reset();
     symbolic_done = false;
 
-    const int n = pattern.n_rows();
-    if (!comm)
-      comm = std::make_unique<Epetra_MpiComm>(MPI_COMM_SELF);
-    map = std::make_unique<Epetra_Map>(n, 0, *comm);
-    std::vector<int> row_length(n);
-    for (int i = 0; i < n; ++i)
-      row_length[i] = pattern.row_length(i);
-    // Every entry of the pattern is kept, zeros too: the matrix's structure, and so KLU's
-    // ordering, is the pattern's and never depends on the values.
-    trilinos_matrix = std::make_unique<Epetra_CrsMatrix>(Copy, *map, row_length.data(), true);
-    std::vector<int>    columns;
-    std::vector<double> zeros;
-    for (int i = 0; i < n; ++i)
-      {
-        columns.clear();
-        for (auto entry = pattern.begin(i); entry != pattern.end(i); ++entry)
-          columns.push_back(entry->column());
-        zeros.assign(columns.size(), 0.0);
-        trilinos_matrix->InsertGlobalValues(i, columns.size(), zeros.data(), columns.data());
-      }
-    trilinos_matrix->FillComplete();
-
-    // Where each of deal.II's entries (row by row, in its storage order) lives in Trilinos'
-    // value array.
-    int    *offset  = nullptr;
-    int    *indices = nullptr;
-    double *values  = nullptr;
-    AssertThrow(trilinos_matrix->ExtractCrsDataPointers(offset, indices, values) == 0,
-                dealii::ExcMessage("Trilinos matrix without contiguous storage"));
-    value_position.resize(pattern.n_nonzero_elements());
-    std::size_t        k = 0;
-    std::map<int, int> position_of_column;
-    const Epetra_Map  &columns_map = trilinos_matrix->ColMap();
-    for (int i = 0; i < n; ++i)
-      {
-        position_of_column.clear();
-        for (int p = offset[i]; p < offset[i + 1]; ++p)
-          position_of_column[columns_map.GID(indices[p])] = p;
-        for (auto entry = pattern.begin(i); entry != pattern.end(i); ++entry)
-          value_position[k++] = position_of_column.at(entry->column());
-      }
-    mapped_pattern = &pattern;
-    mapped_entries = pattern.n_nonzero_elements();
-
-    trilinos_x = std::make_unique<Epetra_Vector>(*map);
-    trilinos_b = std::make_unique<Epetra_Vector>(*map);
-    problem    = std::make_unique<Epetra_LinearProblem>(
-        trilinos_matrix.get(), trilinos_x.get(), trilinos_b.get());
+    // The model's matrix itself is factorized: Amesos reads it through the problem, and the
+    // structure (every entry of the pattern, zeros too) never depends on the values.
+    trilinos_matrix = &A.trilinos_matrix();
+    mapped_matrix   = trilinos_matrix;
+    mapped_entries  = A.n_nonzero_elements();
+    trilinos_x      = std::make_unique<Epetra_Vector>(trilinos_matrix->DomainMap());
+    trilinos_b      = std::make_unique<Epetra_Vector>(trilinos_matrix->RangeMap());
+    problem         = std::make_unique<Epetra_LinearProblem>(
+        const_cast<Epetra_CrsMatrix *>(trilinos_matrix), trilinos_x.get(), trilinos_b.get());
   }
 
   void
-  LinearSolver::copy_values(const dealii::SparseMatrix<double> &A)
-  {
-    int    *offset  = nullptr;
-    int    *indices = nullptr;
-    double *values  = nullptr;
-    trilinos_matrix->ExtractCrsDataPointers(offset, indices, values);
-    std::size_t k = 0;
-    for (unsigned int i = 0; i < A.m(); ++i)
-      for (auto entry = A.begin(i); entry != A.end(i); ++entry)
-        values[value_position[k++]] = entry->value();
-  }
-
-  void
-  LinearSolver::factorize_matrix(const dealii::SparseMatrix<double> &A)
+  LinearSolver::factorize_matrix(const dealii::TrilinosWrappers::SparseMatrix &A)
   {
     matrix = &A;
     ++factorization_count;
+    if (mapped_matrix != &A.trilinos_matrix() ||
+        mapped_entries != static_cast<long long>(A.n_nonzero_elements()))
+      set_up_pattern(A);
     if (parameters.type == "UMFPACK")
       {
-        umfpack.factorize(A);
+        check_input(A.local_size() == A.m(),
+                    "Linear solver/Type: UMFPACK runs on one MPI rank; with several use MUMPS, "
+                    "KLU or CG+AMG");
+        if (!umfpack_copy)
+          umfpack_copy = std::make_unique<SerialMatrix>(A);
+        else
+          umfpack_copy->update(A);
+        umfpack.factorize(umfpack_copy->matrix());
         return;
       }
-    if (mapped_pattern != &A.get_sparsity_pattern() ||
-        mapped_entries != A.get_sparsity_pattern().n_nonzero_elements())
-      set_up_pattern(A.get_sparsity_pattern());
-    copy_values(A);
 
     if (is_iterative())
       {
@@ -207,16 +161,20 @@ namespace flexmbd
   void
   LinearSolver::build_amg()
   {
-    const unsigned int n = trilinos_matrix->NumMyRows();
+    const unsigned int n    = trilinos_matrix->NumMyRows();
+    const MPI_Comm     comm = matrix->get_mpi_communicator();
     if (!rigid_body_modes && mode_location.size() == n)
       {
         // The near-null space of 3D elasticity: three translations and three rotations about
         // the centroid (ML cannot find the rotations from the matrix; deal.II 9.4 passes
         // only constant modes).
-        dealii::Point<3> centroid;
+        dealii::Tensor<1, 3> sum;
         for (const auto &x : mode_location)
-          centroid += x / double(n);
-        rigid_body_modes = std::make_unique<Epetra_MultiVector>(*map, 6);
+          sum += x;
+        for (unsigned int d = 0; d < 3; ++d)
+          sum[d] = dealii::Utilities::MPI::sum(sum[d], comm);
+        const dealii::Point<3> centroid(sum / double(matrix->m()));
+        rigid_body_modes = std::make_unique<Epetra_MultiVector>(trilinos_matrix->RowMap(), 6);
         for (unsigned int i = 0; i < n; ++i)
           {
             const unsigned int         c = mode_component[i];
@@ -241,7 +199,7 @@ namespace flexmbd
           blocked = mode_component[i] == 0 && mode_component[i + 1] == 1 &&
                     mode_component[i + 2] == 2 && mode_location[i] == mode_location[i + 1] &&
                     mode_location[i] == mode_location[i + 2];
-        pde_equations = blocked ? 3 : 1;
+        pde_equations = dealii::Utilities::MPI::min(blocked ? 3 : 1, comm);
       }
 
     dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
@@ -266,7 +224,7 @@ namespace flexmbd
   }
 
   void
-  LinearSolver::solve(dealii::Vector<double> &x, const dealii::Vector<double> &b)
+  LinearSolver::solve(FieldVector &x, const FieldVector &b)
   {
     const auto start = std::chrono::steady_clock::now();
     solve_system(x, b);
@@ -274,28 +232,31 @@ namespace flexmbd
   }
 
   void
-  LinearSolver::solve_system(dealii::Vector<double> &x, const dealii::Vector<double> &b)
+  LinearSolver::solve_system(FieldVector &x, const FieldVector &b)
   {
-    iterations = 0;
+    iterations         = 0;
+    const auto n_owned = b.locally_owned_size();
     if (parameters.type == "UMFPACK")
       {
-        x = b;
-        umfpack.solve(x);
+        dealii::Vector<double> serial(b.begin(), b.begin() + n_owned);
+        umfpack.solve(serial);
+        std::copy(serial.begin(), serial.end(), x.begin());
       }
     else if (is_iterative())
       solve_iteratively(x, b);
     else
       {
-        std::copy(b.begin(), b.end(), trilinos_b->Values());
+        // The owned entries are the Epetra vectors' local entries, in the same order.
+        std::copy(b.begin(), b.begin() + n_owned, trilinos_b->Values());
         if (direct->Solve() != 0)
           throw SolverError("Linear solver: the solve with the factorized tangent failed (" +
                             parameters.type + ")");
-        std::copy(trilinos_x->Values(), trilinos_x->Values() + x.size(), x.begin());
+        std::copy(trilinos_x->Values(), trilinos_x->Values() + n_owned, x.begin());
       }
   }
 
   void
-  LinearSolver::solve_iteratively(dealii::Vector<double> &x, const dealii::Vector<double> &b)
+  LinearSolver::solve_iteratively(FieldVector &x, const FieldVector &b)
   {
     dealii::SolverControl control(parameters.max_iterations,
                                   parameters.relative_tolerance * b.l2_norm());
@@ -304,14 +265,14 @@ namespace flexmbd
       {
         if (parameters.type == "CG+AMG")
           {
-            dealii::SolverCG<dealii::Vector<double>> cg(control);
+            dealii::SolverCG<FieldVector> cg(control);
             cg.solve(*matrix, x, b, *amg);
           }
         else
           {
             // GMRES for tangents that are not symmetric (Nitsche joints, follower loads).
-            dealii::SolverGMRES<dealii::Vector<double>> gmres(
-                control, dealii::SolverGMRES<dealii::Vector<double>>::AdditionalData(100));
+            dealii::SolverGMRES<FieldVector> gmres(
+                control, dealii::SolverGMRES<FieldVector>::AdditionalData(100));
             gmres.solve(*matrix, x, b, *amg);
           }
       }

@@ -26,16 +26,17 @@ namespace flexmbd
   {
   }
 
+  template <typename VectorType>
   NewtonSolver::Result
-  NewtonSolver::solve(const Problem     &problem,
-                      const unsigned int n_dofs,
-                      const bool         have_tangent) const
+  NewtonSolver::solve(const ProblemOver<VectorType> &problem,
+                      const VectorType              &layout,
+                      const bool                     have_tangent) const
   {
-    Result                 result;
-    dealii::Vector<double> residual(n_dofs), du(n_dofs);
-    double                 correction = std::numeric_limits<double>::infinity();
-    double                 previous   = std::numeric_limits<double>::infinity();
-    bool                   refresh    = parameters.full_newton || !have_tangent;
+    Result     result;
+    VectorType residual(layout), du(layout);
+    double     correction = std::numeric_limits<double>::infinity();
+    double     previous   = std::numeric_limits<double>::infinity();
+    bool       refresh    = parameters.full_newton || !have_tangent;
     if (parameters.verbose)
       out << "      iter   |R|/scale     |du|/|du_inc|\n";
     for (unsigned int it = 0;; ++it)
@@ -94,4 +95,9 @@ namespace flexmbd
         refresh    = parameters.full_newton;
       }
   }
+
+  template NewtonSolver::Result
+  NewtonSolver::solve(const Problem &, const dealii::Vector<double> &, bool) const;
+  template NewtonSolver::Result
+  NewtonSolver::solve(const FieldProblem &, const FieldVector &, bool) const;
 } // namespace flexmbd

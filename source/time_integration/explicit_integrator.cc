@@ -48,17 +48,17 @@ namespace flexmbd
   }
 
   double
-  ExplicitIntegrator::kinetic_energy(const Vector<double> &v) const
+  ExplicitIntegrator::kinetic_energy(const FieldVector &v) const
   {
-    const Vector<double> &m = system.lumped_mass();
-    double                e = 0.0;
-    for (unsigned int i = 0; i < v.size(); ++i)
-      e += m[i] * v[i] * v[i];
-    return 0.5 * e;
+    const FieldVector &m = system.lumped_mass();
+    double             e = 0.0;
+    for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
+      e += m.local_element(i) * v.local_element(i) * v.local_element(i);
+    return 0.5 * dealii::Utilities::MPI::sum(e, v.get_mpi_communicator());
   }
 
   void
-  ExplicitIntegrator::net_force(const SystemForces &f, Vector<double> &r) const
+  ExplicitIntegrator::net_force(const SystemForces &f, FieldVector &r) const
   {
     r = f.external;
     r -= f.internal;
@@ -83,31 +83,35 @@ namespace flexmbd
   ExplicitIntegrator::initialize(State &state)
   {
     const unsigned int n = system.n_dofs();
-    state.u.reinit(n, true);
+    if (state.u.size() != n)
+      system.initialize_vector(state.u);
     if (state.v.size() != n)
-      state.v.reinit(n);
-    state.a.reinit(n);
+      system.initialize_vector(state.v);
+    system.initialize_vector(state.a);
     system.set_prescribed_values(state.time, state.u);
-    const Vector<double> &m = system.lumped_mass();
-    inverse_mass.reinit(n);
-    for (unsigned int i = 0; i < n; ++i)
+    const FieldVector &m = system.lumped_mass();
+    system.initialize_vector(inverse_mass);
+    // Owned entries only: the updates below act on them, global DoF = first + local index.
+    const unsigned int n_owned = m.locally_owned_size();
+    const auto         first   = m.get_partitioner()->local_range().first;
+    for (unsigned int i = 0; i < n_owned; ++i)
       {
-        AssertThrow(m[i] > 0.0, dealii::ExcMessage("lumped mass entry <= 0"));
-        inverse_mass[i] = system.is_prescribed(i) ? 0.0 : 1.0 / m[i];
+        AssertThrow(m.local_element(i) > 0.0, dealii::ExcMessage("lumped mass entry <= 0"));
+        inverse_mass.local_element(i) =
+            system.is_prescribed(first + i) ? 0.0 : 1.0 / m.local_element(i);
       }
     system.evaluate_explicit(state.time, state.u, state.v, forces_old);
     net_force(forces_old, net);
     state.a = net;
     state.a.scale(inverse_mass);
-    reactions_old.reinit(n);
-    for (Vector<double> *w : {&reactions_new, &v_half, &u_new, &v_new, &a_new})
-      w->reinit(n);
+    for (FieldVector *w : {&reactions_old, &reactions_new, &v_half, &u_new, &v_new, &a_new})
+      system.initialize_vector(*w);
     prescribed.clear();
-    for (unsigned int i = 0; i < n; ++i)
-      if (system.is_prescribed(i))
+    for (unsigned int i = 0; i < n_owned; ++i)
+      if (system.is_prescribed(first + i))
         {
           prescribed.push_back(i);
-          reactions_old[i] = -net[i];
+          reactions_old.local_element(i) = -net.local_element(i);
         }
     energy          = Energies();
     energy.kinetic  = kinetic_energy(state.v);
@@ -123,16 +127,21 @@ namespace flexmbd
   {
     // Plain fused loops over the entries: a few thousand DoFs per step do not pay for the
     // threaded vector operations' task overhead.
-    const unsigned int n     = system.n_dofs();
+    // Owned entries, by local index (prescribed holds local indices too).
+    const unsigned int n     = state.u.locally_owned_size();
     const double       t_new = state.time + dt;
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        v_half[i] = state.v[i] + 0.5 * dt * state.a[i];
-        u_new[i]  = state.u[i] + dt * v_half[i];
-      }
+    {
+      double       *vh = v_half.begin(), *un = u_new.begin();
+      const double *v0 = state.v.begin(), *a0 = state.a.begin(), *u0 = state.u.begin();
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          vh[i] = v0[i] + 0.5 * dt * a0[i];
+          un[i] = u0[i] + dt * vh[i];
+        }
+    }
     system.set_prescribed_values(t_new, u_new);
     for (const unsigned int i : prescribed)
-      v_half[i] = (u_new[i] - state.u[i]) / dt;
+      v_half.local_element(i) = (u_new.local_element(i) - state.u.local_element(i)) / dt;
 
     // Forces at t_{n+1}: displacement-dependent terms at u_{n+1}, rate terms at v_{n+1/2}.
     try
@@ -147,30 +156,40 @@ namespace flexmbd
             << " s: an unstable run inverts elements within a few dozen increments";
         throw SolverError(why.str());
       }
-    const Vector<double> &m  = system.lumped_mass();
-    const SystemForces   &f0 = forces_old, &f1 = forces_new;
+    const SystemForces &f0 = forces_old, &f1 = forces_new;
     // Energy account: trapezoidal work of each force over du (theory Eq. 28).
-    double external = 0.0, damping = 0.0, viscous = 0.0, kinetic = 0.0;
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        const double net_i = f1.external[i] - f1.internal[i] - f1.damping[i] - f1.bulk_viscosity[i];
-        a_new[i]           = net_i * inverse_mass[i];
-        v_new[i]           = v_half[i] + 0.5 * dt * a_new[i];
-        const double du    = u_new[i] - state.u[i];
-        external += (f0.external[i] + f1.external[i]) * du;
-        damping += (f0.damping[i] + f1.damping[i]) * du;
-        viscous += (f0.bulk_viscosity[i] + f1.bulk_viscosity[i]) * du;
-        kinetic += m[i] * v_new[i] * v_new[i];
-        reactions_new[i] = 0.0;
-      }
-    for (const unsigned int i : prescribed)
-      {
-        // Prescribed accelerations are not resolved: the reaction is -net force.
-        reactions_new[i] =
-            -(f1.external[i] - f1.internal[i] - f1.damping[i] - f1.bulk_viscosity[i]);
-        external += (reactions_old[i] + reactions_new[i]) * (u_new[i] - state.u[i]);
-      }
-    Energies e = energy;
+    double sums[4] = {0.0, 0.0, 0.0, 0.0}; // external, damping, viscous, kinetic
+    {
+      const double *m = system.lumped_mass().begin(), *mi = inverse_mass.begin();
+      const double *e0 = f0.external.begin(), *e1 = f1.external.begin();
+      const double *i1 = f1.internal.begin(), *d0 = f0.damping.begin(), *d1 = f1.damping.begin();
+      const double *b0 = f0.bulk_viscosity.begin(), *b1 = f1.bulk_viscosity.begin();
+      const double *vh = v_half.begin(), *un = u_new.begin(), *u0 = state.u.begin();
+      double       *an = a_new.begin(), *vn = v_new.begin(), *rn = reactions_new.begin();
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const double net_i = e1[i] - i1[i] - d1[i] - b1[i];
+          an[i]              = net_i * mi[i];
+          vn[i]              = vh[i] + 0.5 * dt * an[i];
+          const double du    = un[i] - u0[i];
+          sums[0] += (e0[i] + e1[i]) * du;
+          sums[1] += (d0[i] + d1[i]) * du;
+          sums[2] += (b0[i] + b1[i]) * du;
+          sums[3] += m[i] * vn[i] * vn[i];
+          rn[i] = 0.0;
+        }
+      for (const unsigned int i : prescribed)
+        {
+          // Prescribed accelerations are not resolved: the reaction is -net force.
+          rn[i] = -(e1[i] - i1[i] - d1[i] - b1[i]);
+          sums[0] += (reactions_old.local_element(i) + rn[i]) * (un[i] - u0[i]);
+        }
+    }
+    dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums, 4),
+                                state.u.get_mpi_communicator(),
+                                dealii::ArrayView<double>(sums, 4));
+    const double external = sums[0], damping = sums[1], viscous = sums[2], kinetic = sums[3];
+    Energies     e = energy;
     e.external_work += 0.5 * external;
     e.damping_dissipation += 0.5 * damping;
     e.viscous_dissipation += 0.5 * viscous;
@@ -237,8 +256,11 @@ namespace flexmbd
   void
   ExplicitIntegrator::load(const Checkpoint &c, State &state)
   {
-    state_checkpoint::load(c, "state/", state, system.n_dofs());
-    state_checkpoint::load(c, "explicit/forces/", forces_old);
+    FieldVector layout;
+    system.initialize_vector(layout);
+    state_checkpoint::load(c, "state/", state, layout);
+    state_checkpoint::load(c, "explicit/forces/", forces_old, layout);
+    reactions_old.reinit(layout);
     state_checkpoint::load(c, "explicit/", energy);
     c.get("explicit/reactions", reactions_old);
     const auto &g      = c.get("explicit/guard");

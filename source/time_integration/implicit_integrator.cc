@@ -61,36 +61,37 @@ namespace flexmbd
   }
 
   double
-  ImplicitIntegrator::kinetic_energy(const Vector<double> &v) const
+  ImplicitIntegrator::kinetic_energy(const FieldVector &v) const
   {
-    Vector<double> Mv(v.size());
+    FieldVector Mv(v);
     system.mass_vmult(Mv, v);
     return 0.5 * (v * Mv);
   }
 
   void
-  ImplicitIntegrator::reactions(const Vector<double> &a,
-                                const SystemForces   &f,
-                                Vector<double>       &r) const
+  ImplicitIntegrator::reactions(const FieldVector &a, const SystemForces &f, FieldVector &r) const
   {
-    r.reinit(a.size());
+    r.reinit(a);
     if (!static_analysis)
       system.mass_vmult(r, a);
     r += f.internal;
     r += f.damping;
     r -= f.external;
-    for (unsigned int i = 0; i < r.size(); ++i)
-      if (!system.is_prescribed(i))
-        r[i] = 0.0;
+    const auto first = r.get_partitioner()->local_range().first;
+    for (unsigned int i = 0; i < r.locally_owned_size(); ++i)
+      if (!system.is_prescribed(first + i))
+        r.local_element(i) = 0.0;
   }
 
   void
   ImplicitIntegrator::initialize(State &state)
   {
-    const unsigned int n = system.n_dofs();
-    forces_old.reinit(n);
+    for (FieldVector *w : {&state.u, &state.v})
+      if (w->size() != system.n_dofs())
+        system.initialize_vector(*w);
+    forces_old.reinit(state.u);
     system.set_prescribed_values(state.time, state.u);
-    state.a.reinit(n);
+    state.a.reinit(state.u);
     if (static_analysis)
       system.evaluate(state.time, state.u, state.v, forces_old, nullptr);
     else
@@ -100,7 +101,7 @@ namespace flexmbd
         system.evaluate(state.time, state.u, state.v, forces_old, &mass_only);
         last_coefficients = mass_only;
         tangent_point     = {state.time, state.u, state.v};
-        Vector<double> rhs(forces_old.external);
+        FieldVector rhs(forces_old.external);
         rhs -= forces_old.internal;
         rhs -= forces_old.damping;
         system.zero_prescribed_entries(rhs);
@@ -117,14 +118,13 @@ namespace flexmbd
   ImplicitIntegrator::StepResult
   ImplicitIntegrator::step(State &state, const double dt, const double error_tolerance)
   {
-    const unsigned int n     = system.n_dofs();
-    const double       t_new = state.time + dt;
-    const double       beta  = beta_nm;
-    const double       gamma = gamma_nm;
-    const double       alpha = alpha_hht;
+    const double t_new = state.time + dt;
+    const double beta  = beta_nm;
+    const double gamma = gamma_nm;
+    const double alpha = alpha_hht;
 
     // Newmark predictors: the parts of u_{n+1}, v_{n+1} known from step n.
-    Vector<double> u_tilde(state.u), v_tilde(state.v);
+    FieldVector u_tilde(state.u), v_tilde(state.v);
     if (!static_analysis)
       {
         u_tilde.add(dt, state.v, dt * dt * (0.5 - beta), state.a);
@@ -134,13 +134,15 @@ namespace flexmbd
     // Predict a_{n+1} = a_n (u by Taylor's series). The prescribed values at t_{n+1} enter
     // through the first Newton correction, so a large prescribed jump does not invert the
     // elements next to the boundary (it is spread over the body by the tangent).
-    Vector<double> u(state.u), v(n), a(n);
+    FieldVector u(state.u), v, a;
+    v.reinit(state.u);
+    a.reinit(state.u);
     if (!static_analysis)
       {
         u = u_tilde;
         u.add(beta * dt * dt, state.a);
       }
-    Vector<double> prescribed_jump(u);
+    FieldVector prescribed_jump(u);
     system.set_prescribed_values(t_new, prescribed_jump);
     prescribed_jump -= u; // nonzero at prescribed DoFs only
     bool       first_correction = true;
@@ -162,15 +164,16 @@ namespace flexmbd
       coefficients = {1.0 / (beta * dt * dt), (1.0 + alpha) * gamma / (beta * dt), 1.0 + alpha};
 
     SystemForces forces;
-    forces.reinit(n);
-    Vector<double> Ma(n);
+    forces.reinit(state.u);
+    FieldVector Ma, old_part;
+    Ma.reinit(state.u);
     // Old-time part of the HHT residual, -alpha (f_n - f_ext,n), fixed over the step.
-    Vector<double> old_part(n);
+    old_part.reinit(state.u);
     old_part.add(-alpha, forces_old.internal, -alpha, forces_old.damping);
     old_part.add(alpha, forces_old.external);
 
-    NewtonSolver::Problem problem;
-    problem.residual = [&](Vector<double> &residual, const bool assemble_tangent) {
+    NewtonSolver::FieldProblem problem;
+    problem.residual = [&](FieldVector &residual, const bool assemble_tangent) {
       system.evaluate(t_new, u, v, forces, assemble_tangent ? &coefficients : nullptr);
       if (assemble_tangent)
         {
@@ -198,8 +201,8 @@ namespace flexmbd
       system.zero_prescribed_entries(residual);
       return scale;
     };
-    problem.solve = [&](Vector<double> &du, const Vector<double> &residual) {
-      Vector<double> minus_r(residual);
+    problem.solve = [&](FieldVector &du, const FieldVector &residual) {
+      FieldVector minus_r(residual);
       minus_r *= -1.0;
       if (first_correction)
         du = prescribed_jump;
@@ -209,12 +212,12 @@ namespace flexmbd
       system.solve_tangent(du, minus_r);
     };
     problem.min_iterations = prescribed_jump.linfty_norm() > 0.0 ? 1 : 0;
-    problem.update         = [&](const Vector<double> &du) {
+    problem.update         = [&](const FieldVector &du) {
       u += du;
       kinematics();
     };
     problem.increment_norm = [&]() {
-      Vector<double> du(u);
+      FieldVector du(u);
       du -= state.u;
       return du.l2_norm();
     };
@@ -232,7 +235,7 @@ namespace flexmbd
         const bool same = same_coefficient(coefficients.mass, last_coefficients.mass) &&
                           same_coefficient(coefficients.damping, last_coefficients.damping) &&
                           same_coefficient(coefficients.stiffness, last_coefficients.stiffness);
-        newton_result = newton.solve(problem, n, same);
+        newton_result = newton.solve(problem, state.u, same);
       }
     catch (const SolverError &e)
       {
@@ -247,7 +250,7 @@ namespace flexmbd
 
     if (!static_analysis)
       {
-        Vector<double> da(a);
+        FieldVector da(a);
         da -= state.a;
         result.error = dt * dt * std::abs(beta - 1.0 / 6.0) * da.linfty_norm();
         if (result.error > error_tolerance)
@@ -261,16 +264,16 @@ namespace flexmbd
     result.accepted = true;
 
     // Energy account over the increment, trapezoidal rule (theory Eq. 20).
-    Vector<double> du(u);
+    FieldVector du(u);
     du -= state.u;
-    Vector<double> reactions_new;
+    FieldVector reactions_new;
     reactions(a, forces, reactions_new);
-    Vector<double> work_force(forces.external);
+    FieldVector work_force(forces.external);
     work_force += forces_old.external;
     work_force += reactions_new;
     work_force += reactions_old;
     energy.external_work += 0.5 * (work_force * du);
-    Vector<double> damping_force(forces.damping);
+    FieldVector damping_force(forces.damping);
     damping_force += forces_old.damping;
     energy.damping_dissipation += 0.5 * (damping_force * du);
     energy.internal = forces.strain_energy;
@@ -307,20 +310,29 @@ namespace flexmbd
   void
   ImplicitIntegrator::load(const Checkpoint &c, State &state)
   {
-    state_checkpoint::load(c, "state/", state, system.n_dofs());
-    state_checkpoint::load(c, "implicit/forces/", forces_old);
+    FieldVector layout;
+    system.initialize_vector(layout);
+    state_checkpoint::load(c, "state/", state, layout);
+    state_checkpoint::load(c, "implicit/forces/", forces_old, layout);
+    reactions_old.reinit(layout);
     state_checkpoint::load(c, "implicit/", energy);
     c.get("implicit/reactions", reactions_old);
-    const auto &k      = c.get("implicit/tangent/coefficients");
-    last_coefficients  = {k.at(0), k.at(1), k.at(2)};
-    tangent_point.time = c.number("implicit/tangent/time");
-    c.get("implicit/tangent/u", tangent_point.u);
-    c.get("implicit/tangent/v", tangent_point.v);
-    if (last_coefficients.mass >= 0.0 && tangent_point.u.size() == system.n_dofs())
+    const auto &k                = c.get("implicit/tangent/coefficients");
+    last_coefficients            = {k.at(0), k.at(1), k.at(2)};
+    tangent_point.time           = c.number("implicit/tangent/time");
+    const bool has_tangent_point = c.get("implicit/tangent/u").size() == system.n_dofs();
+    tangent_point.u.reinit(layout);
+    tangent_point.v.reinit(layout);
+    if (has_tangent_point)
+      {
+        c.get("implicit/tangent/u", tangent_point.u);
+        c.get("implicit/tangent/v", tangent_point.v);
+      }
+    if (last_coefficients.mass >= 0.0 && has_tangent_point)
       {
         // The kept tangent, formed again at the same point: the same matrix, bit for bit.
         SystemForces scratch;
-        scratch.reinit(system.n_dofs());
+        scratch.reinit(layout);
         system.evaluate(
             tangent_point.time, tangent_point.u, tangent_point.v, scratch, &last_coefficients);
       }

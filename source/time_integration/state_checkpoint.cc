@@ -9,6 +9,10 @@ namespace flexmbd
     save(Checkpoint &c, const std::string &prefix, const IntegrationState &state)
     {
       c.put(prefix + "time", state.time);
+      // The DoF numbering depends on the partition: a restart needs the same number of ranks.
+      c.put(prefix + "ranks",
+            static_cast<double>(
+                dealii::Utilities::MPI::n_mpi_processes(state.u.get_mpi_communicator())));
       c.put(prefix + "u", state.u);
       c.put(prefix + "v", state.v);
       c.put(prefix + "a", state.a);
@@ -18,13 +22,23 @@ namespace flexmbd
     load(const Checkpoint  &c,
          const std::string &prefix,
          IntegrationState  &state,
-         const unsigned int n_dofs)
+         const FieldVector &layout)
     {
       state.time = c.number(prefix + "time");
+      const unsigned int ranks =
+          dealii::Utilities::MPI::n_mpi_processes(layout.get_mpi_communicator());
+      const unsigned int written = c.has(prefix + "ranks") ? c.number(prefix + "ranks") : 1;
+      check_input(written == ranks,
+                  "the checkpoint " + c.file() + " was written by a run on " +
+                      std::to_string(written) + " MPI ranks; restart it on as many (this run has " +
+                      std::to_string(ranks) + ")");
+      const auto &u = c.get(prefix + "u");
+      check_input(u.size() == layout.size(),
+                  "the checkpoint " + c.file() + " has " + std::to_string(u.size()) +
+                      " DoFs, the model " + std::to_string(layout.size()));
+      for (FieldVector *w : {&state.u, &state.v, &state.a})
+        w->reinit(layout);
       c.get(prefix + "u", state.u);
-      check_input(state.u.size() == n_dofs,
-                  "the checkpoint " + c.file() + " has " + std::to_string(state.u.size()) +
-                      " DoFs, the model " + std::to_string(n_dofs));
       c.get(prefix + "v", state.v);
       c.get(prefix + "a", state.a);
     }
@@ -65,12 +79,17 @@ namespace flexmbd
     }
 
     void
-    load(const Checkpoint &c, const std::string &prefix, SystemForces &f)
+    load(const Checkpoint &c, const std::string &prefix, SystemForces &f, const FieldVector &layout)
     {
+      f.reinit(layout);
+      f.bulk_viscosity.reinit(layout);
       c.get(prefix + "internal", f.internal);
       c.get(prefix + "damping", f.damping);
       c.get(prefix + "external", f.external);
-      c.get(prefix + "bulk_viscosity", f.bulk_viscosity);
+      if (c.get(prefix + "bulk_viscosity").empty())
+        f.bulk_viscosity.reinit(0);
+      else
+        c.get(prefix + "bulk_viscosity", f.bulk_viscosity);
       const auto &e = c.get(prefix + "stored_energies");
       check_input(e.size() == 2,
                   "the checkpoint " + c.file() + ": bad " + prefix + "stored_energies");

@@ -1,3 +1,5 @@
+#include <deal.II/base/mpi.h>
+
 #include <flexmbd/time_integration/state_guard.h>
 
 #include <cmath>
@@ -6,6 +8,20 @@
 
 namespace flexmbd
 {
+  namespace
+  {
+    double
+    poison_time()
+    {
+      static const double at = []() {
+        const char *hook = std::getenv("FLEXMBD_TEST_NON_FINITE_AT_TIME");
+        return hook ? std::strtod(hook, nullptr) : std::numeric_limits<double>::infinity();
+      }();
+      return at;
+    }
+    bool poisoned = false;
+  } // namespace
+
   std::string
   non_finite_state(
       const std::initializer_list<std::pair<const char *, const dealii::Vector<double> *>> fields)
@@ -17,18 +33,45 @@ namespace flexmbd
     return "";
   }
 
+  std::string
+  non_finite_state(const std::initializer_list<std::pair<const char *, const FieldVector *>> fields)
+  {
+    for (const auto &[name, values] : fields)
+      {
+        // The lowest global DoF that is not finite, over all ranks.
+        const auto         first = values->get_partitioner()->local_range().first;
+        unsigned long long found = std::numeric_limits<unsigned long long>::max();
+        for (unsigned int i = 0; i < values->locally_owned_size(); ++i)
+          if (!std::isfinite(values->local_element(i)))
+            {
+              found = first + i;
+              break;
+            }
+        found = dealii::Utilities::MPI::min(found, values->get_mpi_communicator());
+        if (found != std::numeric_limits<unsigned long long>::max())
+          return std::string("the ") + name + " is not finite at DoF " + std::to_string(found);
+      }
+    return "";
+  }
+
   bool
   poison_for_test(const double time, dealii::Vector<double> &candidate)
   {
-    static const double at = []() {
-      const char *hook = std::getenv("FLEXMBD_TEST_NON_FINITE_AT_TIME");
-      return hook ? std::strtod(hook, nullptr) : std::numeric_limits<double>::infinity();
-    }();
-    static bool poisoned = false;
-    if (poisoned || time < at || candidate.size() == 0)
+    if (poisoned || time < poison_time() || candidate.size() == 0)
       return false;
     candidate[0] = std::numeric_limits<double>::quiet_NaN();
     poisoned     = true;
+    return true;
+  }
+
+  bool
+  poison_for_test(const double time, FieldVector &candidate)
+  {
+    if (poisoned || time < poison_time() || candidate.size() == 0)
+      return false;
+    if (candidate.in_local_range(0))
+      candidate(0) = std::numeric_limits<double>::quiet_NaN();
+    poisoned = true;
     return true;
   }
 } // namespace flexmbd

@@ -40,7 +40,7 @@ main(int argc, char **argv)
   const auto                      &face_A = bar.face_A, &face_B = bar.face_B;
   const unsigned int               n = model.n_dofs();
   const SparseMatrix<double>      &K = *bar.K;
-  const SparseMatrix<double>      &M = model.mass();
+  const SparseMatrix<double>      &M = model.serial_mass();
   const std::vector<bool>          none(n, false);
 
   const std::vector<InterfaceCoordinates> interfaces = {InterfaceCoordinates(*face_A),

@@ -40,7 +40,7 @@ main(int argc, char **argv)
   const auto                      &face_A = bar.face_A, &face_B = bar.face_B;
   const Tensor<1, 3>               z({0, 0, 1});
   const unsigned int               n = model.n_dofs();
-  const SparseMatrix<double>      &M = model.mass();
+  const SparseMatrix<double>      &M = model.serial_mass();
   CraigBampton::Parameters         cp;
   cp.n_normal_modes = 4;
   const CraigBampton rom(*bar.K,

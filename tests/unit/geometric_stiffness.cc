@@ -62,7 +62,7 @@ main(int argc, char **argv)
   const double                     E = bar.E, a = bar.a, L = bar.L, rho = bar.rho;
   SolidModel                      &model = *bar.model;
   const unsigned int               n     = model.n_dofs();
-  const SparseMatrix<double>      &M     = model.mass();
+  const SparseMatrix<double>      &M     = model.serial_mass();
   const std::vector<bool>          none(n, false);
   SparseMatrix<double>             K0(bar.K->get_sparsity_pattern()); // last_tangent() changes
   K0.copy_from(*bar.K);

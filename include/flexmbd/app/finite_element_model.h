@@ -45,7 +45,8 @@ namespace flexmbd
     void
     print_summary(std::ostream &out) const;
 
-    /** K of the model linearized at t = 0, over all DoFs, with or without the couplings. */
+    /** K of the model linearized at t = 0, over all DoFs, with or without the couplings: a
+     *  serial copy, for the reductions (one rank). */
     const dealii::SparseMatrix<double> &
     reference_stiffness(bool with_couplings);
 
@@ -177,6 +178,7 @@ namespace flexmbd
     std::map<std::string, std::shared_ptr<const Amplitude>> amplitudes;
     std::vector<std::pair<std::string, material_id>>        bodies;
     std::unique_ptr<SolidModel>                             solid_model;
+    std::unique_ptr<SerialMatrix>                           stiffness_copy;
     std::vector<std::shared_ptr<const RevoluteJoint>>       fe_joints;
     std::vector<std::shared_ptr<const RotationDriver>>      fe_drivers;
     /** Faces claimed by joints, with the joint and its axis (a face may serve several joints

@@ -2,6 +2,8 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <flexmbd/base/field_vector.h>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -26,6 +28,9 @@ namespace flexmbd
     put(const std::string &name, const std::vector<double> &values);
     void
     put(const std::string &name, const dealii::Vector<double> &values);
+    /** Collective: the distributed field in global DoF order (gathered on every rank). */
+    void
+    put(const std::string &name, const FieldVector &values);
     void
     put(const std::string &name, double value);
     void
@@ -42,6 +47,10 @@ namespace flexmbd
     get(const std::string &name) const;
     void
     get(const std::string &name, dealii::Vector<double> &values) const;
+    /** Into @p values, which has the model's layout: its owned entries; an InputError when
+     *  the sizes differ. */
+    void
+    get(const std::string &name, FieldVector &values) const;
     double
     number(const std::string &name) const;
     /** The text @p name ("" when there is none). */
@@ -50,7 +59,8 @@ namespace flexmbd
 
     /**
      * Write to @p directory/checkpoints/checkpoint-<sequence>.h5 and remove all but the newest
-     * two there; returns the file written.
+     * two there; returns the file written. Collective over MPI_COMM_WORLD: rank 0 writes
+     * (every rank holds the same checkpoint), and a failure there is every rank's.
      */
     std::string
     write(const std::string &directory, unsigned long sequence) const;
@@ -71,6 +81,9 @@ namespace flexmbd
     }
 
   private:
+    std::string
+    write_file(const std::string &directory, unsigned long sequence) const;
+
     std::map<std::string, std::vector<double>> arrays;
     std::map<std::string, std::string>         texts;
     std::string                                source;

@@ -3,9 +3,9 @@
 #include <deal.II/base/vectorization.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
-#include <deal.II/lac/vector.h>
 #include <deal.II/matrix_free/matrix_free.h>
 
+#include <flexmbd/base/field_vector.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
 #include <flexmbd/materials/material.h>
 
@@ -15,8 +15,6 @@
 
 namespace flexmbd
 {
-  using dealii::Vector;
-
   /**
    * The internal forces of the explicit solver, matrix-free (deal.II's MatrixFree and
    * FEEvaluation: sum factorization, cells in parallel, no matrix): one sweep gives
@@ -54,11 +52,11 @@ namespace flexmbd
      * energy. Throws SolverError where an element inverts.
      */
     double
-    apply(const Vector<double> &u,
-          const Vector<double> &v,
-          Vector<double>       &elastic,
-          Vector<double>       &damping,
-          Vector<double>       &bulk_viscosity) const;
+    apply(const FieldVector &u,
+          const FieldVector &v,
+          FieldVector       &elastic,
+          FieldVector       &damping,
+          FieldVector       &bulk_viscosity) const;
 
     /**
      * The linear damping operator at @p u applied to @p v: the Rayleigh stiffness-damping
@@ -66,9 +64,7 @@ namespace flexmbd
      * stable increment's damping estimate.
      */
     void
-    apply_linear_damping(const Vector<double> &u,
-                         const Vector<double> &v,
-                         Vector<double>       &out) const;
+    apply_linear_damping(const FieldVector &u, const FieldVector &v, FieldVector &out) const;
 
     /** Whether any damping (Rayleigh stiffness or bulk viscosity) is on. */
     bool
@@ -78,14 +74,13 @@ namespace flexmbd
     }
 
   private:
+    /** One sweep into sweep.elastic, sweep.damping, sweep.bulk_viscosity. */
     template <int degree>
     double
-    apply_degree(const Vector<double> &u,
-                 const Vector<double> &v,
-                 Vector<double>       &elastic,
-                 Vector<double>       &damping,
-                 Vector<double>       &bulk_viscosity,
-                 double                quadratic_bulk_viscosity) const;
+    apply_degree(const FieldVector &u, const FieldVector &v, double quadratic_bulk_viscosity) const;
+    /** @p to gets @p from's owned values (sized first if it has another size). */
+    void
+    copy_out(const FieldVector &from, FieldVector &to) const;
 
     dealii::MatrixFree<3, double>     matrix_free;
     unsigned int                      degree;
@@ -103,11 +98,17 @@ namespace flexmbd
     /** Private force vectors of the threads other than the caller's. */
     struct ThreadForces
     {
-      Vector<double> elastic, damping, bulk_viscosity;
+      FieldVector elastic, damping, bulk_viscosity;
     };
     mutable std::vector<ThreadForces> thread_forces;
-    bool                              all_st_venant_kirchhoff = false; ///< and not linear
-    bool                              linear_kinematics       = false;
+    /** The sweep's own vectors, in MatrixFree's layout. */
+    struct SweepVectors
+    {
+      FieldVector u, v, elastic, damping, bulk_viscosity;
+    };
+    mutable SweepVectors sweep;
+    bool                 all_st_venant_kirchhoff = false; ///< and not linear
+    bool                 linear_kinematics       = false;
     /** Per cell batch and lane: the material (generic path). */
     std::vector<std::vector<const Material *>> batch_material;
   };

@@ -1,14 +1,17 @@
 #pragma once
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/partitioner.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/tria.h>
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/vector.h>
 
+#include <flexmbd/base/field_vector.h>
 #include <flexmbd/body/internal_force_operator.h>
 #include <flexmbd/joints/revolute_joint.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
@@ -17,6 +20,7 @@
 #include <flexmbd/loads/rotation_driver.h>
 #include <flexmbd/materials/material.h>
 #include <flexmbd/solvers/linear_solver.h>
+#include <flexmbd/solvers/serial_matrix.h>
 #include <flexmbd/time_integration/second_order_system.h>
 
 #include <array>
@@ -40,6 +44,11 @@ namespace flexmbd
    * The triangulation is never moved: UL evaluates through an Eulerian mapping of the
    * current displacement (doc/theory.md Sec. 2), so TL and UL runs and the reduced bases all
    * refer to the same reference mesh.
+   *
+   * Distributed over MPI when the triangulation is (doc/parallel.md): each rank assembles its
+   * own cells into Trilinos matrices and FieldVectors whose rows it owns; the couplings
+   * (joints, face loads, drivers) are evaluated alike on every rank from ghost copies of
+   * their faces' DoFs and add their share to the owned entries.
    */
   class SolidModel : public SecondOrderSystem
   {
@@ -111,7 +120,7 @@ namespace flexmbd
     interpolate_rigid_velocity(const Tensor<1, 3> &translation,
                                const Tensor<1, 3> &angular_velocity,
                                const Tensor<1, 3> &center,
-                               Vector<double>     &v) const;
+                               FieldVector        &v) const;
 
     /** Per DoF: its component, the x DoF of the same node, and the node's reference position
      *  (what fields over the nodes, such as the floating-frame invariants, need). */
@@ -154,33 +163,46 @@ namespace flexmbd
     unsigned int
     n_dofs() const override;
     void
-    set_prescribed_values(double t, Vector<double> &u) const override;
+    initialize_vector(FieldVector &v) const override;
     void
-    zero_prescribed_entries(Vector<double> &r) const override;
+    set_prescribed_values(double t, FieldVector &u) const override;
+    void
+    zero_prescribed_entries(FieldVector &r) const override;
     bool
     is_prescribed(unsigned int i) const override;
     void
-    mass_vmult(Vector<double> &out, const Vector<double> &in) const override;
+    mass_vmult(FieldVector &out, const FieldVector &in) const override;
     void
     evaluate(double                     t,
-             const Vector<double>      &u,
-             const Vector<double>      &v,
+             const FieldVector         &u,
+             const FieldVector         &v,
              SystemForces              &forces,
              const TangentCoefficients *tangent) override;
     void
-    solve_tangent(Vector<double> &x, const Vector<double> &b) override;
-    const Vector<double> &
+    solve_tangent(FieldVector &x, const FieldVector &b) override;
+    const FieldVector &
     lumped_mass() const override
     {
       return lumped;
     }
     void
-    evaluate_explicit(double                t,
-                      const Vector<double> &u,
-                      const Vector<double> &v,
-                      SystemForces         &forces) override;
+    evaluate_explicit(double             t,
+                      const FieldVector &u,
+                      const FieldVector &v,
+                      SystemForces      &forces) override;
     FrequencyEstimate
-    estimate_frequencies(double t, const Vector<double> &u, bool global) override;
+    estimate_frequencies(double t, const FieldVector &u, bool global) override;
+
+    /** The MPI communicator of the mesh (MPI_COMM_SELF for a serial one). */
+    MPI_Comm
+    communicator() const
+    {
+      return mpi_communicator;
+    }
+    /** @p u with its ghost entries (the DoFs of this rank's cells and of every coupling)
+     *  filled in: what the samplers and couplings read. Collective. */
+    const FieldVector &
+    ghosted(const FieldVector &u) const;
     bool
     has_constant_tangent() const override
     {
@@ -219,18 +241,19 @@ namespace flexmbd
     {
       return formulation;
     }
-    /** The consistent mass matrix, over all DoFs. */
-    const dealii::SparseMatrix<double> &
+    /** The consistent mass matrix, over all DoFs (rows distributed). */
+    const dealii::TrilinosWrappers::SparseMatrix &
     mass() const
     {
       return mass_matrix;
     }
-    /** Which DoFs are prescribed (Dirichlet). */
-    const std::vector<bool> &
-    prescribed_dofs() const
-    {
-      return prescribed;
-    }
+    /** A deal.II copy of the mass matrix, for the serial reductions (one rank only; made on
+     *  the first call). */
+    const dealii::SparseMatrix<double> &
+    serial_mass() const;
+    /** Which DoFs are prescribed (Dirichlet), over all DoFs: one rank only (the reductions). */
+    std::vector<bool>
+    prescribed_dofs() const;
     /** true for every DoF that does not belong to @p body (the bodies are disconnected). */
     std::vector<bool>
     dofs_outside(material_id body) const;
@@ -238,7 +261,7 @@ namespace flexmbd
     bool
     has_nitsche_joints() const;
     /** The tangent of the last evaluate() that assembled one, over all DoFs. */
-    const dealii::SparseMatrix<double> &
+    const dealii::TrilinosWrappers::SparseMatrix &
     last_tangent() const
     {
       return tangent_matrix;
@@ -255,7 +278,7 @@ namespace flexmbd
   private:
     struct PrescribedMotion
     {
-      std::vector<unsigned int>            dofs;
+      std::vector<unsigned int>            dofs; ///< owned by this rank
       std::vector<unsigned int>            components;
       std::vector<dealii::Point<3>>        points;
       std::shared_ptr<dealii::Function<3>> value;
@@ -265,7 +288,7 @@ namespace flexmbd
     };
     struct DeadLoad
     {
-      Vector<double>                   unit_vector; ///< the load at A = 1
+      FieldVector                      unit_vector; ///< the load at A = 1
       std::shared_ptr<const Amplitude> amplitude;
     };
     struct PendingLoad
@@ -282,17 +305,17 @@ namespace flexmbd
      *  @p tangent_factor != 0 their tangents too, times that factor. */
     /** forces.damping += alpha_R M v (nothing without alpha_R or a velocity). */
     void
-    add_mass_damping(const Vector<double> &v, SystemForces &forces) const;
+    add_mass_damping(const FieldVector &v, SystemForces &forces) const;
+    /** @p u must have its ghosts (ghosted()). */
     void
-    add_loads_and_couplings(double                t,
-                            const Vector<double> &u,
-                            SystemForces         &forces,
-                            double                tangent_factor);
+    add_loads_and_couplings(double             t,
+                            const FieldVector &u,
+                            SystemForces      &forces,
+                            double             tangent_factor);
     /** Largest eigenvalue of M_L^-1 A over the free DoFs (A symmetric), by 40 Lanczos
      *  steps. */
     double
-    largest_eigenvalue(
-        const std::function<void(Vector<double> &, const Vector<double> &)> &A) const;
+    largest_eigenvalue(const std::function<void(FieldVector &, const FieldVector &)> &A) const;
     void
     assemble_loads();
 
@@ -307,38 +330,49 @@ namespace flexmbd
     dealii::QGauss<3>                       quadrature;
     dealii::QGauss<2>                       face_quadrature;
     dealii::DoFHandler<3>                   dofs;
-    std::vector<bool>                       prescribed;
-    dealii::SparsityPattern                 sparsity;
-    dealii::SparseMatrix<double>            mass_matrix;    ///< consistent mass
-    dealii::SparseMatrix<double>            tangent_matrix; ///< c_M M + c_C C + c_K K, all DoFs
-    dealii::SparseMatrix<double> constrained_matrix;        ///< the same, prescribed rows/columns
-                                                            ///< replaced by the identity
-    LinearSolver                                       solver;
-    bool                                               tangent_assembled  = false;
-    bool                                               tangent_factorized = false;
-    TangentCoefficients                                factorized_coefficients;
-    std::vector<PrescribedMotion>                      motions;
-    std::vector<PendingLoad>                           pending_loads;
-    std::vector<DeadLoad>                              loads;
+    MPI_Comm                                mpi_communicator;
+    dealii::IndexSet                        owned_dofs, relevant_dofs; ///< relevant: of own cells
+    /** Owned DoFs with the ghosts every field needs: relevant DoFs and coupling DoFs. */
+    std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;
+    /** Per local index (owned, then ghosts) of the partitioner: prescribed? */
+    std::vector<bool>                      prescribed;
+    std::vector<unsigned int>              prescribed_owned;   ///< local indices, owned ones
+    dealii::TrilinosWrappers::SparseMatrix mass_matrix;        ///< consistent mass
+    dealii::TrilinosWrappers::SparseMatrix tangent_matrix;     ///< c_M M + c_C C + c_K K
+    dealii::TrilinosWrappers::SparseMatrix constrained_matrix; ///< the same, prescribed rows/
+                                                               ///< columns by the identity
+    mutable FieldVector           ghost_u, ghost_v;            ///< ghosted copies (scratch)
+    mutable std::unique_ptr<SerialMatrix> mass_copy;           ///< serial_mass()
+    LinearSolver                  solver;
+    bool                          tangent_assembled  = false;
+    bool                          tangent_factorized = false;
+    TangentCoefficients           factorized_coefficients;
+    std::vector<PrescribedMotion> motions;
+    std::vector<PendingLoad>      pending_loads;
+    std::vector<DeadLoad>         loads;
     std::vector<std::shared_ptr<const RevoluteJoint>>  joints;
     std::vector<std::shared_ptr<const FaceMoment>>     face_moments;
     std::vector<std::shared_ptr<const RotationDriver>> drivers;
     std::vector<std::vector<unsigned int>>             coupled_dofs; ///< extra sparsity blocks
-    Vector<double>              current_displacement; ///< for the Eulerian mapping (UL)
-    Vector<double>              lumped;      ///< HRZ lumped mass (theory Eq. 25), mass scaling in
-    std::vector<Vector<double>> cell_lumped; ///< per cell, unscaled
-    std::vector<double>         cell_frequency_squared; ///< omega_e^2, unscaled
-    std::vector<double>         cell_mass_scale;        ///< mass-scaling factors
+    FieldVector current_displacement; ///< for the Eulerian mapping (UL)
+    FieldVector lumped;               ///< HRZ lumped mass (theory Eq. 25), mass scaling in
+    std::vector<dealii::Vector<double>>    cell_lumped;            ///< per (local) cell, unscaled
+    std::vector<double>                    cell_frequency_squared; ///< omega_e^2, unscaled
+    std::vector<double>                    cell_mass_scale;        ///< mass-scaling factors
     std::unique_ptr<InternalForceOperator> explicit_forces;
     /** The implicit schemes' residual-only evaluations (no bulk viscosity), when enabled. */
     std::unique_ptr<InternalForceOperator> residual_forces;
-    Vector<double>                         no_bulk_viscosity, zero_velocity; ///< scratch
+    FieldVector                            no_bulk_viscosity, zero_velocity; ///< scratch
     /** Rebuild the lumped vector from the cells' lumped masses and scale factors. */
     void
     assemble_lumped_mass();
 
     void
     build_sparsity();
+    /** The partitioner with the current couplings' DoFs as ghosts, and the prescribed flags
+     *  over its ghosts. */
+    void
+    build_partitioner();
     /** Add a dense block over @p coupled to the sparsity (joints, face loads). */
     void
     add_coupling(const std::vector<unsigned int> &coupled);

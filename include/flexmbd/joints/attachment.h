@@ -4,7 +4,8 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
-#include <deal.II/lac/vector.h>
+
+#include <flexmbd/base/field_vector.h>
 
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ namespace flexmbd
    * with w = 1/|G|, zeta = (X - X_J).e, eta = (X - X_J).e_h, e_h = e x n (n the face normal).
    * Linear functionals need no rotation parameters and hold for any large rotation; the face's
    * rotation angle about e is the angle of d_h projected on the plane normal to e.
+   *
+   * Every rank holds the whole attachment (its weights are summed over the ranks' faces);
+   * the functionals read the face's DoFs from a ghosted field (SolidModel::ghosted()).
    */
   class Attachment
   {
@@ -53,20 +57,20 @@ namespace flexmbd
                const Tensor<1, 3>          &inplane_direction = Tensor<1, 3>());
 
     Tensor<1, 3>
-    translation(const dealii::Vector<double> &u) const;
+    translation(const FieldVector &u) const;
     Tensor<1, 3>
-    axis_director(const dealii::Vector<double> &u) const;
+    axis_director(const FieldVector &u) const;
     Tensor<1, 3>
-    inplane_director(const dealii::Vector<double> &u) const;
+    inplane_director(const FieldVector &u) const;
     /** Rotation angle of the face about e, in (-pi, pi], 0 in the reference configuration. */
     double
-    angle(const dealii::Vector<double> &u) const;
+    angle(const FieldVector &u) const;
     /**
      * Gradient of angle() with respect to the in-plane director (a vector normal to e);
      * with @p hessian, also its second derivative (3 x 3).
      */
     Tensor<1, 3>
-    angle_gradient(const dealii::Vector<double> &u, Tensor<2, 3> *hessian = nullptr) const;
+    angle_gradient(const FieldVector &u, Tensor<2, 3> *hessian = nullptr) const;
 
     const std::string &
     name() const
@@ -122,9 +126,7 @@ namespace flexmbd
   private:
     /** offset + sum_i weight_i u_i e_(c_i): the common form of the three functionals. */
     Tensor<1, 3>
-    functional(const dealii::Vector<double> &u,
-               double Weight::    *weight,
-               const Tensor<1, 3> &offset) const;
+    functional(const FieldVector &u, double Weight::*weight, const Tensor<1, 3> &offset) const;
 
     std::string                attachment_name;
     dealii::Point<3>           centroid;

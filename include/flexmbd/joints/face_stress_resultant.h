@@ -3,8 +3,8 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
-#include <deal.II/lac/vector.h>
 
+#include <flexmbd/base/field_vector.h>
 #include <flexmbd/materials/material.h>
 
 #include <functional>
@@ -48,7 +48,7 @@ namespace flexmbd
 
     /** R and R_zeta at @p u; with @p derivatives, also d/du (keyed by DoF). */
     void
-    evaluate(const dealii::Vector<double>       &u,
+    evaluate(const FieldVector                  &u,
              Tensor<1, 3>                       &force,
              Tensor<1, 3>                       &moment,
              std::map<unsigned int, Derivative> *derivatives) const;

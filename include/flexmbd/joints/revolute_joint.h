@@ -1,8 +1,8 @@
 #pragma once
 
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/vector.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 
+#include <flexmbd/base/field_vector.h>
 #include <flexmbd/joints/attachment.h>
 #include <flexmbd/joints/face_stress_resultant.h>
 
@@ -50,14 +50,14 @@ namespace flexmbd
 
     /** The joint's potential: Pi(u) (penalty), -lambda(u).g(u) + Pi(u) (Nitsche). */
     double
-    energy(const dealii::Vector<double> &u) const;
+    energy(const FieldVector &u) const;
     /** f += dPi/du. */
     void
-    add_force(const dealii::Vector<double> &u, dealii::Vector<double> &f) const;
+    add_force(const FieldVector &u, FieldVector &f) const;
     /** A += c d2Pi/du2 (entries must be in A's sparsity: see dofs()). Nitsche: without the
      *  term g . d2lambda/du2, which vanishes with the violation. */
     void
-    add_tangent(const dealii::Vector<double> &u, double c, dealii::SparseMatrix<double> &A) const;
+    add_tangent(const FieldVector &u, double c, dealii::TrilinosWrappers::SparseMatrix &A) const;
     bool
     is_nitsche() const
     {
@@ -69,20 +69,20 @@ namespace flexmbd
 
     /** |g_t|: the translational violation (length). */
     double
-    gap(const dealii::Vector<double> &u) const;
+    gap(const FieldVector &u) const;
     /** The axis misalignment: the part of g_d normal to the axis (rad, for small values). */
     double
-    tilt(const dealii::Vector<double> &u) const;
+    tilt(const FieldVector &u) const;
     /** Force the joint applies to body a: -kappa g_t (force); body b gets the opposite. */
     Tensor<1, 3>
-    reaction_force(const dealii::Vector<double> &u) const;
+    reaction_force(const FieldVector &u) const;
     /** Magnitude of the moment that holds the axes aligned: kappa I_zeta times the normal
      *  part of g_d (force length). */
     double
-    reaction_moment(const dealii::Vector<double> &u) const;
+    reaction_moment(const FieldVector &u) const;
     /** Relative rotation angle about the axis, theta_a - theta_b, in (-pi, pi]. */
     double
-    relative_angle(const dealii::Vector<double> &u) const;
+    relative_angle(const FieldVector &u) const;
 
     const std::string &
     name() const
@@ -98,10 +98,10 @@ namespace flexmbd
       double                                       kappa;
     };
     double
-    value(const Row &row, const dealii::Vector<double> &u) const;
+    value(const Row &row, const FieldVector &u) const;
     /** Nitsche's multiplier estimates for the first six rows and, if asked, their gradients. */
     void
-    multipliers(const dealii::Vector<double>                &u,
+    multipliers(const FieldVector                           &u,
                 std::vector<double>                         &lambda,
                 std::vector<std::map<unsigned int, double>> *gradients) const;
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/vector.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 
+#include <flexmbd/base/field_vector.h>
 #include <flexmbd/joints/attachment.h>
 #include <flexmbd/loads/amplitude.h>
 
@@ -27,13 +27,13 @@ namespace flexmbd
 
     /** f += M A(t) dtheta/du. */
     void
-    add_force(double t, const dealii::Vector<double> &u, dealii::Vector<double> &f) const;
+    add_force(double t, const FieldVector &u, FieldVector &f) const;
     /** A += c d(-f)/du = -c M A(t) d2theta/du2. */
     void
-    add_tangent(double                        t,
-                const dealii::Vector<double> &u,
-                double                        c,
-                dealii::SparseMatrix<double> &A) const;
+    add_tangent(double                                  t,
+                const FieldVector                      &u,
+                double                                  c,
+                dealii::TrilinosWrappers::SparseMatrix &A) const;
     std::vector<unsigned int>
     dofs() const;
 

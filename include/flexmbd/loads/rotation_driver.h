@@ -1,8 +1,8 @@
 #pragma once
 
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/vector.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 
+#include <flexmbd/base/field_vector.h>
 #include <flexmbd/joints/attachment.h>
 #include <flexmbd/loads/amplitude.h>
 
@@ -35,15 +35,15 @@ namespace flexmbd
 
     /** The driving moment M_r on body a at (t, u) (force length). */
     double
-    moment(double t, const dealii::Vector<double> &u) const;
+    moment(double t, const FieldVector &u) const;
     void
-    add_force(double t, const dealii::Vector<double> &u, dealii::Vector<double> &f) const;
+    add_force(double t, const FieldVector &u, FieldVector &f) const;
     /** A += c d(-f)/du. */
     void
-    add_tangent(double                        t,
-                const dealii::Vector<double> &u,
-                double                        c,
-                dealii::SparseMatrix<double> &A) const;
+    add_tangent(double                                  t,
+                const FieldVector                      &u,
+                double                                  c,
+                dealii::TrilinosWrappers::SparseMatrix &A) const;
     std::vector<unsigned int>
     dofs() const;
     const std::string &
@@ -55,9 +55,9 @@ namespace flexmbd
   private:
     /** dtheta_rel/du as (dof, value) pairs; with @p hessian also the per-face Hessians. */
     std::vector<std::pair<unsigned int, double>>
-    angle_gradient(const dealii::Vector<double> &u) const;
+    angle_gradient(const FieldVector &u) const;
     double
-    error(double t, const dealii::Vector<double> &u) const;
+    error(double t, const FieldVector &u) const;
 
     std::string                       driver_name;
     std::shared_ptr<const Attachment> a, b;

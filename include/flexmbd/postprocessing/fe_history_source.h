@@ -29,7 +29,8 @@ namespace flexmbd
       Tensor<1, 3>                        X; ///< reference position
     };
 
-    FeHistorySource(std::vector<Probe>                                 probes,
+    FeHistorySource(const SolidModel                                  &model,
+                    std::vector<Probe>                                 probes,
                     std::vector<StressStation>                         stations,
                     std::vector<std::shared_ptr<const RevoluteJoint>>  joints,
                     std::vector<std::shared_ptr<const RotationDriver>> drivers);
@@ -38,6 +39,8 @@ namespace flexmbd
     void
     set_state(const IntegrationState &state, const EnergyAccount &energies);
 
+    void
+    begin_row() const override;
     double
     time() const override;
     EnergyAccount
@@ -53,13 +56,15 @@ namespace flexmbd
 
   private:
     Tensor<1, 3>
-    probe_value(const Probe &p, const dealii::Vector<double> &field) const;
+    probe_value(const Probe &p, const FieldVector &field) const;
 
+    const SolidModel &model;
     std::vector<Probe>                                 probes;
     std::vector<StressStation>                         stations;
     std::vector<std::shared_ptr<const RevoluteJoint>>  joints;
     std::vector<std::shared_ptr<const RotationDriver>> drivers;
     const IntegrationState                            *state          = nullptr;
     const EnergyAccount                               *energy_account = nullptr;
+    mutable FieldVector u, v; ///< the state's fields, ghosted (begin_row())
   };
 } // namespace flexmbd

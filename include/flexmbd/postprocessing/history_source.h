@@ -31,6 +31,13 @@ namespace flexmbd
 
     virtual ~HistorySource() = default;
 
+    /** Called once before the columns of a row are read (the FE source gathers the ghost
+     *  entries of its fields here, collectively). */
+    virtual void
+    begin_row() const
+    {
+    }
+
     virtual double
     time() const = 0;
     virtual EnergyAccount

@@ -49,7 +49,8 @@ namespace flexmbd
     append(const std::string &text);
 
     std::string   file;
-    int           fd = -1;
+    bool          writes = true; ///< rank 0 writes; the others count the bytes only
+    int           fd     = -1;
     std::size_t   n_columns;
     unsigned long bytes = 0;
   };

@@ -28,9 +28,9 @@ namespace flexmbd
                   double                  half_height,
                   unsigned int            samples_per_side);
 
-    /** Largest von Mises stress over the section. */
+    /** Largest von Mises stress over the section (@p u ghosted; collective). */
     double
-    von_mises(const dealii::Vector<double> &u) const;
+    von_mises(const FieldVector &u) const;
 
     /**
      * Small-strain stress shapes of @p fields at the samples: row k holds C0 : sym(grad f_k) at

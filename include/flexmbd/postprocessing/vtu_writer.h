@@ -1,7 +1,5 @@
 #pragma once
 
-#include <deal.II/lac/vector.h>
-
 #include <flexmbd/body/solid_model.h>
 
 #include <string>
@@ -17,6 +15,10 @@ namespace flexmbd
    * displacement vector (Warp By Vector shows the deformed shape), velocity, Cauchy stress,
    * von Mises and body id, and solution.pvd listing them with their times. The PVD record is
    * this object's state and is rewritten after every frame.
+   *
+   * On several MPI ranks each rank writes its own cells as BASE_NNNNN.rankRRRR.vtu (with a
+   * cell field "rank"), and rank 0 the parallel record BASE_NNNNN.pvtu that lists them; the
+   * PVD lists the .pvtu files, so ParaView opens one dataset either way.
    */
   class VtuWriter
   {
@@ -27,7 +29,7 @@ namespace flexmbd
               const std::string &base_name = "solution");
 
     void
-    write(double time, const dealii::Vector<double> &u, const dealii::Vector<double> &v);
+    write(double time, const FieldVector &u, const FieldVector &v);
 
     /** The frames written so far (their times). */
     void
@@ -43,9 +45,12 @@ namespace flexmbd
     }
 
   private:
-    /** BASE/BASE_NNNNN.vtu of frame @p index. */
+    /** BASE/BASE_NNNNN.vtu (one rank) or BASE/BASE_NNNNN.pvtu of frame @p index. */
     std::string
     frame_name(std::size_t index) const;
+    /** The file of frame @p index that rank @p piece_rank writes. */
+    std::string
+    piece_name(std::size_t index, unsigned int piece_rank) const;
     /** solution.pvd, written whole and renamed. */
     void
     write_pvd() const;
@@ -53,6 +58,7 @@ namespace flexmbd
     const SolidModel                           &model;
     std::string                                 directory;
     std::string                                 base;
+    unsigned int                                rank, n_ranks;
     std::vector<std::pair<double, std::string>> record;
   };
 } // namespace flexmbd

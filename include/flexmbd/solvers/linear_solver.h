@@ -2,18 +2,18 @@
 
 #include <deal.II/base/point.h>
 #include <deal.II/lac/sparse_direct.h>
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/vector.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <flexmbd/base/field_vector.h>
+#include <flexmbd/solvers/serial_matrix.h>
 
 #include <memory>
 #include <string>
 #include <vector>
 
 class Amesos_BaseSolver;
-class Epetra_Comm;
 class Epetra_CrsMatrix;
 class Epetra_LinearProblem;
-class Epetra_Map;
 class Epetra_MultiVector;
 class Epetra_Vector;
 
@@ -31,10 +31,11 @@ namespace flexmbd
    * six rigid-body modes as its near-null space. factorize() once per tangent, then solve()
    * as often as needed with the kept factors.
    *
-   * The Trilinos matrix is built once per sparsity pattern and only its values are copied
-   * for each new tangent; the direct solvers' analysis (a fill-reducing ordering from the
-   * structure alone) is done once per pattern too. The factors therefore depend on the
-   * current matrix alone, which a restarted run relies on.
+   * The matrix is the model's distributed Trilinos matrix (rows owned by the ranks); KLU
+   * factorizes it on one rank (Amesos gathers it), MUMPS and the AMG work distributed, UMFPACK
+   * runs on one rank only (through a serial copy). The direct solvers' analysis (a
+   * fill-reducing ordering from the structure alone) is done once per pattern. The factors
+   * therefore depend on the current matrix alone, which a restarted run relies on.
    */
   class LinearSolver
   {
@@ -56,8 +57,9 @@ namespace flexmbd
     is_iterative() const;
 
     /**
-     * The rigid-body modes for the AMG's near-null space: the location of each DoF's support
-     * point and its displacement component. Ignored by the direct solvers.
+     * The rigid-body modes for the AMG's near-null space: the location of each owned DoF's
+     * support point and its displacement component, in the order of the owned DoFs. Ignored
+     * by the direct solvers.
      */
     void
     set_rigid_body_modes(const std::vector<dealii::Point<3>> &location,
@@ -65,11 +67,11 @@ namespace flexmbd
 
     /** Factorize (direct) or build the preconditioner (AMG) for @p matrix. */
     void
-    factorize(const dealii::SparseMatrix<double> &matrix);
+    factorize(const dealii::TrilinosWrappers::SparseMatrix &matrix);
 
-    /** x = A^-1 b with the matrix last factorized. */
+    /** x = A^-1 b with the matrix last factorized (collective). */
     void
-    solve(dealii::Vector<double> &x, const dealii::Vector<double> &b);
+    solve(FieldVector &x, const FieldVector &b);
 
     unsigned int
     n_factorizations() const
@@ -121,38 +123,34 @@ namespace flexmbd
 
   private:
     void
-    factorize_matrix(const dealii::SparseMatrix<double> &A);
-    /** The Trilinos matrix and the map from deal.II's entries to its value array. */
+    factorize_matrix(const dealii::TrilinosWrappers::SparseMatrix &A);
+    /** A new pattern: the solvers and vectors that depend on it are rebuilt. */
     void
-    set_up_pattern(const dealii::SparsityPattern &pattern);
-    void
-    copy_values(const dealii::SparseMatrix<double> &A);
+    set_up_pattern(const dealii::TrilinosWrappers::SparseMatrix &A);
     void
     build_amg();
     void
-    solve_system(dealii::Vector<double> &x, const dealii::Vector<double> &b);
+    solve_system(FieldVector &x, const FieldVector &b);
     void
-    solve_iteratively(dealii::Vector<double> &x, const dealii::Vector<double> &b);
+    solve_iteratively(FieldVector &x, const FieldVector &b);
 
-    Parameters                          parameters;
-    const dealii::SparseMatrix<double> *matrix = nullptr;
-    dealii::SparseDirectUMFPACK         umfpack;
+    Parameters                                    parameters;
+    const dealii::TrilinosWrappers::SparseMatrix *matrix = nullptr;
+    dealii::SparseDirectUMFPACK                   umfpack;
+    std::unique_ptr<SerialMatrix>                 umfpack_copy; ///< UMFPACK's input, one rank
 
     // Trilinos objects, in the order they depend on each other (destroyed in reverse: the
     // solvers go before the matrix they still read).
-    std::unique_ptr<Epetra_Comm>                               comm;
-    std::unique_ptr<Epetra_Map>                                map;
-    std::unique_ptr<Epetra_CrsMatrix>                          trilinos_matrix;
+    const Epetra_CrsMatrix                                    *trilinos_matrix = nullptr;
     std::unique_ptr<Epetra_Vector>                             trilinos_x, trilinos_b;
     std::unique_ptr<Epetra_LinearProblem>                      problem;
     std::unique_ptr<Amesos_BaseSolver>                         direct;
     std::unique_ptr<Epetra_MultiVector>                        rigid_body_modes;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
 
-    const dealii::SparsityPattern *mapped_pattern = nullptr;
-    std::size_t                    mapped_entries = 0;
-    std::vector<unsigned int>      value_position; ///< deal.II entry -> Trilinos value
-    bool                           symbolic_done = false;
+    const Epetra_CrsMatrix *mapped_matrix  = nullptr;
+    long long               mapped_entries = 0;
+    bool                    symbolic_done  = false;
 
     std::vector<dealii::Point<3>> mode_location;
     std::vector<unsigned int>     mode_component;

@@ -2,6 +2,8 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <flexmbd/base/field_vector.h>
+
 #include <functional>
 #include <ostream>
 
@@ -37,16 +39,18 @@ namespace flexmbd
       failed
     };
 
-    /** What the caller provides for one solve. */
-    struct Problem
+    /** What the caller provides for one solve, over the caller's vector type (a serial
+     *  dealii::Vector for the multibody solver, a distributed FieldVector for the FE model). */
+    template <typename VectorType>
+    struct ProblemOver
     {
       /** Evaluate the residual at the current iterate (and assemble the tangent if asked);
        *  return the force scale the residual is measured against. */
-      std::function<double(dealii::Vector<double> &residual, bool assemble_tangent)> residual;
+      std::function<double(VectorType &residual, bool assemble_tangent)> residual;
       /** du = -K^-1 R with the tangent assembled by the last residual call. */
-      std::function<void(dealii::Vector<double> &du, const dealii::Vector<double> &residual)> solve;
+      std::function<void(VectorType &du, const VectorType &residual)> solve;
       /** u += du and whatever depends on it. */
-      std::function<void(const dealii::Vector<double> &du)> update;
+      std::function<void(const VectorType &du)> update;
       /** Size of the current increment, to normalize corrections. */
       std::function<double()> increment_norm;
       /** Corrections to make before convergence may be declared (1: a prescribed jump). */
@@ -57,14 +61,15 @@ namespace flexmbd
        * estimate). Called after each residual evaluation with the iteration number, the
        * residual and the last correction (zero at iteration 0).
        */
-      std::function<Verdict(unsigned int                  iteration,
-                            const dealii::Vector<double> &residual,
-                            const dealii::Vector<double> &correction)>
+      std::function<
+          Verdict(unsigned int iteration, const VectorType &residual, const VectorType &correction)>
           test;
       /** Modified Newton: renew a kept tangent when the residual contracts poorly. false: keep
        *  it for the whole solve (the caller renews it between solves). */
       bool renew_kept_tangent = true;
     };
+    using Problem      = ProblemOver<dealii::Vector<double>>;
+    using FieldProblem = ProblemOver<FieldVector>;
 
     struct Result
     {
@@ -77,11 +82,15 @@ namespace flexmbd
     NewtonSolver(const Parameters &parameters, std::ostream &out);
 
     /**
+     * @param layout       a vector of the problem's size and parallel layout (values unused)
      * @param have_tangent whether a factorized tangent valid for this problem's coefficients
      *                     already exists (modified Newton may start from it)
      */
+    template <typename VectorType>
     Result
-    solve(const Problem &problem, unsigned int n_dofs, bool have_tangent = false) const;
+    solve(const ProblemOver<VectorType> &problem,
+          const VectorType              &layout,
+          bool                           have_tangent = false) const;
 
   private:
     Parameters    parameters;

@@ -90,10 +90,10 @@ namespace flexmbd
 
   private:
     double
-    kinetic_energy(const Vector<double> &v) const;
+    kinetic_energy(const FieldVector &v) const;
     /** f_ext - f_int - f_d - f_bv */
     void
-    net_force(const SystemForces &f, Vector<double> &r) const;
+    net_force(const SystemForces &f, FieldVector &r) const;
 
     SecondOrderSystem        &system;
     std::ostream             &out;
@@ -103,11 +103,11 @@ namespace flexmbd
     FrequencyEstimate         estimate;
     double                    dt_critical   = 0.0;
     double                    damping_ratio = 0.0; ///< xi of the last estimate
-    Vector<double>            inverse_mass;
+    FieldVector               inverse_mass;
     SystemForces              forces_old, forces_new;
-    Vector<double>            reactions_old, reactions_new;
-    Vector<double>            v_half, net, u_new, v_new, a_new; ///< kept: no allocation per step
-    std::vector<unsigned int> prescribed;                       ///< indices of prescribed DoFs
+    FieldVector               reactions_old, reactions_new;
+    FieldVector               v_half, net, u_new, v_new, a_new; ///< kept: no allocation per step
+    std::vector<unsigned int> prescribed; ///< local indices of the owned prescribed DoFs
     Energies                  energy;
     double                    largest_energy = 0.0; ///< the guard's scale: E_0 and max |W_ext|
     double                    initial_total  = 0.0; ///< E_total at t_0 (the initial energy)

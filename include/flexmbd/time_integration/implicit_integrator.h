@@ -103,11 +103,11 @@ namespace flexmbd
 
   private:
     double
-    kinetic_energy(const Vector<double> &v) const;
+    kinetic_energy(const FieldVector &v) const;
 
     /** Reaction forces at prescribed DoFs: M a + f - f_ext there, zero elsewhere. */
     void
-    reactions(const Vector<double> &a, const SystemForces &f, Vector<double> &r) const;
+    reactions(const FieldVector &a, const SystemForces &f, FieldVector &r) const;
 
     SecondOrderSystem &system;
     NewtonSolver       newton;
@@ -119,14 +119,14 @@ namespace flexmbd
 
     SystemForces        forces_old;                          ///< forces at the last accepted state
     TangentCoefficients last_coefficients{-1.0, -1.0, -1.0}; ///< of the system's factorization
-    Vector<double>      reactions_old;
+    FieldVector         reactions_old;
     Energies            energy;
     /** Where the system's last tangent was formed: a kept tangent (modified Newton) depends
      *  on it, so a restart forms it again there. */
     struct TangentPoint
     {
-      double         time = 0.0;
-      Vector<double> u, v;
+      double      time = 0.0;
+      FieldVector u, v;
     } tangent_point;
   };
 } // namespace flexmbd

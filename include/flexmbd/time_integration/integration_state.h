@@ -1,16 +1,14 @@
 #pragma once
 
-#include <deal.II/lac/vector.h>
+#include <flexmbd/base/field_vector.h>
 
 namespace flexmbd
 {
-  using dealii::Vector;
-
   /** The state of a second-order system at one time. */
   struct IntegrationState
   {
-    double         time = 0.0;
-    Vector<double> u, v, a;
+    double      time = 0.0;
+    FieldVector u, v, a;
   };
 
   /**

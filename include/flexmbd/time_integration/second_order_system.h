@@ -1,28 +1,28 @@
 #pragma once
 
 #include <deal.II/base/exceptions.h>
-#include <deal.II/lac/vector.h>
+
+#include <flexmbd/base/field_vector.h>
 
 namespace flexmbd
 {
-  using dealii::Vector;
-
   /** The force vectors of a semi-discrete system M a + f_d(u, v) + f_int(u) = f_ext(t, u). */
   struct SystemForces
   {
-    Vector<double> internal;            ///< f_int(u), elastic
-    Vector<double> damping;             ///< f_d(u, v), Rayleigh (mass and stiffness parts)
-    Vector<double> external;            ///< f_ext(t, u)
-    Vector<double> bulk_viscosity;      ///< f_bv(u, v), explicit only (empty otherwise)
-    double         strain_energy = 0.0; ///< E_int
-    double         joint_energy  = 0.0; ///< E_joint, stored in joint penalties
+    FieldVector internal;            ///< f_int(u), elastic
+    FieldVector damping;             ///< f_d(u, v), Rayleigh (mass and stiffness parts)
+    FieldVector external;            ///< f_ext(t, u)
+    FieldVector bulk_viscosity;      ///< f_bv(u, v), explicit only (empty otherwise)
+    double      strain_energy = 0.0; ///< E_int
+    double      joint_energy  = 0.0; ///< E_joint, stored in joint penalties
 
+    /** Zeroed, with the layout of @p like. */
     void
-    reinit(unsigned int n)
+    reinit(const FieldVector &like)
     {
-      internal.reinit(n);
-      damping.reinit(n);
-      external.reinit(n);
+      internal.reinit(like);
+      damping.reinit(like);
+      external.reinit(like);
     }
   };
 
@@ -64,21 +64,25 @@ namespace flexmbd
     virtual unsigned int
     n_dofs() const = 0;
 
+    /** Size @p v for the system's fields (its parallel layout), zeroed. */
+    virtual void
+    initialize_vector(FieldVector &v) const = 0;
+
     /** Write the prescribed values at time @p t into @p u (other entries untouched). */
     virtual void
-    set_prescribed_values(double t, Vector<double> &u) const = 0;
+    set_prescribed_values(double t, FieldVector &u) const = 0;
 
     /** Zero the entries of @p r that belong to prescribed degrees of freedom. */
     virtual void
-    zero_prescribed_entries(Vector<double> &r) const = 0;
+    zero_prescribed_entries(FieldVector &r) const = 0;
 
-    /** Whether entry @p i is prescribed (for reaction work). */
+    /** Whether entry @p i (a global index this rank owns) is prescribed (for reaction work). */
     virtual bool
     is_prescribed(unsigned int i) const = 0;
 
     /** out = M in (consistent mass). */
     virtual void
-    mass_vmult(Vector<double> &out, const Vector<double> &in) const = 0;
+    mass_vmult(FieldVector &out, const FieldVector &in) const = 0;
 
     /**
      * Evaluate the forces at (t, u, v); with @p tangent given, also assemble
@@ -86,8 +90,8 @@ namespace flexmbd
      */
     virtual void
     evaluate(double                     t,
-             const Vector<double>      &u,
-             const Vector<double>      &v,
+             const FieldVector         &u,
+             const FieldVector         &v,
              SystemForces              &forces,
              const TangentCoefficients *tangent) = 0;
 
@@ -98,30 +102,27 @@ namespace flexmbd
      * kept, and their coupling to the free DoFs is moved to the right-hand side.
      */
     virtual void
-    solve_tangent(Vector<double> &x, const Vector<double> &b) = 0;
+    solve_tangent(FieldVector &x, const FieldVector &b) = 0;
 
     /** The diagonal (lumped) mass, for explicit integration. */
-    virtual const Vector<double> &
+    virtual const FieldVector &
     lumped_mass() const
     {
       AssertThrow(false, dealii::ExcMessage("this system has no lumped mass"));
-      static const Vector<double> none;
+      static const FieldVector none;
       return none;
     }
 
     /** The forces of an explicit step at (t, u, v), bulk viscosity included; no tangent. */
     virtual void
-    evaluate_explicit(double                t,
-                      const Vector<double> &u,
-                      const Vector<double> &v,
-                      SystemForces         &forces)
+    evaluate_explicit(double t, const FieldVector &u, const FieldVector &v, SystemForces &forces)
     {
       evaluate(t, u, v, forces, nullptr);
     }
 
     /** The largest frequency at (t, u); @p global false: the element estimate only (cheap). */
     virtual FrequencyEstimate
-    estimate_frequencies(double /*t*/, const Vector<double> & /*u*/, bool /*global*/)
+    estimate_frequencies(double /*t*/, const FieldVector & /*u*/, bool /*global*/)
     {
       AssertThrow(false, dealii::ExcMessage("this system has no frequency estimate"));
       return {};

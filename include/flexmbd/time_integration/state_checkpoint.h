@@ -18,7 +18,7 @@ namespace flexmbd
     load(const Checkpoint  &c,
          const std::string &prefix,
          IntegrationState  &state,
-         unsigned int       n_dofs);
+         const FieldVector &layout);
 
     void
     save(Checkpoint &c, const std::string &prefix, const EnergyAccount &energy);
@@ -28,6 +28,9 @@ namespace flexmbd
     void
     save(Checkpoint &c, const std::string &prefix, const SystemForces &forces);
     void
-    load(const Checkpoint &c, const std::string &prefix, SystemForces &forces);
+    load(const Checkpoint  &c,
+         const std::string &prefix,
+         SystemForces      &forces,
+         const FieldVector &layout);
   } // namespace state_checkpoint
 } // namespace flexmbd
