@@ -1,4 +1,24 @@
+# MPI launcher for the tests that run on several ranks: deal.II's, else the first on the PATH.
+# Open MPI refuses to run as root (CI does) unless told it may; --oversubscribe lets a test
+# have more ranks than the machine has cores.
+if(DEAL_II_MPIEXEC)
+  set(FLEXMBD_MPIEXEC_DEFAULT ${DEAL_II_MPIEXEC})
+else()
+  find_program(FLEXMBD_MPIEXEC_DEFAULT NAMES mpiexec mpirun)
+endif()
+set(MPIEXEC_EXECUTABLE ${FLEXMBD_MPIEXEC_DEFAULT} CACHE FILEPATH "MPI launcher of the mpi_ tests")
+if(DEAL_II_MPIEXEC_NUMPROC_FLAG)
+  set(FLEXMBD_MPIEXEC_NUMPROC_FLAG ${DEAL_II_MPIEXEC_NUMPROC_FLAG})
+else()
+  set(FLEXMBD_MPIEXEC_NUMPROC_FLAG -n)
+endif()
+set(FLEXMBD_MPI_TEST_RANKS 2 CACHE STRING "Ranks of the mpi_ unit tests")
+set(FLEXMBD_MPIEXEC_PREFLAGS --oversubscribe CACHE STRING "Launcher flags of the mpi_ tests")
+set(FLEXMBD_MPI_TEST_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                                 OPENBLAS_NUM_THREADS=1)
+
 # Unit tests: one executable per file in unit/, each returns non-zero when a check fails.
+# Files named mpi_*.cc run on FLEXMBD_MPI_TEST_RANKS ranks (mpiexec -n 2 test_mpi_X).
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cc)
 foreach(source ${UNIT_TESTS})
   get_filename_component(name ${source} NAME_WE)
@@ -7,7 +27,19 @@ foreach(source ${UNIT_TESTS})
   target_compile_definitions(test_${name} PRIVATE FLEXMBD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(test_${name} flexmbd_lib)
   deal_ii_setup_target(test_${name})
-  add_test(NAME unit/${name} COMMAND test_${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  if(name MATCHES "^mpi_")
+    if(NOT MPIEXEC_EXECUTABLE)
+      message(FATAL_ERROR "unit/${name} needs an MPI launcher: set MPIEXEC_EXECUTABLE")
+    endif()
+    add_test(NAME unit/${name}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${FLEXMBD_MPIEXEC_NUMPROC_FLAG} ${FLEXMBD_MPI_TEST_RANKS}
+                     ${FLEXMBD_MPIEXEC_PREFLAGS} $<TARGET_FILE:test_${name}>
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(unit/${name} PROPERTIES PROCESSORS ${FLEXMBD_MPI_TEST_RANKS}
+                         ENVIRONMENT "${FLEXMBD_MPI_TEST_ENVIRONMENT}" TIMEOUT 600)
+  else()
+    add_test(NAME unit/${name} COMMAND test_${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
 endforeach()
 
 set(PYTHON /usr/bin/python3)

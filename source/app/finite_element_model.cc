@@ -4,11 +4,13 @@
 
 #include <flexmbd/app/finite_element_model.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/base/text.h>
 #include <flexmbd/loads/function_amplitude.h>
 #include <flexmbd/materials/neo_hooke.h>
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 #include <flexmbd/mesh/gmsh_mesher.h>
+#include <flexmbd/mesh/mesh_partition.h>
 
 #include <cmath>
 #include <filesystem>
@@ -104,45 +106,62 @@ namespace flexmbd
   {
     const std::string where = prm.file() + ": Mesh";
     msh_file                = mesh_parameters.mesh_file;
-    if (msh_file.empty())
+    // gmsh, the output folder and the checks of the .msh happen once, on rank 0; the others
+    // wait for the file's name (and get rank 0's input error, if any, as their own).
+    run_on_rank_zero(communicator, [&]() {
+      if (msh_file.empty())
+        {
+          const std::string &geo = mesh_parameters.geometry_file;
+          check_input(std::filesystem::exists(geo),
+                      where + "/Geometry file: '" + geo + "' does not exist");
+          // Generated meshes are outputs: they go to the output folder, not the source tree.
+          create_output_folder(prm.file(), output.directory, output.directory + "/meshes");
+          try
+            {
+              msh_file = GmshMesher::mesh(
+                  geo, mesh_parameters.geometry_parameters, output.directory + "/meshes");
+            }
+          catch (const InputError &e)
+            {
+              throw InputError(where + "/Geometry file: " + e.what());
+            }
+        }
+      check_input(std::filesystem::exists(msh_file),
+                  where + "/Mesh file: '" + msh_file + "' does not exist");
+      names = std::make_unique<PhysicalNames>(msh_file);
+      // gmsh writes only the elements of physical groups: without a volume group there are
+      // no hexahedra, and deal.II's reader would fail with no hint of why.
+      check_input(!names->names(3).empty(),
+                  where + (mesh_parameters.mesh_file.empty() ? "/Geometry file" : "/Mesh file") +
+                      ": mesh '" + msh_file +
+                      "' has no volume physical group (it has: " + names->listing() +
+                      "); every body needs one, e.g. 'Physical Volume(\"NAME\") = {...};' in "
+                      "the .geo");
+    });
+    if (is_distributed(communicator))
       {
-        const std::string &geo = mesh_parameters.geometry_file;
-        check_input(std::filesystem::exists(geo),
-                    where + "/Geometry file: '" + geo + "' does not exist");
-        // Generated meshes are outputs: they go to the output folder, not the source tree.
-        create_output_folder(prm.file(), output.directory, output.directory + "/meshes");
-        try
-          {
-            msh_file = GmshMesher::mesh(
-                geo, mesh_parameters.geometry_parameters, output.directory + "/meshes");
-          }
-        catch (const InputError &e)
-          {
-            throw InputError(where + "/Geometry file: " + e.what());
-          }
+        msh_file = Utilities::MPI::broadcast(communicator, msh_file, 0);
+        if (!names)
+          names = std::make_unique<PhysicalNames>(msh_file);
       }
-    check_input(std::filesystem::exists(msh_file),
-                where + "/Mesh file: '" + msh_file + "' does not exist");
-    names = std::make_unique<PhysicalNames>(msh_file);
-    // gmsh writes only the elements of physical groups: without a volume group there are no
-    // hexahedra, and deal.II's reader would fail with no hint of why.
-    check_input(
-        !names->names(3).empty(),
-        where + (mesh_parameters.mesh_file.empty() ? "/Geometry file" : "/Mesh file") + ": mesh '" +
-            msh_file + "' has no volume physical group (it has: " + names->listing() +
-            "); every body needs one, e.g. 'Physical Volume(\"NAME\") = {...};' in the .geo");
-    GridIn<3> grid_in;
-    grid_in.attach_triangulation(mesh);
-    std::ifstream in(msh_file);
-    try
-      {
-        grid_in.read_msh(in);
-      }
-    catch (const std::exception &e)
-      {
-        throw InputError(where + ": cannot read mesh '" + msh_file +
-                         "' (an ASCII msh 4.1 or 2.2 of linear hexahedra is needed)");
-      }
+
+    // The serial mesh is read on rank 0 only; several ranks get their parts of it.
+    mesh = MeshPartition::create(
+        [&](Triangulation<3> &serial) {
+          GridIn<3> grid_in;
+          grid_in.attach_triangulation(serial);
+          std::ifstream in(msh_file);
+          try
+            {
+              grid_in.read_msh(in);
+            }
+          catch (const std::exception &e)
+            {
+              throw InputError(where + ": cannot read mesh '" + msh_file +
+                               "' (an ASCII msh 4.1 or 2.2 of linear hexahedra is needed)");
+            }
+        },
+        communicator);
   }
 
   std::shared_ptr<const Amplitude>
@@ -232,7 +251,7 @@ namespace flexmbd
                   file + ": Bodies: the mesh's volume group '" + group +
                       "' belongs to no body (list it in Bodies)");
 
-    solid_model = std::make_unique<SolidModel>(mesh,
+    solid_model = std::make_unique<SolidModel>(*mesh,
                                                solid_bodies,
                                                discretization.degree,
                                                discretization.formulation,
@@ -418,7 +437,7 @@ namespace flexmbd
   FiniteElementModel::print_summary(std::ostream &out) const
   {
     out << "flexmbd " << FLEXMBD_VERSION << ": " << prm.file() << '\n'
-        << "  mesh        " << msh_file << " (" << mesh.n_active_cells() << " hexahedra)\n"
+        << "  mesh        " << msh_file << " (" << mesh->n_global_active_cells() << " hexahedra)\n"
         << "  elements    FE_Q(" << solid_model->degree() << ")^3, "
         << to_string(solid_model->kinematic_formulation()) << '\n'
         << "  DoFs        " << solid_model->n_dofs() << '\n';
@@ -462,8 +481,10 @@ namespace flexmbd
   const std::string &
   FiniteElementModel::open_output_directory() const
   {
-    create_output_folder(prm.file(), output.directory, output.directory);
-    prm.write_effective(output.directory + "/parameters.prm");
+    run_on_rank_zero(communicator, [this]() {
+      create_output_folder(prm.file(), output.directory, output.directory);
+      prm.write_effective(output.directory + "/parameters.prm");
+    });
     return output.directory;
   }
 

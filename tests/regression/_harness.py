@@ -1,6 +1,7 @@
 """Shared helpers for regression tests: run flexmbd on an input with overrides, read its
 history, and check numbers, printing every compared quantity."""
 import os
+import shutil
 import subprocess
 import sys
 
@@ -16,14 +17,33 @@ def prm(name):
     return os.path.join(SOURCE, 'prm', name)
 
 
-def run(input_file, output_dir, sets=(), with_output=False):
+# Open MPI refuses to start as root (as CI runs) unless these are set.
+MPI_ENVIRONMENT = {'OMPI_ALLOW_RUN_AS_ROOT': '1', 'OMPI_ALLOW_RUN_AS_ROOT_CONFIRM': '1'}
+
+
+def mpi_prefix(ranks):
+    """The command words that start a program on RANKS MPI ranks, to put before it:
+    mpiexec -n RANKS --oversubscribe (FLEXMBD_MPIEXEC names another launcher). Run it with
+    MPI_ENVIRONMENT added to the environment."""
+    launcher = (os.environ.get('FLEXMBD_MPIEXEC') or shutil.which('mpiexec')
+                or shutil.which('mpirun'))
+    if not launcher:
+        raise SystemExit('no MPI launcher (mpiexec) found; set FLEXMBD_MPIEXEC')
+    return [launcher, '-n', str(ranks), '--oversubscribe']
+
+
+def run(input_file, output_dir, sets=(), with_output=False, ranks=1):
     """Run a model into regression_output/OUTPUT_DIR (under the working directory, build/tests
-    under ctest); return its history columns (and its screen output if asked)."""
+    under ctest), on RANKS MPI ranks if more than one; return its history columns (and its
+    screen output if asked)."""
     output_dir = os.path.join(os.getcwd(), 'regression_output', output_dir)
     cmd = [FLEXMBD, 'run', input_file, '--set', 'Output directory=' + output_dir]
     for s in sets:
         cmd += ['--set', s]
     env = dict(os.environ, OPENBLAS_NUM_THREADS='1')
+    if ranks > 1:
+        cmd = mpi_prefix(ranks) + cmd
+        env.update(MPI_ENVIRONMENT)
     p = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if p.returncode != 0:
         print(p.stdout[-3000:], p.stderr[-3000:])

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/grid/tria.h>
 
 #include <flexmbd/app/model_components.h>
@@ -84,10 +85,18 @@ namespace flexmbd
     {
       return *solid_model;
     }
+    /** The mesh: the serial triangulation on one rank, this rank's part of a
+     *  parallel::fullydistributed::Triangulation on several (MeshPartition). */
     const dealii::Triangulation<3> &
     triangulation() const
     {
-      return mesh;
+      return *mesh;
+    }
+    /** The ranks the model is distributed over. */
+    MPI_Comm
+    mpi_communicator() const
+    {
+      return communicator;
     }
     const std::string &
     mesh_file() const
@@ -165,6 +174,7 @@ namespace flexmbd
     add_face_moment(const LoadParameters &load);
 
     const ModelInput                                       &prm;
+    MPI_Comm                                                communicator = MPI_COMM_WORLD;
     MeshParameters                                          mesh_parameters;
     DiscretizationParameters                                discretization;
     LinearSolverParameters                                  linear_solver;
@@ -172,7 +182,7 @@ namespace flexmbd
     ModelComponents                                         parts;
     OutputParameters                                        output;
     std::string                                             msh_file;
-    dealii::Triangulation<3>                                mesh;
+    std::unique_ptr<dealii::Triangulation<3>>               mesh;
     std::unique_ptr<PhysicalNames>                          names;
     std::map<std::string, std::shared_ptr<const Amplitude>> amplitudes;
     std::vector<std::pair<std::string, material_id>>        bodies;
