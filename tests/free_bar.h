@@ -22,6 +22,7 @@ namespace test
     std::shared_ptr<flexmbd::StVenantKirchhoff> material;
     std::unique_ptr<flexmbd::SolidModel>        model;
     std::shared_ptr<flexmbd::Attachment>        face_A, face_B;
+    std::unique_ptr<flexmbd::SerialMatrix>      stiffness; ///< K at u = 0, serial
     const dealii::SparseMatrix<double>         *K = nullptr;
 
     FreeBar()
@@ -44,11 +45,12 @@ namespace test
       face_A                         = model->make_attachment("A", 0, z);
       face_B                         = model->make_attachment("B", 1, z);
       const unsigned int           n = model->n_dofs();
-      dealii::Vector<double>       u(n), v(n);
+      flexmbd::FieldVector         u(n), v(n);
       flexmbd::SystemForces        forces;
       flexmbd::TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
       model->evaluate(0.0, u, v, forces, &stiffness_only);
-      K = &model->last_tangent();
+      stiffness = std::make_unique<flexmbd::SerialMatrix>(model->last_tangent());
+      K         = &stiffness->matrix();
     }
   };
 } // namespace test

@@ -1,5 +1,6 @@
 #include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/root_process.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -236,22 +237,12 @@ namespace flexmbd
   std::string
   Checkpoint::write(const std::string &directory, const unsigned long sequence) const
   {
-    // Rank 0 writes; its outcome is broadcast, so every rank returns or throws alike.
-    std::string file, failure;
-    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-      try
-        {
-          file = write_file(directory, sequence);
-        }
-      catch (const SolverError &e)
-        {
-          failure = e.what();
-        }
-    file    = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, file);
-    failure = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, failure);
-    if (!failure.empty())
-      throw SolverError(failure);
-    return file;
+    // Rank 0 writes; a failure there is thrown on every rank.
+    std::string file;
+    if (!is_distributed(MPI_COMM_WORLD))
+      return write_file(directory, sequence);
+    run_on_rank_zero(MPI_COMM_WORLD, [&]() { file = write_file(directory, sequence); });
+    return dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, file);
   }
 
   std::string

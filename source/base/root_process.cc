@@ -66,4 +66,11 @@ namespace flexmbd
           break;
       }
   }
+
+  bool
+  is_root_process(const MPI_Comm comm)
+  {
+    return !dealii::Utilities::MPI::job_supports_mpi() ||
+           dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+  }
 } // namespace flexmbd

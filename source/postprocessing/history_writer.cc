@@ -1,6 +1,5 @@
-#include <deal.II/base/mpi.h>
-
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/postprocessing/history_writer.h>
 
 #include <cerrno>
@@ -18,7 +17,7 @@ namespace flexmbd
                                const std::vector<std::string> &provenance,
                                const std::vector<std::string> &columns)
       : file(file)
-      , writes(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      , writes(is_root_process(MPI_COMM_WORLD))
       , fd(writes ? ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644) : -1)
       , n_columns(columns.size())
   {
@@ -36,7 +35,7 @@ namespace flexmbd
                                const std::string  &note,
                                const std::size_t   n_columns)
       : file(file)
-      , writes(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      , writes(is_root_process(MPI_COMM_WORLD))
       , fd(writes ? ::open(file.c_str(), O_WRONLY) : -1)
       , n_columns(n_columns)
   {

@@ -2,6 +2,7 @@
 #include <deal.II/numerics/data_postprocessor.h>
 
 #include <flexmbd/base/checkpoint.h>
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/postprocessing/vtu_writer.h>
 
 #include <filesystem>
@@ -77,12 +78,17 @@ namespace flexmbd
       : model(model)
       , directory(output_directory)
       , base(base_name)
-      , rank(Utilities::MPI::this_mpi_process(model.communicator()))
-      , n_ranks(Utilities::MPI::n_mpi_processes(model.communicator()))
+      , rank(is_root_process(model.communicator()) ? 0 :
+                                                      Utilities::MPI::this_mpi_process(
+                                                          model.communicator()))
+      , n_ranks(is_distributed(model.communicator()) ?
+                    Utilities::MPI::n_mpi_processes(model.communicator()) :
+                    1)
   {
     if (rank == 0)
       std::filesystem::create_directories(directory + "/" + base);
-    MPI_Barrier(model.communicator());
+    if (n_ranks > 1)
+      MPI_Barrier(model.communicator());
   }
 
   void

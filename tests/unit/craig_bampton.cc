@@ -155,7 +155,7 @@ main(int argc, char **argv)
     for (unsigned int p = 0; p < samples.size(); ++p)
       {
         const SymmetricTensor<2, 3> sigma =
-            C0 * symmetrize(samples[p].gradient(rom.basis_vector(k)));
+            C0 * symmetrize(samples[p].gradient(serial_field(rom.basis_vector(k))));
         const double c[6] = {
             sigma[0][0], sigma[1][1], sigma[2][2], sigma[0][1], sigma[0][2], sigma[1][2]};
         for (unsigned int i = 0; i < 6; ++i)

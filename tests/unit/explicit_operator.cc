@@ -38,9 +38,9 @@ namespace
   }
 
   double
-  max_difference(const Vector<double> &a, const Vector<double> &b)
+  max_difference(const FieldVector &a, const FieldVector &b)
   {
-    Vector<double> d(a);
+    FieldVector d(a);
     d -= b;
     return d.linfty_norm();
   }
@@ -60,7 +60,7 @@ main(int argc, char **argv)
       SolidModel model(
           tria, {{"BLOCK", 1, material}}, degree, Formulation::total_lagrangian, {}, {});
       model.setup();
-      const Vector<double> &m      = model.lumped_mass();
+      const FieldVector &m      = model.lumped_mass();
       double                x_mass = 0.0;
       for (unsigned int i = 0; i < m.size(); ++i)
         x_mass += m[i];
@@ -84,7 +84,7 @@ main(int argc, char **argv)
         SolidModel model(tria, {{"BLOCK", 1, material}}, degree, formulation, damping, {});
         model.setup();
         model.setup_explicit({0.0, 0.0});
-        Vector<double> u(model.n_dofs()), v(model.n_dofs());
+        FieldVector u(model.n_dofs()), v(model.n_dofs());
         VectorTools::interpolate(model.dof_handler(), test::LargeMotion(), u);
         VectorTools::interpolate(model.dof_handler(), test::SomeVelocity(), v);
         SystemForces assembled, swept;
@@ -110,7 +110,7 @@ main(int argc, char **argv)
       model.setup();
       const double b1 = 0.06, b2 = 1.2;
       model.setup_explicit({b1, b2});
-      Vector<double> u(model.n_dofs()), v(model.n_dofs());
+      FieldVector u(model.n_dofs()), v(model.n_dofs());
       // v = (rate / 3) X: tr(grad v) = rate everywhere.
       class Dilatation : public Function<3>
       {
@@ -149,10 +149,10 @@ main(int argc, char **argv)
     SolidModel model(tria, {{"BAR", 1, material}}, 2, Formulation::total_lagrangian, {}, {});
     model.setup();
     model.setup_explicit({0.0, 0.0});
-    const Vector<double>     u(model.n_dofs());
+    const FieldVector     u(model.n_dofs());
     const FrequencyEstimate  estimate = model.estimate_frequencies(0.0, u, true);
     const auto              &K        = model.last_tangent();
-    const Vector<double>    &m        = model.lumped_mass();
+    const FieldVector    &m        = model.lumped_mass();
     const unsigned int       n        = model.n_dofs();
     LAPACKFullMatrix<double> A(n, n);
     for (unsigned int i = 0; i < n; ++i)

@@ -123,10 +123,11 @@ main(int argc, char **argv)
       SaddlePointSolver(K0, held, none).solve(load, Vector<double>(6), u);
     SystemForces        forces;
     TangentCoefficients stiffness_only{0.0, 0.0, 1.0};
-    model.evaluate(0.0, u, v, forces, &stiffness_only);
+    model.evaluate(0.0, serial_field(u), serial_field(v), forces, &stiffness_only);
     ModalAnalysis::Parameters mp;
     mp.n_modes = 4;
-    const ModalAnalysis modes(model.last_tangent(), M, none, mp, held);
+    const SerialMatrix  K(model.last_tangent());
+    const ModalAnalysis modes(K.matrix(), M, none, mp, held);
     return std::vector<double>{modes.eigenvalue(0), modes.eigenvalue(1)};
   };
   const auto frequencies_rom = [&](const std::vector<double> &s) {

@@ -114,9 +114,9 @@ namespace
     for (unsigned int i = 0; i < model.n_dofs(); ++i)
       if (!model.is_prescribed(i))
         ++free_dofs;
-    Vector<double> u_exact(model.n_dofs());
+    FieldVector u_exact(model.n_dofs());
     VectorTools::interpolate(model.reference_mapping(), model.dof_handler(), exact, u_exact);
-    Vector<double> diff(state.u);
+    FieldVector diff(state.u);
     diff -= u_exact;
     const double error = diff.linfty_norm() / u_exact.linfty_norm();
     std::cout << "  " << free_dofs << " free DoFs of " << model.n_dofs() << '\n';

@@ -37,9 +37,9 @@ namespace
   }
 
   double
-  relative_difference(const Vector<double> &a, const Vector<double> &b)
+  relative_difference(const FieldVector &a, const FieldVector &b)
   {
-    Vector<double> d(a);
+    FieldVector d(a);
     d -= b;
     return d.linfty_norm() / b.linfty_norm();
   }
@@ -64,7 +64,7 @@ main(int argc, char **argv)
           SolidModel model(tria, {{"BLOCK", 1, material}}, degree, formulation, {}, {});
           model.setup();
           const unsigned int n = model.n_dofs();
-          Vector<double>     u(n), v(n), w(n);
+          FieldVector     u(n), v(n), w(n);
           VectorTools::interpolate(model.dof_handler(), test::LargeMotion(), u);
           std::mt19937                           random(7);
           std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -74,16 +74,16 @@ main(int argc, char **argv)
           SystemForces              f, f_plus, f_minus;
           const TangentCoefficients stiffness{0.0, 0.0, 1.0};
           model.evaluate(0.0, u, v, f, &stiffness);
-          Vector<double> Kw(n);
+          FieldVector Kw(n);
           model.last_tangent().vmult(Kw, w);
 
           const double   h = 1e-5 * u.linfty_norm();
-          Vector<double> u_plus(u), u_minus(u);
+          FieldVector u_plus(u), u_minus(u);
           u_plus.add(h, w);
           u_minus.add(-h, w);
           model.evaluate(0.0, u_plus, v, f_plus, nullptr);
           model.evaluate(0.0, u_minus, v, f_minus, nullptr);
-          Vector<double> difference(f_plus.internal);
+          FieldVector difference(f_plus.internal);
           difference -= f_minus.internal;
           difference /= 2.0 * h;
           test::check_below(
@@ -121,7 +121,7 @@ main(int argc, char **argv)
         assembled_model.setup();
         swept_model.setup();
         swept_model.setup_residual_sweep();
-        Vector<double> u(assembled_model.n_dofs()), v(assembled_model.n_dofs());
+        FieldVector u(assembled_model.n_dofs()), v(assembled_model.n_dofs());
         VectorTools::interpolate(assembled_model.dof_handler(), test::LargeMotion(), u);
         VectorTools::interpolate(assembled_model.dof_handler(), test::SomeVelocity(), v);
         SystemForces assembled, swept;

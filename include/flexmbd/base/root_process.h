@@ -10,6 +10,11 @@ namespace flexmbd
   bool
   is_distributed(MPI_Comm comm);
 
+  /** Whether this process is rank 0 of @p comm (true when MPI is not initialized): the one
+   *  that writes the run's shared files. */
+  bool
+  is_root_process(MPI_Comm comm);
+
   /**
    * Run @p work on rank 0 of @p comm only, the other ranks waiting until it is done: for what
    * must happen once per run (gmsh, creating folders, reading the serial mesh). An exception
