@@ -1,4 +1,5 @@
 #include <flexmbd/app/analysis_registry.h>
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/app/frequency_analysis.h>
 #include <flexmbd/app/multibody_analysis.h>
 #include <flexmbd/app/reduction_analysis.h>
@@ -51,6 +52,11 @@ namespace flexmbd
   create_analysis(const ModelInput &input, std::ostream &out)
   {
     const std::string name = input.get("Analysis");
+    // The reductions and the multibody solver are small and serial (doc/parallel.md).
+    check_input(name == "Transient" || !is_distributed(MPI_COMM_WORLD),
+                input.file() + ": Analysis: a " + name +
+                    " analysis runs on one MPI rank; only Transient runs are distributed (run "
+                    "it without mpirun, or with -np 1)");
     for (const auto &type : analysis_types())
       if (type.name == name)
         return type.create(input, out);

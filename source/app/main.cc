@@ -5,6 +5,7 @@
 #include <flexmbd/app/model_input.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/interruption.h>
+#include <flexmbd/base/root_process.h>
 
 #include <iostream>
 #include <string>
@@ -24,8 +25,8 @@ namespace
 int
 main(int argc, char **argv)
 {
-  // Trilinos needs MPI initialized; flexmbd runs one process, assembling on all cores
-  // (DEAL_II_NUM_THREADS limits the threads).
+  // One process, or several under mpirun (doc/parallel.md); each assembles on its share of
+  // the cores (deal.II divides them among the ranks of a node; DEAL_II_NUM_THREADS limits).
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, dealii::numbers::invalid_unsigned_int);
   std::vector<std::string>                 args(argv + 1, argv + argc);
   if (args.empty())
@@ -62,6 +63,19 @@ main(int argc, char **argv)
         usage(std::cerr);
         return 2;
       }
+  // Under MPI, rank 0 speaks for the run; an error is printed by the rank that meets it, and
+  // ends every rank (MPI_Abort), since the others may be waiting for it.
+  const bool distributed = flexmbd::is_distributed(MPI_COMM_WORLD);
+  if (!flexmbd::is_root_process(MPI_COMM_WORLD))
+    std::cout.setstate(std::ios::badbit);
+  const auto fail = [&](const int code) {
+    if (distributed)
+      {
+        std::cerr.flush();
+        MPI_Abort(MPI_COMM_WORLD, code);
+      }
+    return code;
+  };
   try
     {
       const flexmbd::ModelInput input(file, overrides);
@@ -74,22 +88,22 @@ main(int argc, char **argv)
   catch (const flexmbd::InputError &e)
     {
       std::cerr << "flexmbd: input error: " << e.what() << '\n';
-      return 2;
+      return fail(2);
     }
   catch (const flexmbd::Interrupted &e)
     {
       // The shell's convention: 128 + the signal (130 for SIGINT, 143 for SIGTERM).
       std::cerr << "flexmbd: " << e.what() << '\n';
-      return 128 + e.signal;
+      return fail(128 + e.signal);
     }
   catch (const flexmbd::SolverError &e)
     {
       std::cerr << "flexmbd: solver error: " << e.what() << '\n';
-      return 3;
+      return fail(3);
     }
   catch (const std::exception &e)
     {
       std::cerr << "flexmbd: error: " << e.what() << '\n';
-      return 4;
+      return fail(4);
     }
 }

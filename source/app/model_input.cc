@@ -3,6 +3,7 @@
 #include <flexmbd/app/analysis_registry.h>
 #include <flexmbd/app/model_components.h>
 #include <flexmbd/app/model_input.h>
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/app/parameters/discretization_parameters.h>
 #include <flexmbd/app/parameters/initial_conditions_parameters.h>
 #include <flexmbd/app/parameters/linear_solver_parameters.h>
@@ -331,6 +332,8 @@ namespace flexmbd
   void
   ModelInput::write_effective(const std::string &file) const
   {
+    if (!is_root_process(MPI_COMM_WORLD))
+      return;
     std::ofstream out(file);
     prm.print_parameters(out, ParameterHandler::PRM);
   }

@@ -1,4 +1,5 @@
 #include <flexmbd/base/interruption.h>
+#include <flexmbd/base/root_process.h>
 
 #include <csignal>
 
@@ -45,6 +46,10 @@ namespace flexmbd
   int
   InterruptionGuard::pending()
   {
+    // mpirun passes a signal to every rank, at slightly different times: the ranks agree on
+    // it (collectively), so they all stop at the same increment.
+    if (is_distributed(MPI_COMM_WORLD))
+      return dealii::Utilities::MPI::max(static_cast<int>(received), MPI_COMM_WORLD);
     return received;
   }
 

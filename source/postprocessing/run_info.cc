@@ -1,4 +1,5 @@
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/postprocessing/run_info.h>
 
 #include <filesystem>
@@ -59,6 +60,8 @@ namespace flexmbd
   void
   RunInfo::write(const std::string &status, const std::string &reason) const
   {
+    if (!is_root_process(MPI_COMM_WORLD))
+      return; // one file per run, rank 0's
     const std::string temporary = file + ".tmp";
     {
       std::ofstream out(temporary);
