@@ -1,7 +1,11 @@
+#include <deal.II/base/utilities.h>
+
 #include <flexmbd/app/history_input.h>
 #include <flexmbd/app/transient_analysis.h>
+#include <flexmbd/base/communication_clock.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/interruption.h>
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/base/text.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/time_integration/explicit_stepper.h>
@@ -302,8 +306,45 @@ namespace flexmbd
     info.set("cpu_seconds", double(std::clock() - cpu_start) / CLOCKS_PER_SEC);
     info.set("assembly_seconds", solid.assembly_seconds);
     info.set("solver_seconds", solid.solver_seconds);
+    record_ranks(info);
     info.write("completed");
     out << "  done: " << state.time << " s" << std::setprecision(4) << ", " << wall << " s wall\n";
+  }
+
+  void
+  TransientAnalysis::record_ranks(RunInfo &info) const
+  {
+    // Per rank, gathered (collective): what each owns, how long it waited in exchanges, and
+    // its peak memory (the process's high-water mark, libraries included).
+    const MPI_Comm comm  = model.solid().communicator();
+    const auto     owned = model.solid().dof_handler().n_locally_owned_dofs();
+    unsigned int   cells = 0;
+    for (const auto &cell : model.triangulation().active_cell_iterators())
+      cells += cell->is_locally_owned() ? 1 : 0;
+    Utilities::System::MemoryStats memory;
+    Utilities::System::get_memory_stats(memory);
+    const std::vector<double> mine  = {double(owned),
+                                       double(cells),
+                                       CommunicationClock::seconds(),
+                                       memory.VmHWM / 1024.0,
+                                       double(model.solid().n_ghost_dofs())};
+    const auto                ranks = is_distributed(comm) ? Utilities::MPI::gather(comm, mine, 0)
+                                                           : std::vector<std::vector<double>>{mine};
+    info.set("mpi_ranks", double(is_distributed(comm) ? Utilities::MPI::n_mpi_processes(comm) : 1));
+    if (ranks.empty())
+      return; // a rank other than 0: it writes no run_info.json
+    const auto column = [&](const unsigned int k) {
+      std::vector<double> values;
+      for (const auto &r : ranks)
+        values.push_back(r[k]);
+      return values;
+    };
+    info.set("rank_owned_dofs", column(0));
+    info.set("rank_owned_cells", column(1));
+    info.set("rank_communication_seconds", column(2));
+    info.set("rank_peak_memory_MiB", column(3));
+    info.set("rank_ghost_dofs", column(4));
+    info.set("communication_seconds", ranks[0][2]);
   }
 
   void

@@ -3,6 +3,7 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/matrix_free/fe_evaluation.h>
 
+#include <flexmbd/base/communication_clock.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/body/internal_force_operator.h>
 #include <flexmbd/materials/st_venant_kirchhoff.h>
@@ -146,12 +147,15 @@ namespace flexmbd
     // of the owned cells): the caller's owned values are copied in, the ghosts exchanged.
     FieldVector &u = sweep.u, &v = sweep.v;
     u.copy_locally_owned_data_from(u_in);
-    u.update_ghost_values();
     if (v_in.size() == u_in.size())
       v.copy_locally_owned_data_from(v_in);
     else
       v = 0.0;
-    v.update_ghost_values();
+    {
+      CommunicationClock::Scope exchange;
+      u.update_ghost_values();
+      v.update_ghost_values();
+    }
     FieldVector &elastic = sweep.elastic, &damping = sweep.damping,
                 &bulk_viscosity = sweep.bulk_viscosity;
     for (FieldVector *f : {&elastic, &damping, &bulk_viscosity})
@@ -333,17 +337,23 @@ namespace flexmbd
           damping.local_element(i) += f.damping.local_element(i);
           bulk_viscosity.local_element(i) += f.bulk_viscosity.local_element(i);
         }
+    double strain_energy = 0.0;
+    for (const double e : batch_energy)
+      strain_energy += e;
+    CommunicationClock::Scope exchange;
     for (FieldVector *f : {&elastic, &damping, &bulk_viscosity})
       f->compress(VectorOperation::add);
     u.zero_out_ghost_values();
     v.zero_out_ghost_values();
-    // Every rank stops alike when an element inverts on any of them.
-    if (Utilities::MPI::max(inverted ? 1 : 0, u.get_mpi_communicator()) > 0)
+    // One reduction for both: the energy, and whether an element inverted on any rank (so
+    // that every rank stops alike).
+    double reduced[2] = {strain_energy, inverted ? 1.0 : 0.0};
+    Utilities::MPI::sum(ArrayView<const double>(reduced, 2),
+                        u.get_mpi_communicator(),
+                        ArrayView<double>(reduced, 2));
+    if (reduced[1] > 0.0)
       throw SolverError("explicit sweep: an element inverted (det F <= 0)");
-    double strain_energy = 0.0;
-    for (const double e : batch_energy)
-      strain_energy += e;
-    return Utilities::MPI::sum(strain_energy, u.get_mpi_communicator());
+    return reduced[0];
   }
 
 } // namespace flexmbd

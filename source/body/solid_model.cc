@@ -12,7 +12,9 @@
 #include <deal.II/lac/utilities.h>
 #include <deal.II/lac/vector_memory.h>
 
+#include <flexmbd/base/communication_clock.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/body/solid_model.h>
 
 #include <algorithm>
@@ -30,12 +32,6 @@ namespace flexmbd
 
   namespace
   {
-    double
-    seconds_since(const std::chrono::steady_clock::time_point &start)
-    {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-
     /** The cells this rank assembles (all of them on a serial mesh). */
     using OwnedCell = FilteredIterator<DoFHandler<3>::active_cell_iterator>;
     OwnedCell
@@ -475,6 +471,7 @@ namespace flexmbd
   SolidModel::ghosted(const FieldVector &u) const
   {
     ghost_u.copy_locally_owned_data_from(u);
+    CommunicationClock::Scope exchange;
     ghost_u.update_ghost_values();
     return ghost_u;
   }
@@ -546,6 +543,7 @@ namespace flexmbd
     if (v_owned.size() == n)
       {
         ghost_v.copy_locally_owned_data_from(v_owned);
+        CommunicationClock::Scope exchange;
         ghost_v.update_ghost_values();
       }
     const FieldVector &v = v_owned.size() == n ? ghost_v : v_owned;
@@ -789,16 +787,19 @@ namespace flexmbd
                     copier,
                     Scratch(cell_mapping, fe, quadrature),
                     Copy());
-    // Every rank stops alike when an element inverts on any of them.
-    std::string failures;
-    for (const auto &f : Utilities::MPI::all_gather(mpi_communicator, failure))
-      if (failures.empty())
-        failures = f;
-    if (!failures.empty())
-      throw SolverError(failures);
-    forces.internal.compress(VectorOperation::add);
-    forces.damping.compress(VectorOperation::add);
-    forces.strain_energy = Utilities::MPI::sum(forces.strain_energy, mpi_communicator);
+    {
+      CommunicationClock::Scope exchange;
+      // Every rank stops alike when an element inverts on any of them.
+      if (is_distributed(mpi_communicator))
+        for (const auto &f : Utilities::MPI::all_gather(mpi_communicator, failure))
+          if (failure.empty())
+            failure = f;
+      if (!failure.empty())
+        throw SolverError(failure);
+      forces.internal.compress(VectorOperation::add);
+      forces.damping.compress(VectorOperation::add);
+      forces.strain_energy = Utilities::MPI::sum(forces.strain_energy, mpi_communicator);
+    }
 
     add_mass_damping(v_owned, forces);
     add_loads_and_couplings(
@@ -807,7 +808,10 @@ namespace flexmbd
     if (assemble_matrix)
       {
         // The cells' entries of rows other ranks own travel to them here.
-        tangent_matrix.compress(VectorOperation::add);
+        {
+          CommunicationClock::Scope exchange;
+          tangent_matrix.compress(VectorOperation::add);
+        }
         const double c_mass = tangent->mass + tangent->damping * damping.mass_coefficient;
         if (c_mass != 0.0)
           tangent_matrix.add(c_mass, mass_matrix);

@@ -58,6 +58,16 @@ namespace flexmbd
   }
 
   void
+  RunInfo::set(const std::string &key, const std::vector<double> &values)
+  {
+    std::ostringstream s;
+    s << std::setprecision(10) << '[';
+    for (std::size_t i = 0; i < values.size(); ++i)
+      s << (i ? ", " : "") << values[i];
+    set_raw(key, s.str() + ']');
+  }
+
+  void
   RunInfo::write(const std::string &status, const std::string &reason) const
   {
     if (!is_root_process(MPI_COMM_WORLD))

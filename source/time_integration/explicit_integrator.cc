@@ -1,4 +1,5 @@
 #include <flexmbd/base/checkpoint.h>
+#include <flexmbd/base/communication_clock.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/time_integration/explicit_integrator.h>
 #include <flexmbd/time_integration/state_checkpoint.h>
@@ -185,9 +186,12 @@ namespace flexmbd
           sums[0] += (reactions_old.local_element(i) + rn[i]) * (un[i] - u0[i]);
         }
     }
-    dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums, 4),
-                                state.u.get_mpi_communicator(),
-                                dealii::ArrayView<double>(sums, 4));
+    {
+      CommunicationClock::Scope exchange;
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums, 4),
+                                  state.u.get_mpi_communicator(),
+                                  dealii::ArrayView<double>(sums, 4));
+    }
     const double external = sums[0], damping = sums[1], viscous = sums[2], kinetic = sums[3];
     Energies     e = energy;
     e.external_work += 0.5 * external;

@@ -46,6 +46,9 @@ namespace flexmbd
     run(const RunOptions &options) override;
 
   private:
+    /** The ranks' shares, exchange times and memory, into run_info.json. */
+    void
+    record_ranks(RunInfo &info) const;
     /** The history columns and their source (probes, chords, stations located). */
     void
     build_outputs();

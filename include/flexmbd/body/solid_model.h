@@ -199,6 +199,12 @@ namespace flexmbd
     {
       return mpi_communicator;
     }
+    /** Ghost entries of this rank's fields (DoFs it reads but another rank owns). */
+    unsigned int
+    n_ghost_dofs() const
+    {
+      return partitioner->n_ghost_indices();
+    }
     /** @p u with its ghost entries (the DoFs of this rank's cells and of every coupling)
      *  filled in: what the samplers and couplings read. Collective. */
     const FieldVector &
@@ -341,15 +347,15 @@ namespace flexmbd
     dealii::TrilinosWrappers::SparseMatrix tangent_matrix;     ///< c_M M + c_C C + c_K K
     dealii::TrilinosWrappers::SparseMatrix constrained_matrix; ///< the same, prescribed rows/
                                                                ///< columns by the identity
-    mutable FieldVector           ghost_u, ghost_v;            ///< ghosted copies (scratch)
+    mutable FieldVector                   ghost_u, ghost_v;    ///< ghosted copies (scratch)
     mutable std::unique_ptr<SerialMatrix> mass_copy;           ///< serial_mass()
-    LinearSolver                  solver;
-    bool                          tangent_assembled  = false;
-    bool                          tangent_factorized = false;
-    TangentCoefficients           factorized_coefficients;
-    std::vector<PrescribedMotion> motions;
-    std::vector<PendingLoad>      pending_loads;
-    std::vector<DeadLoad>         loads;
+    LinearSolver                          solver;
+    bool                                  tangent_assembled  = false;
+    bool                                  tangent_factorized = false;
+    TangentCoefficients                   factorized_coefficients;
+    std::vector<PrescribedMotion>         motions;
+    std::vector<PendingLoad>              pending_loads;
+    std::vector<DeadLoad>                 loads;
     std::vector<std::shared_ptr<const RevoluteJoint>>  joints;
     std::vector<std::shared_ptr<const FaceMoment>>     face_moments;
     std::vector<std::shared_ptr<const RotationDriver>> drivers;

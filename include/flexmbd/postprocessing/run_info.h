@@ -27,6 +27,10 @@ namespace flexmbd
       set(key, static_cast<double>(value));
     }
 
+    /** An array of numbers (one per MPI rank, say). */
+    void
+    set(const std::string &key, const std::vector<double> &values);
+
     /** Write the file with @p status (and @p reason). */
     void
     write(const std::string &status, const std::string &reason = "") const;
