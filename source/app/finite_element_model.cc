@@ -446,6 +446,20 @@ namespace flexmbd
         << "  elements    FE_Q(" << solid_model->degree() << ")^3, "
         << to_string(solid_model->kinematic_formulation()) << '\n'
         << "  DoFs        " << solid_model->n_dofs() << '\n';
+    if (is_distributed(solid_model->communicator()))
+      {
+        // Collective: every rank prints its summary (only rank 0's reaches the terminal).
+        const MeshPartition::Facts facts =
+            MeshPartition::gather_facts(*mesh, solid_model->communicator());
+        const auto owned = Utilities::MPI::gather(
+            solid_model->communicator(), solid_model->dof_handler().n_locally_owned_dofs());
+        out << "  MPI ranks   " << Utilities::MPI::n_mpi_processes(solid_model->communicator())
+            << ": owned cells / ghost cells / owned DoFs per rank";
+        for (std::size_t r = 0; r < owned.size() && r < facts.ranks.size(); ++r)
+          out << (r ? ", " : " ") << facts.ranks[r].owned_cells << '/' << facts.ranks[r].ghost_cells
+              << '/' << owned[r];
+        out << '\n';
+      }
     for (const auto &b : solid_model->bodies())
       out << "  body " << std::setw(6) << std::left << b.name << std::right << " mass "
           << std::setprecision(10) << solid_model->mass_of(b.id) << " (" << b.material->name()
