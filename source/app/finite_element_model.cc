@@ -352,11 +352,6 @@ namespace flexmbd
     try
       {
         std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
-        // Nitsche's multiplier integrates the stress of the cells along the face, which may
-        // lie on several ranks: not distributed yet.
-        check_input(!j.nitsche || !is_distributed(solid_model->communicator()),
-                    ctx + "/Enforcement: Nitsche runs on one MPI rank; under mpirun use "
-                          "Enforcement = Penalty");
         if (j.nitsche)
           {
             const auto material_of = [this](const material_id id) -> const Material & {

@@ -1,8 +1,10 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/joints/face_stress_resultant.h>
 
+#include <array>
 #include <set>
 
 namespace flexmbd
@@ -18,6 +20,7 @@ namespace flexmbd
       std::function<const Material &(types::material_id)> material,
       const bool                                          linear)
       : linear(linear)
+      , communicator(dofs.get_triangulation().get_communicator())
   {
     const auto                          &fe = dofs.get_fe();
     const QGauss<2>                      face_quadrature(fe.degree + 1);
@@ -35,7 +38,8 @@ namespace flexmbd
     const Tensor<1, 3>                   e = axis / axis.norm();
     for (const auto &cell : dofs.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
+        if (cell->is_locally_owned() && cell->face(f)->at_boundary() &&
+            cell->face(f)->boundary_id() == face)
           {
             // The force resultant from the stress averaged through the cell layer on the face,
             // int_G P N dA ~ (1/h) int_cell P N dV (h = cell volume / face area): at the face
@@ -84,6 +88,14 @@ namespace flexmbd
                 points.push_back(std::move(p));
               }
           }
+    std::set<unsigned int> all;
+    for (const auto &p : points)
+      all.insert(p.dofs.begin(), p.dofs.end());
+    if (is_distributed(communicator))
+      for (const auto &part : Utilities::MPI::all_gather(
+               communicator, std::vector<unsigned int>(all.begin(), all.end())))
+        all.insert(part.begin(), part.end());
+    all_dofs.assign(all.begin(), all.end());
   }
 
   void
@@ -146,14 +158,33 @@ namespace flexmbd
             d.moment += p.zeta * dPN;
           }
       }
+    if (!is_distributed(communicator))
+      return;
+    // The ranks' parts, summed in rank order (the same on every rank).
+    force  = Utilities::MPI::sum(force, communicator);
+    moment = Utilities::MPI::sum(moment, communicator);
+    if (!derivatives)
+      return;
+    std::vector<std::array<double, 7>> mine;
+    for (const auto &[dof, d] : *derivatives)
+      mine.push_back(
+          {double(dof), d.force[0], d.force[1], d.force[2], d.moment[0], d.moment[1], d.moment[2]});
+    derivatives->clear();
+    for (const auto &part : Utilities::MPI::all_gather(communicator, mine))
+      for (const auto &e : part)
+        {
+          Derivative &d = (*derivatives)[static_cast<unsigned int>(e[0])];
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              d.force[c] += e[1 + c];
+              d.moment[c] += e[4 + c];
+            }
+        }
   }
 
   std::vector<unsigned int>
   FaceStressResultant::dofs() const
   {
-    std::set<unsigned int> all;
-    for (const auto &p : points)
-      all.insert(p.dofs.begin(), p.dofs.end());
-    return {all.begin(), all.end()};
+    return all_dofs;
   }
 } // namespace flexmbd

@@ -23,6 +23,9 @@ namespace flexmbd
    *
    * and their derivatives with respect to the DoFs of those cells. Nitsche's method uses them
    * in place of the joint's unknown multipliers.
+   *
+   * Under MPI each rank integrates over the face cells it owns, and evaluate() sums over the
+   * ranks (collective), so every rank gets the whole resultant.
    */
   class FaceStressResultant
   {
@@ -46,14 +49,14 @@ namespace flexmbd
                         std::function<const Material &(dealii::types::material_id)> material,
                         bool                                                        linear);
 
-    /** R and R_zeta at @p u; with @p derivatives, also d/du (keyed by DoF). */
+    /** R and R_zeta at @p u (ghosted); with @p derivatives, also d/du (keyed by DoF). */
     void
     evaluate(const FieldVector                  &u,
              Tensor<1, 3>                       &force,
              Tensor<1, 3>                       &moment,
              std::map<unsigned int, Derivative> *derivatives) const;
 
-    /** All DoFs the resultants depend on (of the cells on the face). */
+    /** All DoFs the resultants depend on (of the cells on the face, over all ranks). */
     std::vector<unsigned int>
     dofs() const;
 
@@ -68,7 +71,9 @@ namespace flexmbd
       bool                      for_force = true; ///< cell point (force) or face point (moment)
       const Material           *material;
     };
-    std::vector<Point> points;
-    bool               linear;
+    std::vector<Point>        points; ///< of this rank's cells
+    bool                      linear;
+    MPI_Comm                  communicator;
+    std::vector<unsigned int> all_dofs;
   };
 } // namespace flexmbd
