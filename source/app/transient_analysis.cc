@@ -10,6 +10,7 @@
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/time_integration/explicit_stepper.h>
 #include <flexmbd/time_integration/implicit_stepper.h>
+#include <flexmbd/time_integration/state_checkpoint.h>
 
 #include <algorithm>
 #include <chrono>
@@ -240,7 +241,7 @@ namespace flexmbd
     return {{"analysis", "Transient"},
             {"scheme", time.scheme},
             {"mesh", std::filesystem::path(model.mesh_file()).filename().string()},
-            {"cells", std::to_string(model.triangulation().n_active_cells())},
+            {"cells", std::to_string(model.triangulation().n_global_active_cells())},
             {"element", "FE_Q(" + std::to_string(solid.degree()) + ")^3"},
             {"DoFs", std::to_string(solid.n_dofs())},
             {"bodies", text::join(bodies)}};
@@ -255,7 +256,18 @@ namespace flexmbd
     const std::string          &dir        = model.open_output_directory();
     std::unique_ptr<Checkpoint> restart_from;
     if (options.restart)
-      restart_from = std::make_unique<Checkpoint>(restart::read(file, dir, identity()));
+      {
+        restart_from = std::make_unique<Checkpoint>(restart::read(file, dir, identity()));
+        // Refused before the history and the VTU record are cut back to the checkpoint.
+        try
+          {
+            state_checkpoint::check_ranks(*restart_from, "state/", model.solid().communicator());
+          }
+        catch (const InputError &e)
+          {
+            throw InputError(file + ": --restart: " + e.what());
+          }
+      }
     if (restart_from)
       history->resume(dir + "/history.csv", *restart_from, restart::history_note(*restart_from));
     else
@@ -276,7 +288,7 @@ namespace flexmbd
     RunInfo           info(dir + "/run_info.json");
     info.set("model", file);
     info.set("mesh", model.mesh_file());
-    info.set("cells", model.triangulation().n_active_cells());
+    info.set("cells", model.triangulation().n_global_active_cells());
     info.set("element", "FE_Q(" + std::to_string(solid.degree()) + ")^3");
     info.set("formulation", to_string(solid.kinematic_formulation()));
     info.set("dofs", solid.n_dofs());

@@ -19,19 +19,24 @@ namespace flexmbd
     }
 
     void
+    check_ranks(const Checkpoint &c, const std::string &prefix, const MPI_Comm comm)
+    {
+      const unsigned int ranks   = dealii::Utilities::MPI::n_mpi_processes(comm);
+      const unsigned int written = c.has(prefix + "ranks") ? c.number(prefix + "ranks") : 1;
+      check_input(written == ranks,
+                  "the checkpoint " + c.file() + " was written by a run on " +
+                      std::to_string(written) + " MPI ranks; restart it on as many (this run has " +
+                      std::to_string(ranks) + ")");
+    }
+
+    void
     load(const Checkpoint  &c,
          const std::string &prefix,
          IntegrationState  &state,
          const FieldVector &layout)
     {
       state.time = c.number(prefix + "time");
-      const unsigned int ranks =
-          dealii::Utilities::MPI::n_mpi_processes(layout.get_mpi_communicator());
-      const unsigned int written = c.has(prefix + "ranks") ? c.number(prefix + "ranks") : 1;
-      check_input(written == ranks,
-                  "the checkpoint " + c.file() + " was written by a run on " +
-                      std::to_string(written) + " MPI ranks; restart it on as many (this run has " +
-                      std::to_string(ranks) + ")");
+      check_ranks(c, prefix, layout.get_mpi_communicator());
       const auto &u = c.get(prefix + "u");
       check_input(u.size() == layout.size(),
                   "the checkpoint " + c.file() + " has " + std::to_string(u.size()) +

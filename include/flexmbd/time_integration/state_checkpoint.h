@@ -13,7 +13,13 @@ namespace flexmbd
   {
     void
     save(Checkpoint &c, const std::string &prefix, const IntegrationState &state);
-    /** An InputError when the checkpoint's state has not @p n_dofs DoFs. */
+    /** An InputError when the state under @p prefix was written on another number of MPI
+     *  ranks than @p comm has (the DoF numbering is the partition's). A restart checks this
+     *  before it touches the outputs. */
+    void
+    check_ranks(const Checkpoint &c, const std::string &prefix, MPI_Comm comm);
+    /** An InputError when the checkpoint's state has not @p n_dofs DoFs (or another number
+     *  of ranks wrote it). */
     void
     load(const Checkpoint  &c,
          const std::string &prefix,
