@@ -3,7 +3,8 @@ method; prm/three_bar_explicit.prm, central differences; default mesh, 5265 DoFs
 End time = 0.01 s on 2 MPI ranks (mpiexec -n 2) against 1 rank (a plain run, no launcher):
 
  - history.csv: the same times (bit for bit) and every other column within 1e-9 of the scale
-   of its quantity (HHT; explicit: 1e-10). The scale of a column is that of its quantity
+   of its quantity, in all three runs (the joint forces differ by ~1e-10 of theirs, in the
+   explicit run too, so a tighter bound would hold without margin). The scale of a column is that of its quantity
    family, the columns of one unit in the file's `# column units:` line: all lengths (probe
    displacements *_ux/*_uy/*_uz, *_defl, joint gaps), all velocities (*_vx/*_vy/*_vz), all
    forces (joint *_Fx/*_Fy/*_Fz), all moments (joint *_Mtilt, drive moments), all angles
@@ -38,9 +39,11 @@ End time = 0.01 s on 2 MPI ranks (mpiexec -n 2) against 1 rank (a plain run, no 
    appears once per cell in both files, and von_mises differs between the cells that share a
    point, so each 2-rank point is compared with the 1-rank point of the same cell at the same
    place; every 1-rank point must have its 2-rank partner."""
+import glob
 import json
 import os
 import re
+import shutil
 import time
 
 import numpy as np
@@ -191,9 +194,13 @@ def compare_vtu(label, one_dir, two_dir, info2, degree=2):
                     beyond.max(), 1.0)
 
 
+# Fresh folders: no VTU piece of an earlier run may stand in for a missing one.
+for folder in glob.glob(os.path.join('regression_output', 'mpi_three_bar_*')):
+    shutil.rmtree(folder)
 # VTU frames at 0, 5 and 10 ms (the inputs' VTU interval of 5e-3).
 short = ['Time integration/End time=0.01', 'Output/VTU interval=5e-3']
 nitsche = [f'Joint {j}/Enforcement=Nitsche' for j in 'ABCD']
+penalty_scales = {}  # the family scales of the penalty HHT run (the first)
 for label, input_file, extra, bound in (('HHT', 'three_bar.prm', [], 1e-9),
                                         ('explicit', 'three_bar_explicit.prm', [], 1e-9),
                                         ('HHT Nitsche', 'three_bar.prm', nitsche, 1e-9)):
