@@ -1,3 +1,4 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_values.h>
 
@@ -178,7 +179,14 @@ namespace flexmbd
   {
     Tensor<1, 3> result = offset;
     for (const auto &w : dof_weights)
-      result[w.component] += w.*weight * u(w.dof);
+      {
+        Assert(u.in_local_range(w.dof) || u.get_partitioner()->is_ghost_entry(w.dof),
+               dealii::ExcMessage("Attachment " + attachment_name +
+                                  ": a face DoF that is no ghost here (register the face "
+                                  "with SolidModel::add_coupling, or use "
+                                  "translation_over_ranks)"));
+        result[w.component] += w.*weight * u(w.dof);
+      }
     return result;
   }
 
@@ -186,6 +194,16 @@ namespace flexmbd
   Attachment::translation(const FieldVector &u) const
   {
     return functional(u, &Weight::translation, Tensor<1, 3>());
+  }
+
+  Tensor<1, 3>
+  Attachment::translation_over_ranks(const FieldVector &u) const
+  {
+    Tensor<1, 3> result;
+    for (const auto &w : dof_weights)
+      if (u.in_local_range(w.dof))
+        result[w.component] += w.translation * u(w.dof);
+    return dealii::Utilities::MPI::sum(result, u.get_mpi_communicator());
   }
 
   Tensor<1, 3>

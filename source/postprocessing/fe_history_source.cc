@@ -52,7 +52,9 @@ namespace flexmbd
   Tensor<1, 3>
   FeHistorySource::probe_value(const Probe &p, const FieldVector &field) const
   {
-    return p.point ? p.point->value(field) : p.face->translation(field);
+    // A face probe's face need not be a coupling's (whose DoFs every rank holds as ghosts):
+    // its mean comes from the owners (collective, like the point probe's value()).
+    return p.point ? p.point->value(field) : p.face->translation_over_ranks(field);
   }
 
   HistorySource::ProbeValue

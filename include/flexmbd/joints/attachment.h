@@ -28,7 +28,9 @@ namespace flexmbd
    * rotation angle about e is the angle of d_h projected on the plane normal to e.
    *
    * Every rank holds the whole attachment (its weights are summed over the ranks' faces);
-   * the functionals read the face's DoFs from a ghosted field (SolidModel::ghosted()).
+   * the functionals read the face's DoFs from a ghosted field (SolidModel::ghosted()), which
+   * holds them only if a coupling registered them (SolidModel::add_coupling): a face that
+   * only reports (a face probe) uses translation_over_ranks().
    */
   class Attachment
   {
@@ -58,6 +60,14 @@ namespace flexmbd
 
     Tensor<1, 3>
     translation(const FieldVector &u) const;
+
+    /**
+     * t(u) from the DoFs each rank owns, summed over the ranks: needs no ghost of the face,
+     * so any face can report; collective (every rank calls it). On one rank it is
+     * translation(u), to the bit.
+     */
+    Tensor<1, 3>
+    translation_over_ranks(const FieldVector &u) const;
     Tensor<1, 3>
     axis_director(const FieldVector &u) const;
     Tensor<1, 3>
