@@ -3,8 +3,8 @@
 # a Release tree in build/. Safe to run again: apt is skipped when everything is there, and the
 # build is incremental (ccache keeps object files across fresh clones).
 # Optional: FLEXMBD_BENCHMARK_PACKAGES=1 also installs the packages only some benchmarks need
-# (benchmark_packages below: CalculiX's ccx for benchmarks/calculix_three_bar.py, mpi4py for
-# benchmarks/mpi_latency.py); without it
+# (benchmark_packages below: CalculiX's ccx for benchmarks/calculix_three_bar.py, SciPy for
+# benchmarks/three_bar_deflection_bands.py, mpi4py for benchmarks/mpi_latency.py); without it
 # the set-up is unchanged.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -15,7 +15,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # openmpi-bin: mpiexec, which the tests unit/mpi_* run on 2 ranks.
 packages=(libdeal.ii-dev gmsh cmake g++ make ccache python3-matplotlib python3-numpy libopenblas0-pthread
   python3-markdown python3-pil paraview python3-paraview xvfb xauth openmpi-bin)
-benchmark_packages=(calculix-ccx python3-mpi4py)
+benchmark_packages=(calculix-ccx python3-scipy python3-mpi4py)
 if [ "${FLEXMBD_BENCHMARK_PACKAGES:-0}" = 1 ]; then
   packages+=("${benchmark_packages[@]}")
 fi
