@@ -1,6 +1,8 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/multibody/floating_frame_body.h>
 
+#include <algorithm>
+
 namespace flexmbd
 {
   namespace
@@ -8,6 +10,13 @@ namespace flexmbd
     // Levi-Civita: (a x b)_c = eps_cij a_i b_j.
     constexpr unsigned int next[3] = {1, 2, 0};
     constexpr unsigned int prev[3] = {2, 0, 1};
+
+    /** Whether a kept result of @p kept still holds for @p eta: the same values, bit for bit. */
+    bool
+    same_coordinates(const Vector<double> &kept, const Vector<double> &eta)
+    {
+      return kept.size() == eta.size() && std::equal(kept.begin(), kept.end(), eta.begin());
+    }
   } // namespace
 
   FloatingFrameBody::FloatingFrameBody(const std::string  &name,
@@ -139,10 +148,14 @@ namespace flexmbd
   }
 
   void
-  FloatingFrameBody::deformed_moments(const Vector<double> &eta,
-                                      Tensor<2, 3>         &U,
-                                      std::vector<double>  &Y) const
+  FloatingFrameBody::deformed_moments(const Vector<double> &eta) const
   {
+    if (moments_valid && same_coordinates(moments_eta, eta))
+      return;
+    moments_eta            = eta;
+    moments_valid          = true;
+    Tensor<2, 3>        &U = U_scratch;
+    std::vector<double> &Y = Y_scratch;
     Y.assign(9 * n, 0.0);
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
@@ -165,7 +178,7 @@ namespace flexmbd
                                      FullMatrix<double> &M,
                                      const unsigned int  o) const
   {
-    deformed_moments(pose.eta, U_scratch, Y_scratch);
+    deformed_moments(pose.eta);
     const auto  &U = U_scratch;
     const auto  &Y = Y_scratch;
     const auto  &A = pose.A;
@@ -222,7 +235,7 @@ namespace flexmbd
                                 Vector<double>       &Q,
                                 const unsigned int    o) const
   {
-    deformed_moments(pose.eta, U_scratch, Y_scratch);
+    deformed_moments(pose.eta);
     const auto  &U = U_scratch;
     const auto  &Y = Y_scratch;
     Tensor<1, 3> w, Sv, S1d; // omega, int rho u, int rho Phi eta'
@@ -292,7 +305,8 @@ namespace flexmbd
         AssertDimension(Kk.m(), n);
         AssertDimension(Kk.n(), n);
       }
-    geometric = std::move(cases);
+    geometric      = std::move(cases);
+    products_valid = false;
   }
 
   std::vector<double>
@@ -326,6 +340,25 @@ namespace flexmbd
     return K;
   }
 
+  const std::vector<double> &
+  FloatingFrameBody::geometric_products(const Vector<double> &eta) const
+  {
+    if (products_valid && same_coordinates(products_eta, eta))
+      return products;
+    products_eta   = eta;
+    products_valid = true;
+    products.assign(geometric.size() * n, 0.0);
+    for (unsigned int c = 0; c < geometric.size(); ++c)
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          double g = 0.0;
+          for (unsigned int l = 0; l < n; ++l)
+            g += geometric[c](k, l) * eta[l];
+          products[c * n + k] = g;
+        }
+    return products;
+  }
+
   void
   FloatingFrameBody::add_geometric_forces(const BodyPose                   &pose,
                                           const Vector<double>             &v,
@@ -335,13 +368,39 @@ namespace flexmbd
   {
     if (!stiffens())
       return;
-    const FullMatrix<double> K = geometric_stiffness(v, o, loads);
+    // -K_g(s) eta = -sum_c s_c (K_g,c eta): the products depend on eta alone.
+    const std::vector<double>  s = load_factors(v, o, loads);
+    const std::vector<double> &P = geometric_products(pose.eta);
     for (unsigned int k = 0; k < n; ++k)
       {
         double f = 0.0;
-        for (unsigned int l = 0; l < n; ++l)
-          f += K(k, l) * pose.eta[l];
+        for (unsigned int c = 0; c < s.size(); ++c)
+          f += s[c] * P[c * n + k];
         Q[o + 6 + k] -= f;
+      }
+  }
+
+  void
+  FloatingFrameBody::add_interface_geometric_forces(const BodyPose      &pose,
+                                                    const unsigned int   f,
+                                                    const InterfaceLoad &load,
+                                                    Vector<double>      &Q,
+                                                    const unsigned int   o) const
+  {
+    if (!stiffens())
+      return;
+    AssertIndexRange(f, faces.size());
+    // The factors of face f's six cases, as load_factors() forms them.
+    const Tensor<1, 3> &F = load.force, &M = load.moment;
+    const Tensor<1, 3>  e_xi     = cross_product_3d(faces[f].e, faces[f].e_h);
+    const double        s[6]     = {F[0], F[1], F[2], M * faces[f].e, M * faces[f].e_h, M * e_xi};
+    const std::vector<double> &P = geometric_products(pose.eta);
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        double g = 0.0;
+        for (unsigned int c = 0; c < 6; ++c)
+          g += s[c] * P[(6 + 6 * f + c) * n + k];
+        Q[o + 6 + k] -= g;
       }
   }
 

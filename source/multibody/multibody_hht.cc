@@ -153,30 +153,39 @@ namespace flexmbd
     std::vector<BodyPose> q;
     residual(s, h, a, lambda, r0, q, v);
     S.reinit(n + m, n + m);
+    // The multiplier columns are exact: (1 + alpha) (B^T - dQ/dlambda), with dQ/dlambda the
+    // geometric-stiffness forces' (linear in lambda; zero where no body stiffens).
+    FullMatrix<double> dQ_dlambda;
+    system.geometric_force_gradient(s.time + h, q, dQ_dlambda);
     for (unsigned int i = 0; i < m; ++i)
       for (unsigned int j = 0; j < n; ++j)
         {
           S(n + i, j) = eval.B(i, j);
-          S(j, n + i) = (1.0 + p.alpha) * eval.B(i, j);
+          S(j, n + i) = (1.0 + p.alpha) * (eval.B(i, j) - dQ_dlambda(j, i));
         }
-    // Columns by forward differences of the residual: of a (the first n), and, when the
-    // geometric-stiffness forces depend on the multipliers (the interface loads), of lambda too
-    // (those columns then contain the (1 + alpha) B^T set above).
-    Vector<double> a1(a), lambda1(lambda);
-    const auto     difference = [&](Vector<double> &x, const unsigned int j, const unsigned int c) {
-      const double x0  = x[j];
-      const double eps = 1e-6 * std::max(1.0, std::abs(x0));
-      x[j]             = x0 + eps;
-      residual(s, h, a1, lambda1, r1, q, v);
-      x[j] = x0;
-      for (unsigned int i = 0; i < n; ++i)
-        S(i, c) = (r1[i] - r0[i]) / eps;
-    };
-    if (system.stiffens())
-      for (unsigned int j = 0; j < m; ++j)
-        difference(lambda1, j, n + j);
+    // So are the columns of the frames' translations: M, Q and B do not depend on R or R'
+    // (MultibodySystem::evaluate), so a_R enters the dynamic residual through M a alone.
+    std::vector<bool> translation(n, false);
+    for (unsigned int b = 0; b < system.bodies().size(); ++b)
+      for (unsigned int d = 0; d < 3; ++d)
+        translation[system.offset(b) + d] = true;
     for (unsigned int j = 0; j < n; ++j)
-      difference(a1, j, j);
+      if (translation[j])
+        for (unsigned int i = 0; i < n; ++i)
+          S(i, j) = eval.M(i, j);
+    // The other columns of a by forward differences of the residual.
+    Vector<double> a1(a);
+    for (unsigned int j = 0; j < n; ++j)
+      if (!translation[j])
+        {
+          const double a0  = a1[j];
+          const double eps = 1e-6 * std::max(1.0, std::abs(a0));
+          a1[j]            = a0 + eps;
+          residual(s, h, a1, lambda, r1, q, v);
+          a1[j] = a0;
+          for (unsigned int i = 0; i < n; ++i)
+            S(i, j) = (r1[i] - r0[i]) / eps;
+        }
     try
       {
         S.compute_lu_factorization();

@@ -235,6 +235,52 @@ namespace flexmbd
   }
 
   void
+  MultibodySystem::geometric_force_gradient(const double                 t,
+                                            const std::vector<BodyPose> &q,
+                                            FullMatrix<double>          &G) const
+  {
+    G.reinit(n_v, active.size());
+    if (!stiffens())
+      return;
+    // Column k is the forces of the interface loads of lambda = e_k alone (interface_loads'
+    // terms of that multiplier): a point equation r pushes face a by -e_r and face b by +e_r
+    // (global axes), an axis or driver equation turns each face by -dphi_r/dtheta_face.
+    std::vector<Tensor<1, 3>> on_a, on_b;
+    Vector<double>            column(n_v);
+    for (unsigned int j = 0; j < joint_list.size(); ++j)
+      {
+        const auto &joint = joint_list[j];
+        joint.rotation_gradients(t, body_list, q, on_a, on_b);
+        for (unsigned int r = 0; r < joint.n_equations(); ++r)
+          {
+            const int k = kept_row(j, r);
+            if (k < 0)
+              continue;
+            column = 0.0;
+            for (const auto &[end, sign, gradient] : {std::make_tuple(joint.end_a(), 1.0, &on_a),
+                                                      std::make_tuple(joint.end_b(), -1.0, &on_b)})
+              {
+                if (end.body < 0)
+                  continue;
+                InterfaceLoad load;
+                if (r < 3)
+                  {
+                    Tensor<1, 3> f;
+                    f[r]       = -sign;
+                    load.force = transpose(q[end.body].A) * f;
+                  }
+                else
+                  load.moment = -(*gradient)[r];
+                body_list[end.body].add_interface_geometric_forces(
+                    q[end.body], end.face, load, column, offsets[end.body]);
+              }
+            for (unsigned int i = 0; i < n_v; ++i)
+              G(i, k) = column[i];
+          }
+      }
+  }
+
+  void
   MultibodySystem::evaluate(const double                 t,
                             const std::vector<BodyPose> &q,
                             const Vector<double>        &v,

@@ -8,7 +8,9 @@
 //  - the quadratic-velocity forces against -dr_j^T M_FE a_v, the FE inertia forces of the same
 //    motion's velocity-dependent acceleration a_v = A [w x (w x u) + 2 w x Phi eta'];
 //  - the joint constraint Jacobian B (with a motion driver on the second joint) against central
-//    differences of Phi along q (+) eps dz.
+//    differences of Phi along q (+) eps dz;
+//  - with geometric stiffness, the exact dQ/dlambda against differences of Q in lambda, and
+//    M, Q, B independent of the frames' positions and rates.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
@@ -234,5 +236,81 @@ main(int argc, char **argv)
   test::check_below("constraint Jacobian: max |B dz - FD| / max |FD|", jac / jac_scale, 1e-6);
   test::check_below(
       "no redundant equations (11 on 2 bodies): dropped", system.redundant_equations().size(), 0);
+
+  // The same system with a stiffening bar (18 random symmetric K_g,k: the 6 centrifugal cases
+  // and 6 per face) and a moment load on face B, at a random velocity and multipliers:
+  //  - dQ/dlambda (geometric_force_gradient) against central differences of Q in lambda (Q is
+  //    linear in lambda: only round-off remains), which MultibodyHHT's matrix takes as exact;
+  //  - M, Q and B do not change with the frames' positions R and rates R' (MultibodyHHT forms
+  //    the translation columns of its matrix from M alone).
+  FloatingFrameBody               stiff_bar = system.bodies()[0];
+  std::vector<FullMatrix<double>> cases;
+  for (unsigned int c = 0; c < 18; ++c)
+    {
+      FullMatrix<double> Kc(nf, nf);
+      for (unsigned int k = 0; k < nf; ++k)
+        for (unsigned int l = 0; l <= k; ++l)
+          Kc(k, l) = Kc(l, k) = r(gen);
+      cases.push_back(Kc);
+    }
+  stiff_bar.set_geometric_stiffness(cases);
+  MultibodySystem stiff;
+  stiff.add_body(stiff_bar);
+  stiff.add_body(system.bodies()[1]);
+  for (const auto &j : system.joints())
+    stiff.add_joint(j);
+  stiff.add_moment(
+      {"TWIST", 0, 1, Tensor<1, 3>({1e3, -2e3, 5e3}), std::make_shared<ConstantAmplitude>(1.0)});
+  stiff.setup(1e-9);
+  Vector<double> v_stiff(stiff.n_velocities()), multipliers(stiff.n_constraints());
+  for (unsigned int i = 0; i < v_stiff.size(); ++i)
+    v_stiff[i] = (i % (6 + nf) < 3 ? 1e3 : i % (6 + nf) < 6 ? 30.0 : 2.0) * r(gen);
+  for (unsigned int k = 0; k < multipliers.size(); ++k)
+    multipliers[k] = 1e3 * r(gen);
+  FullMatrix<double> dQ_dlambda;
+  stiff.geometric_force_gradient(0.0, q, dQ_dlambda);
+  double gradient_error = 0.0, gradient_scale = 0.0;
+  for (unsigned int k = 0; k < multipliers.size(); ++k)
+    {
+      const double   dl = 1.0;
+      Vector<double> lp(multipliers), lm(multipliers);
+      lp[k] += dl;
+      lm[k] -= dl;
+      MultibodySystem::Evaluation sp, sm;
+      stiff.evaluate(0.0, q, v_stiff, sp, &lp);
+      stiff.evaluate(0.0, q, v_stiff, sm, &lm);
+      for (unsigned int i = 0; i < stiff.n_velocities(); ++i)
+        {
+          const double fd = (sp.Q[i] - sm.Q[i]) / (2 * dl);
+          gradient_error  = std::max(gradient_error, std::abs(dQ_dlambda(i, k) - fd));
+          gradient_scale  = std::max(gradient_scale, std::abs(fd));
+        }
+    }
+  test::check_below("geometric forces: dQ/dlambda, max |exact - FD| / max |FD|",
+                    gradient_error / gradient_scale,
+                    1e-9);
+  {
+    auto           q_moved = q;
+    Vector<double> v_moved(v_stiff);
+    for (unsigned int b = 0; b < q_moved.size(); ++b)
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          q_moved[b].R[d] += 50.0 * r(gen);
+          v_moved[stiff.offset(b) + d] += 1e3 * r(gen);
+        }
+    MultibodySystem::Evaluation e0, e1;
+    stiff.evaluate(0.0, q, v_stiff, e0, &multipliers);
+    stiff.evaluate(0.0, q_moved, v_moved, e1, &multipliers);
+    double change = 0.0;
+    for (unsigned int i = 0; i < stiff.n_velocities(); ++i)
+      {
+        change = std::max(change, std::abs(e1.Q[i] - e0.Q[i]) / e0.Q.linfty_norm());
+        for (unsigned int j = 0; j < stiff.n_velocities(); ++j)
+          change = std::max(change, std::abs(e1.M(i, j) - e0.M(i, j)) / e0.M.linfty_norm());
+        for (unsigned int k = 0; k < stiff.n_constraints(); ++k)
+          change = std::max(change, std::abs(e1.B(k, i) - e0.B(k, i)) / e0.B.linfty_norm());
+      }
+    test::check_below("M, Q, B at other R and R': max relative change", change, 1e-14);
+  }
   return test::failures == 0 ? 0 : 1;
 }

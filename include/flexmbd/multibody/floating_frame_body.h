@@ -175,6 +175,17 @@ namespace flexmbd
                          const std::vector<InterfaceLoad> &loads,
                          Vector<double>                   &Q,
                          unsigned int                      offset) const;
+    /**
+     * Adds to the modal forces of @p Q the part of -K_g(s) eta that @p load on interface
+     * @p face alone gives (its six load cases): the geometric-stiffness forces are linear in
+     * each interface load, so this is their exact derivative along that load.
+     */
+    void
+    add_interface_geometric_forces(const BodyPose      &pose,
+                                   unsigned int         face,
+                                   const InterfaceLoad &load,
+                                   Vector<double>      &Q,
+                                   unsigned int         offset) const;
     /** 1/2 eta^T K_g(s) eta: the strain energy of the modes in the stress of the loads. */
     double
     geometric_energy(const BodyPose                   &pose,
@@ -201,9 +212,14 @@ namespace flexmbd
     {
       return G[((a * 3 + i) * (n + 1) + b) * 3 + j];
     }
-    /** U_ij = int rho u_i u_j and Y_ijk = int rho u_i Phi_kj at eta (u = u0 + Phi eta). */
+    /** U_ij = int rho u_i u_j and Y_ijk = int rho u_i Phi_kj at eta (u = u0 + Phi eta), into
+     *  U_scratch and Y_scratch; kept while eta is the same (add_mass_matrix and add_forces
+     *  share them, and the differences of an iteration matrix move one body at a time). */
     void
-    deformed_moments(const Vector<double> &eta, Tensor<2, 3> &U, std::vector<double> &Y) const;
+    deformed_moments(const Vector<double> &eta) const;
+    /** K_g,c eta for every case c (n per case, case-major), kept while eta is the same. */
+    const std::vector<double> &
+    geometric_products(const Vector<double> &eta) const;
 
     std::string                     body_name;
     unsigned int                    n = 0;
@@ -221,5 +237,10 @@ namespace flexmbd
                                                     const std::vector<InterfaceLoad> &loads) const;
     mutable Tensor<2, 3>        U_scratch;
     mutable std::vector<double> Y_scratch;
+    mutable Vector<double>      moments_eta; ///< the eta of U_scratch, Y_scratch
+    mutable bool                moments_valid = false;
+    mutable std::vector<double> products; ///< geometric_products() at products_eta
+    mutable Vector<double>      products_eta;
+    mutable bool                products_valid = false;
   };
 } // namespace flexmbd

@@ -22,9 +22,10 @@ namespace flexmbd
    *   Phi(q, t_n+1) / (beta h^2) = 0,
    *
    * beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha, alpha in [-1/3, 0]. Newton on (a, lambda)
-   * with the iteration matrix [S (1+alpha) B^T; B 0], S by finite differences of the dynamic
-   * residual in a (one residual per column), factorized by LAPACK and kept over iterations
-   * and steps while it converges (modified Newton).
+   * with the iteration matrix [S (1+alpha) (B^T - dQ/dlambda); B 0], S by finite differences
+   * of the dynamic residual in a (one residual per column; the frames' translations' columns
+   * are M's), dQ/dlambda the geometric-stiffness forces' exact derivative, factorized by
+   * LAPACK and kept over iterations and steps while it converges (modified Newton).
    */
   class MultibodyHHT
   {

@@ -103,7 +103,9 @@ namespace flexmbd
 
     /** M, Q, Phi, B at (q, v, t); the geometric-stiffness forces of the reduced bodies that
      *  stiffen (doc/theory.md Sec. 9.3) take their interface loads from @p lambda (none: no
-     *  interface loads, only the centrifugal cases). */
+     *  interface loads, only the centrifugal cases). Of the frames' positions R and their
+     *  rates R', only Phi depends on R: M, Q and B do not (no force of the model acts at a
+     *  point fixed in space), which MultibodyHHT's iteration matrix uses. */
     void
     evaluate(double                       t,
              const std::vector<BodyPose> &q,
@@ -114,6 +116,18 @@ namespace flexmbd
     /** Whether a body has geometric stiffness (its forces then depend on lambda). */
     bool
     stiffens() const;
+
+    /**
+     * dQ/dlambda at (q, t) (n_velocities() x n_constraints()): the derivative of the
+     * geometric-stiffness forces in the multipliers, exact, since those forces are linear in
+     * the interface loads (FloatingFrameBody::add_interface_geometric_forces), which are
+     * linear in lambda at fixed q (interface_loads; the moment loads do not depend on it).
+     * Zero where no body stiffens.
+     */
+    void
+    geometric_force_gradient(double                       t,
+                             const std::vector<BodyPose> &q,
+                             FullMatrix<double>          &dQ_dlambda) const;
 
     /** All equations of every joint (5, or 6 with a driver) at (q, t). */
     void
