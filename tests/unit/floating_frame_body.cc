@@ -272,7 +272,7 @@ main(int argc, char **argv)
   double gradient_error = 0.0, gradient_scale = 0.0;
   for (unsigned int k = 0; k < multipliers.size(); ++k)
     {
-      const double   dl = 1.0;
+      const double   dl = 1e3; // Q is linear in lambda: a large step only lowers round-off
       Vector<double> lp(multipliers), lm(multipliers);
       lp[k] += dl;
       lm[k] -= dl;
