@@ -14,7 +14,9 @@
 #include <flexmbd/postprocessing/frame_schedule.h>
 #include <flexmbd/postprocessing/model_history.h>
 #include <flexmbd/postprocessing/vtu_writer.h>
+#include <flexmbd/rom/attached_frame_modes.h>
 #include <flexmbd/rom/interface_coordinates.h>
+#include <flexmbd/rom/modal_damping.h>
 #include <flexmbd/time_integration/time_loop.h>
 
 #include <chrono>
@@ -210,12 +212,28 @@ namespace flexmbd
           {
             if (!body.reduced_model_file.empty())
               out << "  note: " << ctx << "/Reduced model file is not used: the body is Rigid\n";
+            if (body.attached_frame)
+              out << "  note: " << ctx
+                  << "/Floating frame is not used: a rigid body's frame is at its centre\n";
             continue;
           }
         const auto &faces = uses[name];
         check_input(!faces.empty(),
                     ctx + ": a reduced body needs an interface (a joint or a moment on one "
                           "of its faces)");
+        if (body.attached_frame)
+          {
+            bool used = false;
+            for (const auto &f : faces)
+              used = used || f.face == body.frame_interface;
+            std::string list;
+            for (const auto &f : faces)
+              list += (list.empty() ? "" : ", ") + f.face;
+            check_input(used,
+                        ctx + "/Frame interface: " + body.frame_interface +
+                            " is not an interface of the body (its joints and moments use " + list +
+                            ")");
+          }
         const std::string &rom_file = body.reduced_model_file;
         if (rom_file.empty())
           continue; // reduced in the run
@@ -291,18 +309,14 @@ namespace flexmbd
 
   namespace
   {
-    /** The K_g,k of @p rom (over T) on its flexible modes: Q_f^T K_g,k Q_f, Q_f = Q's
-     *  columns 6 ... */
+    /** The K_g,k of @p rom (over T) on the flexible modes @p Qf (their coordinates in T):
+     *  Qf^T K_g,k Qf. */
     std::vector<FullMatrix<double>>
-    flexible_geometric_stiffness(const ReducedModel &rom)
+    flexible_geometric_stiffness(const ReducedModel &rom, const FullMatrix<double> &Qf)
     {
-      const auto                     &Q = rom.modal_transformation;
-      const unsigned int              m = Q.m(), n = m - 6;
-      FullMatrix<double>              Qf(m, n), KQ(m, n);
+      const unsigned int              m = Qf.m(), n = Qf.n();
+      FullMatrix<double>              KQ(m, n);
       std::vector<FullMatrix<double>> cases;
-      for (unsigned int a = 0; a < m; ++a)
-        for (unsigned int k = 0; k < n; ++k)
-          Qf(a, k) = Q(a, 6 + k);
       for (const auto &Kg : rom.geometric_stiffness)
         {
           FullMatrix<double> Kf(n, n);
@@ -321,7 +335,6 @@ namespace flexmbd
     const SolidModel             &solid = model.solid();
     const material_id             id    = model.body_id(name);
     const RigidBodyProperties     props(model.triangulation(), id, solid.material(id));
-    const Tensor<1, 3>            X0       = props.center_of_mass();
     const std::string            &rom_file = body_parameters.reduced_model_file;
     std::unique_ptr<ReducedModel> rom;
     if (files.count(name))
@@ -345,18 +358,47 @@ namespace flexmbd
         rom->save(dir + "/" + name + ".rom.h5");
         reduction_seconds += seconds_since(t0);
       }
-    const auto                 &Q    = rom->modal_transformation;
-    const unsigned int          size = rom->size();
-    std::vector<double>         eigenvalues, damping;
+    // The frame and its flexible modes (their coordinates Qf in T). Mean axis: at the centre
+    // of mass, the orthonormal modes after the six rigid ones. Attached: at the frame
+    // interface's reference point, the modes of the body clamped there; their damping ratios
+    // from Reduction/Modal damping at their own frequencies (the file's are for the free
+    // modes).
+    const unsigned int  size = rom->size();
+    Tensor<1, 3>        X0   = props.center_of_mass();
+    FullMatrix<double>  Qf;
+    std::vector<double> eigenvalues, damping;
+    if (body_parameters.attached_frame)
+      {
+        const int f = rom->find_interface(body_parameters.frame_interface);
+        check_input(f >= 0,
+                    input.file() + ": Body " + name + "/Frame interface: " +
+                        body_parameters.frame_interface + " is not an interface of the " +
+                        "reduced model (" + rom->interface_list() + ")");
+        const AttachedFrameModes attached(rom->reduced_mass, rom->reduced_stiffness, f);
+        Qf          = attached.transformation();
+        eigenvalues = attached.eigenvalues();
+        damping     = modal_damping_ratios(attached.frequencies(), 0, reduction.modal_damping);
+        X0          = Tensor<1, 3>(rom->reference_points[f]);
+      }
+    else
+      {
+        const auto &Q = rom->modal_transformation;
+        Qf.reinit(size, size - 6);
+        for (unsigned int k = 6; k < size; ++k)
+          {
+            for (unsigned int j = 0; j < size; ++j)
+              Qf(j, k - 6) = Q(j, k);
+            eigenvalues.push_back(rom->modal_eigenvalues[k]);
+            damping.push_back(rom->modal_damping[k]);
+          }
+      }
     std::vector<Vector<double>> modes;
-    for (unsigned int k = 6; k < size; ++k)
+    for (unsigned int k = 0; k < Qf.n(); ++k)
       {
         Vector<double> phi(solid.n_dofs());
         for (unsigned int j = 0; j < size; ++j)
-          phi.add(Q(j, k), rom->basis[j]);
+          phi.add(Qf(j, k), rom->basis[j]);
         modes.push_back(std::move(phi));
-        eigenvalues.push_back(rom->modal_eigenvalues[k]);
-        damping.push_back(rom->modal_damping[k]);
       }
     std::vector<bool> on_body = solid.dofs_outside(id);
     on_body.flip();
@@ -375,21 +417,25 @@ namespace flexmbd
       body.add_interface(
           FloatingFrameBody::reduced_interface(rom->interface_names[f],
                                                Tensor<1, 3>(rom->reference_points[f]) - X0,
-                                               Q,
+                                               Qf,
                                                f,
                                                Tensor<1, 3>(rom->axes[f]),
-                                               Tensor<1, 3>(rom->inplane_axes[f])));
+                                               Tensor<1, 3>(rom->inplane_axes[f]),
+                                               0));
     const bool stiffening = reduction.geometric_stiffening && !rom->geometric_stiffness.empty();
     if (stiffening)
-      body.set_geometric_stiffness(flexible_geometric_stiffness(*rom));
+      body.set_geometric_stiffness(flexible_geometric_stiffness(*rom, Qf));
     else if (reduction.geometric_stiffening)
       out << "  note: " << input.file() << ": Body " << name << "/Reduced model file: " << rom_file
           << " is of format " << rom->file_format_version
           << " (no geometric stiffness): the body does not stiffen; reduce it again for "
              "Reduction/Geometric stiffening\n";
-    body_summary << "    " << name << ": reduced, " << size - 6 << " flexible modes ("
+    body_summary << "    " << name << ": reduced, " << eigenvalues.size() << " flexible modes ("
                  << std::setprecision(5) << std::sqrt(eigenvalues.front()) / (2 * M_PI) << " to "
                  << std::sqrt(eigenvalues.back()) / (2 * M_PI) << " Hz)"
+                 << (body_parameters.attached_frame
+                         ? ", frame attached to " + body_parameters.frame_interface
+                         : "")
                  << (stiffening ? ", geometric stiffening" : "")
                  << (rom_file.empty() ? ", reduced in this run" : ", from " + rom_file) << '\n';
     index_of[name] = system.add_body(std::move(body));
@@ -592,8 +638,14 @@ namespace flexmbd
   MultibodyAnalysis::identity() const
   {
     std::vector<std::string> bodies;
-    for (unsigned int b = 0; b < system.bodies().size(); ++b)
-      bodies.push_back(std::to_string(system.bodies()[b].n_modes()));
+    // A body in an attached frame adds its frame interface (the same count of modes in
+    // another frame is another state).
+    for (const auto &body : model.components().bodies)
+      {
+        const unsigned int b = index_of.at(body.name);
+        bodies.push_back(std::to_string(system.bodies()[b].n_modes()) +
+                         (!body.rigid && body.attached_frame ? "@" + body.frame_interface : ""));
+      }
     return {{"analysis", "Multibody"},
             {"scheme", bdf ? "BDF" : "HHT"},
             {"modes per body", text::join(bodies)},

@@ -29,7 +29,7 @@ namespace flexmbd
   }
 
   FloatingFrameBody::FloatingFrameBody(const std::string                   &name,
-                                       const Tensor<1, 3>                  &centre,
+                                       const Tensor<1, 3>                  &frame_origin,
                                        const dealii::SparseMatrix<double>  &mass_matrix,
                                        const std::vector<unsigned int>     &component,
                                        const std::vector<unsigned int>     &x_dof,
@@ -40,7 +40,7 @@ namespace flexmbd
                                        const std::vector<double>           &damping)
       : body_name(name)
       , n(modes.size())
-      , X0(centre)
+      , X0(frame_origin)
       , G(9 * (n + 1) * (n + 1), 0.0)
       , S(3 * (n + 1), 0.0)
       , stiffness(eigenvalues)
@@ -93,9 +93,10 @@ namespace flexmbd
                                        const FullMatrix<double> &Q,
                                        const unsigned int        f,
                                        const Tensor<1, 3>       &e,
-                                       const Tensor<1, 3>       &e_h)
+                                       const Tensor<1, 3>       &e_h,
+                                       const unsigned int        first_mode)
   {
-    const unsigned int n_flexible = Q.n() - 6;
+    const unsigned int n_flexible = Q.n() - first_mode;
     const Tensor<1, 3> e_xi       = cross_product_3d(e, e_h);
     Interface          face;
     face.name   = name;
@@ -106,11 +107,12 @@ namespace flexmbd
     face.rotation_modes.reinit(3, n_flexible);
     for (unsigned int k = 0; k < n_flexible; ++k)
       {
-        const Tensor<1, 3> theta =
-            Q(6 * f + 3, 6 + k) * e + Q(6 * f + 4, 6 + k) * e_h + Q(6 * f + 5, 6 + k) * e_xi;
+        const Tensor<1, 3> theta = Q(6 * f + 3, first_mode + k) * e +
+                                   Q(6 * f + 4, first_mode + k) * e_h +
+                                   Q(6 * f + 5, first_mode + k) * e_xi;
         for (unsigned int d = 0; d < 3; ++d)
           {
-            face.translation_modes(d, k) = Q(6 * f + d, 6 + k);
+            face.translation_modes(d, k) = Q(6 * f + d, first_mode + k);
             face.rotation_modes(d, k)    = theta[d];
           }
       }

@@ -14,7 +14,14 @@ benchmarks.md, "Spin-up of a hinged beam"), ws = 6 rad/s:
   the part of the lag that the frame takes is stiffened by the exact centrifugal moment, so at
   ws = 6 the run stays bounded but wrong: it departs from the FE history (by 10 % of the FE peak)
   between 5 and 8 s (measured 6.6 s), overshoots the FE peak by more than 10 % (18 %) and lags
-  longer; at ws = 10 it is unstable: |TIP_frame_uy| passes twice the stiffened run's peak."""
+  longer; at ws = 10 it is unstable: |TIP_frame_uy| passes twice the stiffened run's peak;
+- in the frame attached to the hub (Floating frame = Attached to interface, the modes of the beam
+  clamped there, doc/theory.md Sec. 10): with stiffening the peak lag within 1 % of the FE one
+  (measured 0.38 %) at the same time within 0.1 s (its residual vibration, 6.9 mm against the
+  FE's 3.5, is reported, not checked); with the linear modes the textbook divergence: the lag
+  departs from the FE one (10 % of its peak) before the mean-axis model does (measured 5.06 s),
+  passes 1000 x the FE peak by 13 s, and grows at the rate sqrt(w(t)^2 - w_1^2) of the softened
+  first clamped mode, w_1 = 3.80 rad/s (Euler-Bernoulli), within 3 % over [12, 13] s."""
 import os
 import sys
 
@@ -65,4 +72,38 @@ linear_10 = run(prm('spin_up_rom.prm'), 'spin_up_rom_linear_10',
                 sets + spin_10 + ['Reduction/Geometric stiffening=false'])
 check_below('ws = 10, linear modes: -max |uy| / (2 max |uy| stiffening) (unstable, > 1)',
             -np.abs(linear_10['TIP_frame_uy']).max() / (2 * np.abs(stiff_10['TIP_frame_uy']).max()), -1.0)
+
+# The frame attached to the hub interface (Body BEAM/Floating frame = Attached to interface): the
+# textbook setting, modes of the beam clamped at the hub, the frame turned by the driver.
+attached = ['Body BEAM/Floating frame=Attached to interface', 'Body BEAM/Frame interface=BAR_LEFT']
+hub_stiff = run(prm('spin_up_rom.prm'), 'spin_up_rom_attached', sets + attached)
+ma = metrics(hub_stiff, ws)
+check_close('attached, stiffening: peak lag min TIP_frame_uy (mm)', ma['uy_min'], ref['uy_min'], 0.01)
+check_below('attached, stiffening: time of the peak lag vs FE (s)', abs(ma['t_min'] - ref['t_min']), 0.1)
+print(f'  attached, stiffening: residual vibration {ma["residual"]:.3f} mm (FE {ref["residual"]:.3f}; '
+      'not checked, doc/benchmarks.md)')
+check_below('attached, stiffening: max |HUB_angle - theta_p(t)| (rad)', ma['angle_error'], 1e-9)
+
+# Linear modes: the first in-plane bending mode's stiffness lambda_1 - w^2 turns negative once the
+# spin w(t) passes its clamped frequency w_1, and nothing restores it: |uy| grows like
+# exp(int sqrt(w^2 - w_1^2) dt). Up to 13 s (|uy| ~ 1e10 mm; beyond, HHT's absolute Newton
+# tolerance cannot be met in double precision and the run stops at 15.2 s).
+hub_linear = run(prm('spin_up_rom.prm'), 'spin_up_rom_attached_linear',
+                 sets + attached + ['Reduction/Geometric stiffening=false', 'Time integration/End time=13'])
+t_hub = departure(hub_linear, 0.1)
+print(f'  attached, linear modes: departs from the FE lag (10 % of its peak) at t = {t_hub:.2f} s')
+check_below('attached, linear modes: departs before the mean-axis linear model, t - t_mean_axis',
+            t_hub - t_off, 0.0)
+t, uy = hub_linear['time'], np.abs(hub_linear['TIP_frame_uy'])
+check_below('attached, linear modes: -|uy(13 s)| / (1000 |FE peak|) (runs away, > 1)',
+            -uy[-1] / (1000 * abs(ref['uy_min'])), -1.0)
+# Growth rate over [12, 13] s against sqrt(w^2 - w_1^2) at the window's middle, w_1 the
+# Euler-Bernoulli cantilever's 1.8751^2 sqrt(EI / (rho A L^4)) (EI = 1.4e4 N m^2, rho A = 1.2
+# kg/m, L = 10 m) and w(t) the driver's rate.
+Ts = 15.0
+w_1 = 1.875104 ** 2 * np.sqrt(1.4e4 / (1.2 * 10.0 ** 4))
+i, j = np.searchsorted(t, 12.0), np.searchsorted(t, 13.0 - 1e-9)
+w_mid = ws / Ts * (12.5 - Ts / (2 * np.pi) * np.sin(2 * np.pi * 12.5 / Ts))
+check_close('attached, linear modes: growth rate of ln|uy| over [12, 13] s vs sqrt(w^2 - w_1^2) (1/s)',
+            np.log(uy[j] / uy[i]) / (t[j] - t[i]), np.sqrt(w_mid ** 2 - w_1 ** 2), 0.03)
 finish()

@@ -7,6 +7,10 @@
 //    the same motion, at a random pose (large rotation, finite eta) and velocity;
 //  - the quadratic-velocity forces against -dr_j^T M_FE a_v, the FE inertia forces of the same
 //    motion's velocity-dependent acceleration a_v = A [w x (w x u) + 2 w x Phi eta'];
+//  - the same two against the FE model for the frame attached to face A (origin at A, the modes
+//    of the bar clamped there: int rho Phi != 0, S_0 = m (X_c - X_A) != 0), its rigid block
+//    against RigidBodyProperties moved to A, the modes' face-A coordinates (0) and the first
+//    clamped bending frequency against Euler–Bernoulli's cantilever;
 //  - the joint constraint Jacobian B (with a motion driver on the second joint) against central
 //    differences of Phi along q (+) eps dz.
 
@@ -19,6 +23,7 @@
 #include <flexmbd/multibody/multibody_system.h>
 #include <flexmbd/multibody/rigid_body_properties.h>
 #include <flexmbd/multibody/rotation.h>
+#include <flexmbd/rom/attached_frame_modes.h>
 #include <flexmbd/rom/craig_bampton.h>
 
 #include <map>
@@ -74,6 +79,102 @@ main(int argc, char **argv)
                          lambda,
                          std::vector<double>(nf, 0.0));
 
+  // Nodal fields (3 DoFs per support point).
+  std::map<std::vector<double>, std::array<unsigned int, 3>> nodes;
+  for (unsigned int d = 0; d < n; ++d)
+    nodes[{support[d][0], support[d][1], support[d][2]}][component[d]] = d;
+  const auto field_at = [&](const Vector<double> &f, const std::array<unsigned int, 3> &ids) {
+    return Tensor<1, 3>({f[ids[0]], f[ids[1]], f[ids[2]]});
+  };
+
+  // Kinetic energy and quadratic-velocity forces of @p body (frame origin @p X0, flexible
+  // modes @p modes) against the FE model at a random pose and velocity; returns the pose.
+  const auto inertia_against_fe = [&](const std::string                 &frame,
+                                      const FloatingFrameBody           &body,
+                                      const Tensor<1, 3>                &X0,
+                                      const std::vector<Vector<double>> &modes,
+                                      const std::vector<double>         &lambda,
+                                      std::mt19937                      &gen) {
+    std::uniform_real_distribution<double> r(-1.0, 1.0);
+    BodyPose pose{X0, Tensor<2, 3>(unit_symmetric_tensor<3>()), Vector<double>(nf)};
+    pose.A = rotation::exp(Tensor<1, 3>({0.7 * r(gen), 0.5 * r(gen), 2.0}));
+    pose.R += Tensor<1, 3>({r(gen), r(gen), r(gen)});
+    for (unsigned int k = 0; k < nf; ++k)
+      pose.eta[k] = 0.02 * r(gen);
+    Vector<double> vel(6 + nf);
+    for (unsigned int i = 0; i < vel.size(); ++i)
+      vel[i] = (i < 3 ? 1e3 : i < 6 ? 30.0 : 2.0) * r(gen);
+    Tensor<1, 3> omega({vel[3], vel[4], vel[5]}), Rdot({vel[0], vel[1], vel[2]});
+
+    // u = X - X0 + Phi eta, Phi eta'.
+    Vector<double> deformation(n), rate(n);
+    for (unsigned int k = 0; k < nf; ++k)
+      {
+        deformation.add(pose.eta[k], modes[k]);
+        rate.add(vel[6 + k], modes[k]);
+      }
+    Vector<double> rdot(n), accel(n);
+    for (const auto &[X, ids] : nodes)
+      {
+        const Tensor<1, 3> uX = Tensor<1, 3>({X[0], X[1], X[2]}) - X0 + field_at(deformation, ids);
+        const Tensor<1, 3> wd = field_at(rate, ids);
+        const Tensor<1, 3> vX = Rdot + pose.A * (cross_product_3d(omega, uX) + wd);
+        const Tensor<1, 3> aX = pose.A * (cross_product_3d(omega, cross_product_3d(omega, uX)) +
+                                          2.0 * cross_product_3d(omega, wd));
+        for (unsigned int i = 0; i < 3; ++i)
+          {
+            rdot[ids[i]]  = vX[i];
+            accel[ids[i]] = aX[i];
+          }
+      }
+    Vector<double> Mv(n);
+    M.vmult(Mv, rdot);
+    FullMatrix<double> Mq(6 + nf, 6 + nf);
+    body.add_mass_matrix(pose, Mq, 0);
+    Vector<double> Mqv(6 + nf);
+    Mq.vmult(Mqv, vel);
+    test::check_close(
+        frame + ": kinetic energy: FFRF vs FE field", 0.5 * (Mqv * vel), 0.5 * (Mv * rdot), 1e-10);
+
+    // Quadratic-velocity forces: Q_j = -dr_j^T M_FE a_v.
+    Vector<double> Q(6 + nf), Ma(n);
+    body.add_forces(pose, vel, Q, 0);
+    for (unsigned int k = 0; k < nf; ++k)
+      Q[6 + k] += lambda[k] * pose.eta[k]; // take the elastic force out
+    M.vmult(Ma, accel);
+    double worst = 0.0, scale = 0.0;
+    for (unsigned int j = 0; j < 6 + nf; ++j)
+      {
+        Vector<double> dr(n);
+        if (j >= 6)
+          {
+            for (const auto &[X, ids] : nodes)
+              {
+                const Tensor<1, 3> p = pose.A * field_at(modes[j - 6], ids);
+                for (unsigned int i = 0; i < 3; ++i)
+                  dr[ids[i]] = p[i];
+              }
+          }
+        else
+          for (const auto &[X, ids] : nodes)
+            {
+              Tensor<1, 3> e;
+              e[j % 3] = 1.0;
+              const Tensor<1, 3> uX =
+                  Tensor<1, 3>({X[0], X[1], X[2]}) - X0 + field_at(deformation, ids);
+              const Tensor<1, 3> p = j < 3 ? e : Tensor<1, 3>(pose.A * cross_product_3d(e, uX));
+              for (unsigned int i = 0; i < 3; ++i)
+                dr[ids[i]] = p[i];
+            }
+        const double fe = -(dr * Ma);
+        worst           = std::max(worst, std::abs(Q[j] - fe));
+        scale           = std::max(scale, std::abs(fe));
+      }
+    test::check_below(
+        frame + ": quadratic-velocity forces: max |FFRF - FE| / max |FE|", worst / scale, 1e-9);
+    return pose;
+  };
+
   // Mass, modal mass, mean axes, rigid block.
   BodyPose           pose0{X0, Tensor<2, 3>(unit_symmetric_tensor<3>()), Vector<double>(nf)};
   FullMatrix<double> M0(6 + nf, 6 + nf);
@@ -96,90 +197,10 @@ main(int argc, char **argv)
                       props.inertia()[i][i],
                       1e-10);
 
-  // A random pose and velocity.
-  std::mt19937                           gen(7);
+  // A random pose and velocity: kinetic energy and quadratic-velocity forces.
+  std::mt19937   gen(7);
+  const BodyPose pose = inertia_against_fe("mean axis", body, X0, modes, lambda, gen);
   std::uniform_real_distribution<double> r(-1.0, 1.0);
-  BodyPose                               pose = pose0;
-  pose.A = rotation::exp(Tensor<1, 3>({0.7 * r(gen), 0.5 * r(gen), 2.0}));
-  pose.R += Tensor<1, 3>({r(gen), r(gen), r(gen)});
-  for (unsigned int k = 0; k < nf; ++k)
-    pose.eta[k] = 0.02 * r(gen);
-  Vector<double> vel(6 + nf);
-  for (unsigned int i = 0; i < vel.size(); ++i)
-    vel[i] = (i < 3 ? 1e3 : i < 6 ? 30.0 : 2.0) * r(gen);
-  Tensor<1, 3> omega({vel[3], vel[4], vel[5]}), Rdot({vel[0], vel[1], vel[2]});
-
-  // Nodal fields (3 DoFs per support point): u = X - X0 + Phi eta, Phi eta'.
-  std::map<std::vector<double>, std::array<unsigned int, 3>> nodes;
-  for (unsigned int d = 0; d < n; ++d)
-    nodes[{support[d][0], support[d][1], support[d][2]}][component[d]] = d;
-  const auto field_at = [&](const Vector<double> &f, const std::array<unsigned int, 3> &ids) {
-    return Tensor<1, 3>({f[ids[0]], f[ids[1]], f[ids[2]]});
-  };
-  Vector<double> deformation(n), rate(n);
-  for (unsigned int k = 0; k < nf; ++k)
-    {
-      deformation.add(pose.eta[k], modes[k]);
-      rate.add(vel[6 + k], modes[k]);
-    }
-  Vector<double> rdot(n), accel(n);
-  for (const auto &[X, ids] : nodes)
-    {
-      const Tensor<1, 3> uX = Tensor<1, 3>({X[0], X[1], X[2]}) - X0 + field_at(deformation, ids);
-      const Tensor<1, 3> wd = field_at(rate, ids);
-      const Tensor<1, 3> vX = Rdot + pose.A * (cross_product_3d(omega, uX) + wd);
-      const Tensor<1, 3> aX = pose.A * (cross_product_3d(omega, cross_product_3d(omega, uX)) +
-                                        2.0 * cross_product_3d(omega, wd));
-      for (unsigned int i = 0; i < 3; ++i)
-        {
-          rdot[ids[i]]  = vX[i];
-          accel[ids[i]] = aX[i];
-        }
-    }
-  Vector<double> Mv(n);
-  M.vmult(Mv, rdot);
-  FullMatrix<double> Mq(6 + nf, 6 + nf);
-  body.add_mass_matrix(pose, Mq, 0);
-  Vector<double> Mqv(6 + nf);
-  Mq.vmult(Mqv, vel);
-  test::check_close(
-      "kinetic energy: FFRF vs FE field", 0.5 * (Mqv * vel), 0.5 * (Mv * rdot), 1e-10);
-
-  // Quadratic-velocity forces: Q_j = -dr_j^T M_FE a_v.
-  Vector<double> Q(6 + nf), Ma(n);
-  body.add_forces(pose, vel, Q, 0);
-  for (unsigned int k = 0; k < nf; ++k)
-    Q[6 + k] += lambda[k] * pose.eta[k]; // take the elastic force out
-  M.vmult(Ma, accel);
-  double worst = 0.0, scale = 0.0;
-  for (unsigned int j = 0; j < 6 + nf; ++j)
-    {
-      Vector<double> dr(n);
-      if (j >= 6)
-        {
-          for (const auto &[X, ids] : nodes)
-            {
-              const Tensor<1, 3> p = pose.A * field_at(modes[j - 6], ids);
-              for (unsigned int i = 0; i < 3; ++i)
-                dr[ids[i]] = p[i];
-            }
-        }
-      else
-        for (const auto &[X, ids] : nodes)
-          {
-            Tensor<1, 3> e;
-            e[j % 3] = 1.0;
-            const Tensor<1, 3> uX =
-                Tensor<1, 3>({X[0], X[1], X[2]}) - X0 + field_at(deformation, ids);
-            const Tensor<1, 3> p = j < 3 ? e : Tensor<1, 3>(pose.A * cross_product_3d(e, uX));
-            for (unsigned int i = 0; i < 3; ++i)
-              dr[ids[i]] = p[i];
-          }
-      const double fe = -(dr * Ma);
-      worst           = std::max(worst, std::abs(Q[j] - fe));
-      scale           = std::max(scale, std::abs(fe));
-    }
-  test::check_below("quadratic-velocity forces: max |FFRF - FE| / max |FE|", worst / scale, 1e-9);
 
   // Constraint Jacobian: the bar hinged at face A to the ground and at face B to a rigid body.
   MultibodySystem system;
@@ -234,5 +255,85 @@ main(int argc, char **argv)
   test::check_below("constraint Jacobian: max |B dz - FD| / max |FD|", jac / jac_scale, 1e-6);
   test::check_below(
       "no redundant equations (11 on 2 bodies): dropped", system.redundant_equations().size(), 0);
+
+  // The frame attached to face A (doc/theory.md Sec. 10, "Attached frame"): the modes of the
+  // bar clamped at A (B's six constraint modes and the 4 fixed-interface modes,
+  // orthonormalized), the frame origin at A's reference point.
+  const AttachedFrameModes    attached(rom.reduced_mass(), rom.reduced_stiffness(), 0);
+  std::vector<Vector<double>> clamped;
+  for (unsigned int k = 0; k < attached.n_modes(); ++k)
+    {
+      Vector<double> phi(n);
+      for (unsigned int j = 0; j < rom.size(); ++j)
+        phi.add(attached.transformation()(j, k), rom.basis_vector(j));
+      clamped.push_back(std::move(phi));
+    }
+  const InterfaceCoordinates at_A(*face_A);
+  double                     moved = 0.0, tip = 0.0;
+  for (const auto &phi : clamped)
+    for (unsigned int c = 0; c < 6; ++c)
+      {
+        moved = std::max(moved, std::abs(at_A.value(c, phi)));
+        tip   = std::max(tip, std::abs(InterfaceCoordinates(*face_B).value(c, phi)));
+      }
+  test::check_below(
+      "attached: max |face A's coordinates| of the modes / max |face B's|", moved / tip, 1e-10);
+  // First bending frequency against the Euler–Bernoulli cantilever, 1.8751^2 sqrt(EI / (rho A
+  // L^4)) (the 3D bar, L/a = 40, has shear and Poisson corrections well below 1 %); bending
+  // comes in pairs (square section).
+  const double omega_cantilever =
+      1.875104 * 1.875104 * std::sqrt(bar.E * a * a / 12.0 / (rho * std::pow(L, 4)));
+  test::check_close("attached: first clamped bending frequency vs Euler-Bernoulli (rad/s)",
+                    std::sqrt(attached.eigenvalues()[0]),
+                    omega_cantilever,
+                    0.01);
+  test::check_close(
+      "attached: its pair (rad/s)", std::sqrt(attached.eigenvalues()[1]), omega_cantilever, 0.01);
+  const Tensor<1, 3> XA = face_A->reference_point();
+  FloatingFrameBody  hub_body("BAR",
+                             XA,
+                             M,
+                             component,
+                             layout.x_dof,
+                             std::vector<bool>(n, true),
+                             support,
+                             clamped,
+                             attached.eigenvalues(),
+                             std::vector<double>(nf, 0.0));
+  // Rigid-body limit at eta = 0: m, the static moment m (X0 - XA) and the inertia about XA
+  // (parallel axes) against RigidBodyProperties; the modal mass I, and the coupling of the
+  // frame's translation to the modes (int rho Phi, zero in the mean-axis frame) not zero.
+  FullMatrix<double> MA(6 + nf, 6 + nf);
+  hub_body.add_mass_matrix(
+      {XA, Tensor<2, 3>(unit_symmetric_tensor<3>()), Vector<double>(nf)}, MA, 0);
+  const Tensor<1, 3> d       = X0 - XA;
+  const double       m_total = props.mass();
+  double             rigid = 0.0, modal = 0.0, S1 = 0.0;
+  for (unsigned int i = 0; i < 3; ++i)
+    for (unsigned int j = 0; j < 3; ++j)
+      {
+        const double J_A = props.inertia()[i][j] + m_total * ((i == j ? d * d : 0.0) - d[i] * d[j]);
+        rigid = std::max(rigid, std::abs(MA(3 + i, 3 + j) - J_A) / props.inertia()[2][2]);
+        // M_R,omega = -S~, S~ b = S x b with S = m d: entry (i, j) is -eps_ikj S_k.
+        Tensor<1, 3> ej;
+        ej[j]                 = 1.0;
+        const Tensor<1, 3> Sb = cross_product_3d(m_total * d, ej);
+        rigid                 = std::max(rigid, std::abs(MA(i, 3 + j) + Sb[i]) / (m_total * L));
+      }
+  for (unsigned int k = 0; k < nf; ++k)
+    {
+      for (unsigned int l = 0; l < nf; ++l)
+        modal = std::max(modal, std::abs(MA(6 + k, 6 + l) - (k == l ? 1.0 : 0.0)));
+      for (unsigned int i = 0; i < 3; ++i)
+        S1 = std::max(S1, std::abs(MA(i, 6 + k)));
+    }
+  test::check_close("attached: mass vs RigidBodyProperties", MA(0, 0), m_total, 1e-10);
+  test::check_below("attached: rigid block vs RigidBodyProperties about A (relative)", rigid, 1e-9);
+  test::check_below("attached: max |M_eta,eta - I|", modal, 1e-9);
+  test::check_below("attached: -max |int rho Phi| / sqrt(m) (not a mean-axis frame)",
+                    -S1 / std::sqrt(m_total),
+                    -0.1);
+  std::mt19937 gen_attached(11);
+  inertia_against_fe("attached", hub_body, XA, clamped, attached.eigenvalues(), gen_attached);
   return test::failures == 0 ? 0 : 1;
 }

@@ -29,7 +29,9 @@ namespace flexmbd
    * One body of the multibody model in the floating frame of reference (FFRF; Shabana,
    * "Dynamics of Multibody Systems", Ch. 5; doc/theory.md Sec. 10). A material point at
    * X moves to r = R + A (u0(X) + Phi(X) eta), u0 = X - X0 its place in the frame (X0, the
-   * frame origin, is the body's centre of mass; the frame starts parallel to the global axes).
+   * frame origin: the body's centre of mass for a rigid body and a mean-axis frame, an
+   * interface's reference point for an attached frame; the frame starts parallel to the global
+   * axes).
    * Velocities are v = (R', omega, eta') with omega the body-frame angular velocity.
    *
    * The mass matrix and the quadratic-velocity forces follow from the inertia invariants
@@ -38,10 +40,11 @@ namespace flexmbd
    * the quadratic-velocity vector is a contraction of these with eta and eta'. A rigid body is
    * the case n = 0, with its mass and inertia from the mesh (RigidBodyProperties).
    *
-   * The flexible modes are the orthonormalized Craig–Bampton modes without the six rigid ones:
-   * mass-orthonormal (int rho Phi_k . Phi_l = delta_kl) and mass-orthogonal to the rigid motions
-   * (the frame is a linearized mean-axis frame), with stiffness lambda_k = omega_k^2 and modal
-   * damping 2 zeta_k omega_k.
+   * The flexible modes are mass-orthonormal (int rho Phi_k . Phi_l = delta_kl) with stiffness
+   * lambda_k = omega_k^2 and modal damping 2 zeta_k omega_k: the orthonormalized Craig–Bampton
+   * modes without the six rigid ones, mass-orthogonal to the rigid motions (a linearized
+   * mean-axis frame), or the modes of the body clamped at the interface its frame is attached
+   * to (AttachedFrameModes; int rho Phi != 0). The invariants hold for any X0 and modes.
    */
   class FloatingFrameBody
   {
@@ -61,8 +64,10 @@ namespace flexmbd
     /**
      * Interface @p f of a Craig–Bampton body from its modal transformation Q: the boundary
      * coordinates of a field T c are c's first 6 x interfaces entries, (t_x, t_y, t_z, theta_e,
-     * theta_h, theta_xi) per interface, so flexible mode k (column k >= 6 of Q) moves the face
-     * by Q(6 f + 0..2, k) and turns it by Q(6 f + 3..5, k) about (e, e_h, e x e_h).
+     * theta_h, theta_xi) per interface, so flexible mode k (column k >= @p first_mode of Q)
+     * moves the face by Q(6 f + 0..2, k) and turns it by Q(6 f + 3..5, k) about (e, e_h,
+     * e x e_h). @p first_mode = 6 for the orthonormalized modes of a mean-axis frame (the six
+     * rigid ones first), 0 for a Q of flexible modes only (AttachedFrameModes).
      */
     static Interface
     reduced_interface(const std::string        &name,
@@ -70,7 +75,8 @@ namespace flexmbd
                       const FullMatrix<double> &Q,
                       unsigned int              f,
                       const Tensor<1, 3>       &e,
-                      const Tensor<1, 3>       &e_h);
+                      const Tensor<1, 3>       &e_h,
+                      unsigned int              first_mode = 6);
 
     /** A rigid body: mass @p m, centre @p X0, inertia @p J about it (global axes). */
     FloatingFrameBody(const std::string  &name,
@@ -210,7 +216,7 @@ namespace flexmbd
     double                          m = 0.0;
     Tensor<1, 3>                    X0;
     std::vector<double>             G; ///< int rho f_a,i f_b,j, (n+1)^2 x 9
-    std::vector<double>             S; ///< int rho f_a,i, (n+1) x 3 (S_0 = 0: X0 is the centre)
+    std::vector<double>             S; ///< int rho f_a,i, (n+1) x 3 (S_0 = 0 when X0 is the centre)
     std::vector<double>             stiffness, damping_coefficient;
     std::vector<Interface>          faces;
     std::vector<FullMatrix<double>> geometric; ///< K_g,k over the flexible modes

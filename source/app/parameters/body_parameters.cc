@@ -47,6 +47,23 @@ namespace flexmbd
                       "Reduced, when reduced in the run: N fixed-interface modes besides the "
                       "6 per interface constraint modes (6 of those become the frame's rigid "
                       "motion; 6 x interfaces - 6 + N flexible modes).");
+    prm.declare_entry("Floating frame",
+                      "Mean axis",
+                      Patterns::Selection("Mean axis|Attached to interface"),
+                      "Reduced: the body's reference frame (doc/theory.md Sec. 10). Mean axis: "
+                      "at the centre of mass, the orthonormalized Craig-Bampton modes without "
+                      "the six rigid ones, mass-orthogonal to the rigid motions. Attached to "
+                      "interface: at the reference point of the Frame interface and turning "
+                      "with it; the modes are those of the body clamped there (the basis "
+                      "without that interface's six constraint modes, orthonormalized: 6 x "
+                      "interfaces - 6 + N flexible modes), so that face does not move in the "
+                      "frame (the hub frame of the classic floating-frame models).");
+    prm.declare_entry("Frame interface",
+                      "",
+                      Patterns::Anything(),
+                      "Reduced, Floating frame = Attached to interface: the face the frame is "
+                      "attached to, one of the body's interfaces (a face of its joints or "
+                      "moments).");
   }
 
   void
@@ -65,5 +82,11 @@ namespace flexmbd
     rigid              = input.get(s + "Multibody model") == "Rigid";
     reduced_model_file = input.get_path(s + "Reduced model file");
     n_normal_modes     = input.get_integer(s + "Number of normal modes");
+    attached_frame     = input.get(s + "Floating frame") == "Attached to interface";
+    frame_interface    = input.get(s + "Frame interface");
+    check_input(!attached_frame || !frame_interface.empty(),
+                input.file() + ": " + s +
+                    "Frame interface: Floating frame = Attached to interface needs the face "
+                    "the frame is attached to");
   }
 } // namespace flexmbd

@@ -21,6 +21,8 @@ namespace flexmbd
     bool         rigid = false;      ///< Multibody model = Rigid
     std::string  reduced_model_file; ///< path resolved against the .prm; empty: reduce
     unsigned int n_normal_modes = 4;
+    bool         attached_frame = false; ///< Floating frame = Attached to interface
+    std::string  frame_interface;        ///< the face it is attached to
 
     /** The entries of one such subsection (the caller enters it). */
     static void
