@@ -18,7 +18,7 @@ benchmarks.md, "Spin-up of a hinged beam"), ws = 6 rad/s:
 - in the frame attached to the hub (Floating frame = Attached to interface, the modes of the beam
   clamped there, doc/theory.md Sec. 10): with stiffening the peak lag within 1 % of the FE one
   (measured 0.38 %) at the same time within 0.1 s (its residual vibration, 6.9 mm against the
-  FE's 3.5, is reported, not checked); with the linear modes the textbook divergence: the lag
+  FE's 3.5, is reported, not checked: outside the mean-axis test's 1 mm, doc/benchmarks.md); with the linear modes the textbook divergence: the lag
   departs from the FE one (10 % of its peak) before the mean-axis model does (measured 5.06 s),
   passes 1000 x the FE peak by 13 s, and grows at the rate sqrt(w(t)^2 - w_1^2) of the softened
   first clamped mode, w_1 = 3.80 rad/s (Euler-Bernoulli), within 3 % over [12, 13] s."""
