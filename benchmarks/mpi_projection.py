@@ -39,8 +39,10 @@ usage: /usr/bin/python3 benchmarks/mpi_projection.py RUNS [--alpha 1.5e-6] [--ov
        [--bandwidth 1e10] [--allreduce 1.5e-6] [--coupling-seconds T]
 (defaults: a cluster interconnect, InfiniBand-like: 1.5 us latency, 0.5 us per further message,
 10 GB/s, 1.5 us per allreduce stage; --coupling-seconds: t_c per increment on 4 x 4, from the
-free4 case of mpi_scaling.py if RUNS has it. RUNS: mpi_scaling.py's runs.json, or its output
-root.)"""
+free4 case of mpi_scaling.py if RUNS has it. That difference of two measured times came out at
+2-4 % of either, within the runs' spread, while a profile (perf) of the explicit 4 x 4 run puts
+the joints and the drive at 0.15 % of it, about 20 us per increment: doc/parallel.md's tables
+use --coupling-seconds 2e-5. RUNS: mpi_scaling.py's runs.json, or its output root.)"""
 import glob
 import json
 import math
