@@ -420,8 +420,7 @@ namespace flexmbd
                                                Qf,
                                                f,
                                                Tensor<1, 3>(rom->axes[f]),
-                                               Tensor<1, 3>(rom->inplane_axes[f]),
-                                               0));
+                                               Tensor<1, 3>(rom->inplane_axes[f])));
     const bool stiffening = reduction.geometric_stiffening && !rom->geometric_stiffness.empty();
     if (stiffening)
       body.set_geometric_stiffness(flexible_geometric_stiffness(*rom, Qf));

@@ -102,10 +102,9 @@ namespace flexmbd
                                        const FullMatrix<double> &Q,
                                        const unsigned int        f,
                                        const Tensor<1, 3>       &e,
-                                       const Tensor<1, 3>       &e_h,
-                                       const unsigned int        first_mode)
+                                       const Tensor<1, 3>       &e_h)
   {
-    const unsigned int n_flexible = Q.n() - first_mode;
+    const unsigned int n_flexible = Q.n();
     const Tensor<1, 3> e_xi       = cross_product_3d(e, e_h);
     Interface          face;
     face.name   = name;
@@ -116,12 +115,11 @@ namespace flexmbd
     face.rotation_modes.reinit(3, n_flexible);
     for (unsigned int k = 0; k < n_flexible; ++k)
       {
-        const Tensor<1, 3> theta = Q(6 * f + 3, first_mode + k) * e +
-                                   Q(6 * f + 4, first_mode + k) * e_h +
-                                   Q(6 * f + 5, first_mode + k) * e_xi;
+        const Tensor<1, 3> theta =
+            Q(6 * f + 3, k) * e + Q(6 * f + 4, k) * e_h + Q(6 * f + 5, k) * e_xi;
         for (unsigned int d = 0; d < 3; ++d)
           {
-            face.translation_modes(d, k) = Q(6 * f + d, first_mode + k);
+            face.translation_modes(d, k) = Q(6 * f + d, k);
             face.rotation_modes(d, k)    = theta[d];
           }
       }

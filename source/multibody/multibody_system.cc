@@ -198,15 +198,36 @@ namespace flexmbd
   }
 
   void
+  MultibodySystem::add_joint_face_loads(const unsigned int               j,
+                                        const std::vector<BodyPose>     &q,
+                                        const double                    *l,
+                                        const std::vector<Tensor<1, 3>> &on_a,
+                                        const std::vector<Tensor<1, 3>> &on_b,
+                                        InterfaceLoad                   *on_face_a,
+                                        InterfaceLoad                   *on_face_b) const
+  {
+    const auto        &joint = joint_list[j];
+    const Tensor<1, 3> f({-l[0], -l[1], -l[2]});
+    for (const auto &[end, sign, gradient, load] :
+         {std::make_tuple(joint.end_a(), 1.0, &on_a, on_face_a),
+          std::make_tuple(joint.end_b(), -1.0, &on_b, on_face_b)})
+      {
+        if (load == nullptr)
+          continue;
+        load->force += transpose(q[end.body].A) * (sign * f);
+        for (unsigned int r = 3; r < joint.n_equations(); ++r)
+          load->moment -= l[r] * (*gradient)[r];
+      }
+  }
+
+  void
   MultibodySystem::interface_loads(const double                             t,
                                    const std::vector<BodyPose>             &q,
                                    const Vector<double>                    &lambda,
                                    std::vector<std::vector<InterfaceLoad>> &loads) const
   {
     zero_interface_loads(loads);
-    // The constraint forces -B^T lambda restricted to each face (Eq. 40): the point
-    // equations phi = x_a - x_b push face a by -lambda_0..2 and face b by +lambda_0..2 (global
-    // axes); the axis and driver equations turn a face by -lambda dphi/dtheta_face.
+    // The constraint forces -B^T lambda restricted to each face (Eq. 40).
     std::vector<Tensor<1, 3>> on_a, on_b;
     for (unsigned int j = 0; j < joint_list.size(); ++j)
       {
@@ -218,17 +239,11 @@ namespace flexmbd
             l[r]        = k >= 0 ? lambda[k] : 0.0;
           }
         joint.rotation_gradients(t, body_list, q, on_a, on_b);
-        const Tensor<1, 3> f({-l[0], -l[1], -l[2]});
-        for (const auto &[end, sign, gradient] : {std::make_tuple(joint.end_a(), 1.0, &on_a),
-                                                  std::make_tuple(joint.end_b(), -1.0, &on_b)})
-          {
-            if (end.body < 0)
-              continue;
-            auto &load = loads[end.body][end.face];
-            load.force += transpose(q[end.body].A) * (sign * f);
-            for (unsigned int r = 3; r < joint.n_equations(); ++r)
-              load.moment -= l[r] * (*gradient)[r];
-          }
+        const auto face_load = [&](const auto &end) {
+          return end.body < 0 ? nullptr : &loads[end.body][end.face];
+        };
+        add_joint_face_loads(
+            j, q, l, on_a, on_b, face_load(joint.end_a()), face_load(joint.end_b()));
       }
     for (const auto &m : moments)
       loads[m.body][m.face].moment += transpose(q[m.body].A) * (m.amplitude->value(t) * m.moment);
@@ -242,9 +257,7 @@ namespace flexmbd
     G.reinit(n_v, active.size());
     if (!stiffens())
       return;
-    // Column k is the forces of the interface loads of lambda = e_k alone (interface_loads'
-    // terms of that multiplier): a point equation r pushes face a by -e_r and face b by +e_r
-    // (global axes), an axis or driver equation turns each face by -dphi_r/dtheta_face.
+    // Column k: the geometric-stiffness forces of the face loads of lambda = e_k alone.
     std::vector<Tensor<1, 3>> on_a, on_b;
     Vector<double>            column(n_v);
     for (unsigned int j = 0; j < joint_list.size(); ++j)
@@ -256,24 +269,16 @@ namespace flexmbd
             const int k = kept_row(j, r);
             if (k < 0)
               continue;
+            double l[RevoluteConstraint::max_equations] = {};
+            l[r]                                        = 1.0;
+            InterfaceLoad load_a, load_b;
+            add_joint_face_loads(j, q, l, on_a, on_b, &load_a, &load_b);
             column = 0.0;
-            for (const auto &[end, sign, gradient] : {std::make_tuple(joint.end_a(), 1.0, &on_a),
-                                                      std::make_tuple(joint.end_b(), -1.0, &on_b)})
-              {
-                if (end.body < 0)
-                  continue;
-                InterfaceLoad load;
-                if (r < 3)
-                  {
-                    Tensor<1, 3> f;
-                    f[r]       = -sign;
-                    load.force = transpose(q[end.body].A) * f;
-                  }
-                else
-                  load.moment = -(*gradient)[r];
+            for (const auto &[end, load] :
+                 {std::make_pair(joint.end_a(), &load_a), std::make_pair(joint.end_b(), &load_b)})
+              if (end.body >= 0)
                 body_list[end.body].add_interface_geometric_forces(
-                    q[end.body], end.face, load, column, offsets[end.body]);
-              }
+                    q[end.body], end.face, *load, column, offsets[end.body]);
             for (unsigned int i = 0; i < n_v; ++i)
               G(i, k) = column[i];
           }

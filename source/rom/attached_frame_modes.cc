@@ -1,11 +1,9 @@
-#include <deal.II/lac/lapack_full_matrix.h>
-
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/rom/attached_frame_modes.h>
+#include <flexmbd/rom/orthonormal_modes.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace flexmbd
 {
@@ -27,7 +25,7 @@ namespace flexmbd
     check_input(n > 0,
                 "a body attached to its only interface without normal modes has no "
                 "flexible modes");
-    LAPACKFullMatrix<double> A(n, n), B(n, n);
+    FullMatrix<double> A(n, n), B(n, n), V;
     for (unsigned int i = 0; i < n; ++i)
       for (unsigned int j = 0; j < n; ++j)
         {
@@ -35,20 +33,11 @@ namespace flexmbd
           A(i, j) = 0.5 * (K_hat(kept[i], kept[j]) + K_hat(kept[j], kept[i]));
           B(i, j) = 0.5 * (M_hat(kept[i], kept[j]) + M_hat(kept[j], kept[i]));
         }
-    std::vector<Vector<double>> vectors(n, Vector<double>(n));
-    A.compute_generalized_eigenvalues_symmetric(B, vectors);
-    std::vector<unsigned int> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(), [&](unsigned int x, unsigned int y) {
-      return A.eigenvalue(x).real() < A.eigenvalue(y).real();
-    });
+    orthonormal_modes(A, B, lambda, V);
     Q.reinit(m, n);
     for (unsigned int k = 0; k < n; ++k)
-      {
-        lambda.push_back(A.eigenvalue(order[k]).real());
-        for (unsigned int i = 0; i < n; ++i)
-          Q(kept[i], k) = vectors[order[k]][i];
-      }
+      for (unsigned int i = 0; i < n; ++i)
+        Q(kept[i], k) = V(i, k);
     check_input(lambda.front() > 0.0,
                 "the body clamped at its frame interface still has a rigid motion (lowest "
                 "eigenvalue " +

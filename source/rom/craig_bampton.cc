@@ -1,13 +1,11 @@
-#include <deal.II/lac/lapack_full_matrix.h>
-
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/rom/craig_bampton.h>
 #include <flexmbd/rom/modal_analysis.h>
+#include <flexmbd/rom/orthonormal_modes.h>
 #include <flexmbd/rom/saddle_point_solver.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace flexmbd
 {
@@ -75,24 +73,8 @@ namespace flexmbd
           K_hat(i, j) = K_hat(j, i) = 0.5 * (K_hat(i, j) + K_hat(j, i));
         }
 
-    // Orthonormalization: K^ q = lambda M^ q, q^T M^ q = 1 (LAPACK dsygv).
-    LAPACKFullMatrix<double> A(m, m), B(m, m);
-    A = K_hat;
-    B = M_hat;
-    std::vector<Vector<double>> vectors(m, Vector<double>(m));
-    A.compute_generalized_eigenvalues_symmetric(B, vectors);
-    std::vector<unsigned int> order(m);
-    std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(), [&](unsigned int x, unsigned int y) {
-      return A.eigenvalue(x).real() < A.eigenvalue(y).real();
-    });
-    Q.reinit(m, m);
-    for (unsigned int k = 0; k < m; ++k)
-      {
-        lambda.push_back(A.eigenvalue(order[k]).real());
-        for (unsigned int i = 0; i < m; ++i)
-          Q(i, k) = vectors[order[k]][i];
-      }
+    // Orthonormalization: K^ q = lambda M^ q, q^T M^ q = 1.
+    orthonormal_modes(K_hat, M_hat, lambda, Q);
   }
 
   double

@@ -205,11 +205,15 @@ main(int argc, char **argv)
   std::uniform_real_distribution<double> r(-1.0, 1.0);
 
   // Constraint Jacobian: the bar hinged at face A to the ground and at face B to a rigid body.
-  MultibodySystem system;
+  MultibodySystem    system;
+  FullMatrix<double> flexible(rom.size(), nf); // the flexible modes' columns of Q
+  for (unsigned int j = 0; j < rom.size(); ++j)
+    for (unsigned int k = 0; k < nf; ++k)
+      flexible(j, k) = rom.modal_transformation()(j, 6 + k);
   for (const auto &f : {face_A, face_B})
     body.add_interface(FloatingFrameBody::reduced_interface(f->name(),
                                                             f->reference_point() - X0,
-                                                            rom.modal_transformation(),
+                                                            flexible,
                                                             f == face_A ? 0 : 1,
                                                             f->axis(),
                                                             f->inplane_axis()));

@@ -62,12 +62,10 @@ namespace flexmbd
     };
 
     /**
-     * Interface @p f of a Craig–Bampton body from its modal transformation Q: the boundary
-     * coordinates of a field T c are c's first 6 x interfaces entries, (t_x, t_y, t_z, theta_e,
-     * theta_h, theta_xi) per interface, so flexible mode k (column k >= @p first_mode of Q)
-     * moves the face by Q(6 f + 0..2, k) and turns it by Q(6 f + 3..5, k) about (e, e_h,
-     * e x e_h). @p first_mode = 6 for the orthonormalized modes of a mean-axis frame (the six
-     * rigid ones first), 0 for a Q of flexible modes only (AttachedFrameModes).
+     * Interface @p f of a Craig–Bampton body from the coordinates Q of its flexible modes in T
+     * (column k: mode k): the boundary coordinates of a field T c are c's first 6 x interfaces
+     * entries, (t_x, t_y, t_z, theta_e, theta_h, theta_xi) per interface, so mode k moves the
+     * face by Q(6 f + 0..2, k) and turns it by Q(6 f + 3..5, k) about (e, e_h, e x e_h).
      */
     static Interface
     reduced_interface(const std::string        &name,
@@ -75,8 +73,7 @@ namespace flexmbd
                       const FullMatrix<double> &Q,
                       unsigned int              f,
                       const Tensor<1, 3>       &e,
-                      const Tensor<1, 3>       &e_h,
-                      unsigned int              first_mode = 6);
+                      const Tensor<1, 3>       &e_h);
 
     /** A rigid body: mass @p m, centre @p X0, inertia @p J about it (global axes). */
     FloatingFrameBody(const std::string  &name,

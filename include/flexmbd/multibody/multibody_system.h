@@ -189,6 +189,21 @@ namespace flexmbd
     damping_power(const Vector<double> &v) const;
 
   private:
+    /**
+     * Adds to @p on_face_a and @p on_face_b (null for the ground) the loads that joint @p j's
+     * multipliers @p l (one per equation, 0 for a dropped one) put on its faces, in each
+     * body's frame axes (doc/theory.md Eq. 40): the point equations push face a by -l_0..2
+     * and face b by +l_0..2 (global axes), the axis and driver equations turn a face by
+     * -l_r dphi_r/dtheta_face (@p on_a, @p on_b: the joint's rotation_gradients at q).
+     */
+    void
+    add_joint_face_loads(unsigned int                     j,
+                         const std::vector<BodyPose>     &q,
+                         const double                    *l,
+                         const std::vector<Tensor<1, 3>> &on_a,
+                         const std::vector<Tensor<1, 3>> &on_b,
+                         InterfaceLoad                   *on_face_a,
+                         InterfaceLoad                   *on_face_b) const;
     /** @p loads sized to the bodies' interfaces, all zero. */
     void
     zero_interface_loads(std::vector<std::vector<InterfaceLoad>> &loads) const;
