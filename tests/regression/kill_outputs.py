@@ -10,7 +10,7 @@ import subprocess
 import time
 import xml.etree.ElementTree as ET
 
-from _harness import FLEXMBD, prm, failures, finish
+from _harness import FLEXMBD, prm, finish, check
 
 root = os.path.join(os.getcwd(), 'regression_output', 'kill_outputs')
 shutil.rmtree(root, ignore_errors=True)
@@ -24,12 +24,6 @@ def command(out, restart=False):
     for s in sets:
         cmd += ['--set', s]
     return cmd + (['--restart'] if restart else [])
-
-
-def check(what, ok, detail=''):
-    print(('  ok    ' if ok else '  FAIL  ') + what + (': ' + detail if detail else ''))
-    if not ok:
-        failures.append(what)
 
 
 def data_rows(out):

@@ -47,13 +47,7 @@ import shutil
 import time
 
 import numpy as np
-from _harness import run, prm, check_below, check_close, failures, finish
-
-
-def check(what, ok, detail=''):
-    print(('  ok    ' if ok else '  FAIL  ') + what + (': ' + detail if detail else ''))
-    if not ok:
-        failures.append(what)
+from _harness import run, prm, check_below, check_close, finish, check
 
 
 def column_units(output_dir):

@@ -9,7 +9,7 @@ import os
 import shutil
 import subprocess
 
-from _harness import FLEXMBD, prm, failures, finish
+from _harness import FLEXMBD, prm, finish, check
 
 root = os.path.join(os.getcwd(), 'regression_output', 'non_finite_guard')
 shutil.rmtree(root, ignore_errors=True)
@@ -23,12 +23,6 @@ def run(input_file, out, sets, poison=None, restart=False):
     if poison is not None:
         env['FLEXMBD_TEST_NON_FINITE_AT_TIME'] = str(poison)
     return subprocess.run(cmd + (['--restart'] if restart else []), capture_output=True, text=True, env=env)
-
-
-def check(what, ok, detail=''):
-    print(('  ok    ' if ok else '  FAIL  ') + what + (': ' + detail if detail else ''))
-    if not ok:
-        failures.append(what)
 
 
 def rows(out):
