@@ -423,7 +423,8 @@ namespace flexmbd
                                                Tensor<1, 3>(rom->inplane_axes[f])));
     const bool stiffening = reduction.geometric_stiffening && !rom->geometric_stiffness.empty();
     if (stiffening)
-      body.set_geometric_stiffness(flexible_geometric_stiffness(*rom, Qf));
+      body.set_geometric_stiffness(flexible_geometric_stiffness(*rom, Qf),
+                                   !body_parameters.attached_frame);
     else if (reduction.geometric_stiffening)
       out << "  note: " << input.file() << ": Body " << name << "/Reduced model file: " << rom_file
           << " is of format " << rom->file_format_version
@@ -523,6 +524,8 @@ namespace flexmbd
             for (unsigned int k = 0; k < modes.size(); ++k)
               for (unsigned int d = 0; d < 3; ++d)
                 p.modes(d, k) = functionals.value(d, modes[k]);
+            // An interface moves as its joints hold it, second-order shortening included.
+            p.face = system.bodies()[p.body].find_interface(face);
           }
         else
           {

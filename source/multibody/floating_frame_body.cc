@@ -127,6 +127,83 @@ namespace flexmbd
   }
 
   void
+  FloatingFrameBody::Interface::update(const Vector<double> &eta) const
+  {
+    if (kept.valid && same_coordinates(kept.eta, eta))
+      return;
+    kept.eta                   = eta;
+    kept.valid                 = true;
+    const unsigned int n_modes = eta.size();
+    kept.translation_jacobian  = translation_modes;
+    kept.rotation_jacobian     = rotation_modes;
+    kept.translation           = Tensor<1, 3>();
+    kept.rotation              = Tensor<1, 3>();
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int k = 0; k < n_modes; ++k)
+        {
+          kept.translation[i] += translation_modes(i, k) * eta[k];
+          kept.rotation[i] += rotation_modes(i, k) * eta[k];
+        }
+    if (second_order.empty())
+      return;
+    // Coordinate c gains -1/2 eta^T K_c eta along its axis, its derivative -(K_c eta)^T.
+    const Tensor<1, 3> axes[6] = {Tensor<1, 3>({1.0, 0.0, 0.0}),
+                                  Tensor<1, 3>({0.0, 1.0, 0.0}),
+                                  Tensor<1, 3>({0.0, 0.0, 1.0}),
+                                  e,
+                                  e_h,
+                                  cross_product_3d(e, e_h)};
+    Vector<double>     Ke(n_modes);
+    for (unsigned int c = 0; c < 6; ++c)
+      {
+        second_order[c].vmult(Ke, eta);
+        Tensor<1, 3>       &value    = c < 3 ? kept.translation : kept.rotation;
+        FullMatrix<double> &jacobian = c < 3 ? kept.translation_jacobian : kept.rotation_jacobian;
+        value -= (0.5 * (Ke * eta)) * axes[c];
+        for (unsigned int i = 0; i < 3; ++i)
+          if (axes[c][i] != 0.0)
+            for (unsigned int k = 0; k < n_modes; ++k)
+              jacobian(i, k) -= axes[c][i] * Ke[k];
+      }
+  }
+
+  void
+  FloatingFrameBody::Interface::set_second_order(std::vector<FullMatrix<double>> cases)
+  {
+    Assert(cases.empty() || cases.size() == 6, dealii::ExcDimensionMismatch(cases.size(), 6));
+    second_order = std::move(cases);
+    kept.valid   = false;
+  }
+
+  const Tensor<1, 3> &
+  FloatingFrameBody::Interface::translation(const Vector<double> &eta) const
+  {
+    update(eta);
+    return kept.translation;
+  }
+
+  const Tensor<1, 3> &
+  FloatingFrameBody::Interface::rotation(const Vector<double> &eta) const
+  {
+    update(eta);
+    return kept.rotation;
+  }
+
+  const FullMatrix<double> &
+  FloatingFrameBody::Interface::translation_jacobian(const Vector<double> &eta) const
+  {
+    update(eta);
+    return kept.translation_jacobian;
+  }
+
+  const FullMatrix<double> &
+  FloatingFrameBody::Interface::rotation_jacobian(const Vector<double> &eta) const
+  {
+    update(eta);
+    return kept.rotation_jacobian;
+  }
+
+  void
   FloatingFrameBody::add_interface(Interface face)
   {
     if (face.translation_modes.m() == 0)
@@ -227,6 +304,37 @@ namespace flexmbd
       for (unsigned int l = 0; l < n; ++l)
         M(o + 6 + k, o + 6 + l) +=
             gram(k + 1, 0, l + 1, 0) + gram(k + 1, 1, l + 1, 1) + gram(k + 1, 2, l + 1, 2);
+    if (second_order_inertia)
+      {
+        const Tensor<2, 3> H = centrifugal_inertia(pose.eta);
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            M(o + 3 + i, o + 3 + j) -= H[i][j];
+      }
+  }
+
+  Tensor<2, 3>
+  FloatingFrameBody::centrifugal_inertia(const Vector<double> &eta, const double *eta_dot) const
+  {
+    // omega^T H omega = sum_c s_c eta^T K_c eta over s = (wx^2, wy^2, wz^2, wx wy, wx wz, wy wz):
+    // H_ii = eta^T K_ii eta, H_ij = eta^T K_ij eta / 2; the rate has d(eta^T K eta) = 2 (K
+    // eta).deta.
+    const std::vector<double> &P = geometric_products(eta);
+    double                     h[6];
+    for (unsigned int c = 0; c < 6; ++c)
+      {
+        h[c] = 0.0;
+        for (unsigned int k = 0; k < n; ++k)
+          h[c] += P[c * n + k] * (eta_dot ? 2.0 * eta_dot[k] : eta[k]);
+      }
+    Tensor<2, 3> H;
+    H[0][0] = h[0];
+    H[1][1] = h[1];
+    H[2][2] = h[2];
+    H[0][1] = H[1][0] = 0.5 * h[3];
+    H[0][2] = H[2][0] = 0.5 * h[4];
+    H[1][2] = H[2][1] = 0.5 * h[5];
+    return H;
   }
 
   void
@@ -263,7 +371,14 @@ namespace flexmbd
       for (unsigned int j = 0; j < 3; ++j)
         for (unsigned int k = 0; k < n; ++k)
           Yd[i][j] += Y[(3 * i + j) * n + k] * v[o + 6 + k];
-    const Tensor<1, 3> Qw = -cross_product_3d(w, J * w) - 2.0 * (trace(Yd) * w - transpose(Yd) * w);
+    Tensor<1, 3> Qw = -cross_product_3d(w, J * w) - 2.0 * (trace(Yd) * w - transpose(Yd) * w);
+    if (second_order_inertia)
+      {
+        // The kinetic energy's -1/2 omega^T H(eta) omega: d/dt(-H w) + w x (-H w) moved to Q.
+        const Tensor<2, 3> H      = centrifugal_inertia(pose.eta);
+        const Tensor<2, 3> H_rate = centrifugal_inertia(pose.eta, v.data() + o + 6);
+        Qw += H_rate * w + cross_product_3d(w, H * w);
+      }
     for (unsigned int i = 0; i < 3; ++i)
       {
         Q[o + i] += QR[i];
@@ -297,7 +412,8 @@ namespace flexmbd
   }
 
   void
-  FloatingFrameBody::set_geometric_stiffness(std::vector<FullMatrix<double>> cases)
+  FloatingFrameBody::set_geometric_stiffness(std::vector<FullMatrix<double>> cases,
+                                             const bool second_order_kinematics)
   {
     AssertDimension(cases.size(), 6 + 6 * faces.size());
     for ([[maybe_unused]] const auto &Kk : cases)
@@ -305,8 +421,14 @@ namespace flexmbd
         AssertDimension(Kk.m(), n);
         AssertDimension(Kk.n(), n);
       }
-    geometric      = std::move(cases);
-    products_valid = false;
+    geometric            = std::move(cases);
+    products_valid       = false;
+    second_order_inertia = second_order_kinematics;
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      faces[f].set_second_order(
+          second_order_kinematics ? std::vector<FullMatrix<double>>(geometric.begin() + 6 + 6 * f,
+                                                                    geometric.begin() + 12 + 6 * f)
+                                  : std::vector<FullMatrix<double>>());
   }
 
   std::vector<double>
@@ -335,7 +457,7 @@ namespace flexmbd
     const std::vector<double> s = load_factors(v, o, loads);
     FullMatrix<double>        K(n, n);
     for (unsigned int k = 0; k < geometric.size(); ++k)
-      if (s[k] != 0.0)
+      if (s[k] != 0.0 && acts_as_force(k))
         K.add(s[k], geometric[k]);
     return K;
   }
@@ -375,7 +497,8 @@ namespace flexmbd
       {
         double f = 0.0;
         for (unsigned int c = 0; c < s.size(); ++c)
-          f += s[c] * P[c * n + k];
+          if (acts_as_force(c))
+            f += s[c] * P[c * n + k];
         Q[o + 6 + k] -= f;
       }
   }
@@ -387,9 +510,9 @@ namespace flexmbd
                                                     Vector<double>      &Q,
                                                     const unsigned int   o) const
   {
-    if (!stiffens())
-      return;
     AssertIndexRange(f, faces.size());
+    if (!stiffens() || !acts_as_force(6 + 6 * f))
+      return;
     // The factors of face f's six cases, as load_factors() forms them.
     const Tensor<1, 3> &F = load.force, &M = load.moment;
     const Tensor<1, 3>  e_xi     = cross_product_3d(faces[f].e, faces[f].e_h);
@@ -410,7 +533,7 @@ namespace flexmbd
                                       const std::vector<InterfaceLoad> &loads,
                                       const unsigned int                o) const
   {
-    if (!stiffens())
+    if (!stiffens() || second_order_inertia)
       return 0.0;
     return 0.5 * geometric_stiffness(v, o, loads).matrix_norm_square(pose.eta);
   }

@@ -336,18 +336,19 @@ namespace flexmbd
                                      const std::vector<BodyPose> &q,
                                      Vector<double>              &Q) const
   {
-    // A moment m on a face does the virtual work m . A (dpi + Phi_r deta).
+    // A moment m on a face does the virtual work m . A (dpi + (dtheta/deta) deta).
     for (const auto &load : moments)
       {
         const auto        &face = body_list[load.body].interfaces()[load.face];
         const Tensor<1, 3> mb =
             transpose(q[load.body].A) * (load.amplitude->value(t) * load.moment);
-        const unsigned int o = offsets[load.body];
+        const unsigned int        o  = offsets[load.body];
+        const FullMatrix<double> &Jr = face.rotation_jacobian(q[load.body].eta);
         for (unsigned int i = 0; i < 3; ++i)
           {
             Q[o + 3 + i] += mb[i];
-            for (unsigned int k = 0; k < face.rotation_modes.n(); ++k)
-              Q[o + 6 + k] += face.rotation_modes(i, k) * mb[i];
+            for (unsigned int k = 0; k < Jr.n(); ++k)
+              Q[o + 6 + k] += Jr(i, k) * mb[i];
           }
       }
   }

@@ -7,29 +7,16 @@ namespace flexmbd
 {
   namespace face_kinematics
   {
-    namespace
-    {
-      Tensor<1, 3>
-      modal(const FullMatrix<double> &Phi, const Vector<double> &eta)
-      {
-        Tensor<1, 3> r;
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int k = 0; k < eta.size(); ++k)
-            r[i] += Phi(i, k) * eta[k];
-        return r;
-      }
-    } // namespace
-
     Tensor<1, 3>
     point(const FloatingFrameBody::Interface &face, const BodyPose &pose)
     {
-      return pose.R + pose.A * (face.offset + modal(face.translation_modes, pose.eta));
+      return pose.R + pose.A * (face.offset + face.translation(pose.eta));
     }
 
     Tensor<1, 3>
     vector(const FloatingFrameBody::Interface &face, const BodyPose &pose, const Tensor<1, 3> &c)
     {
-      return pose.A * (c + cross_product_3d(modal(face.rotation_modes, pose.eta), c));
+      return pose.A * (c + cross_product_3d(face.rotation(pose.eta), c));
     }
 
     /** d w(c) / d(dpi, deta) (3 x (3 + n)) added with @p sign into B at (row, offset + 3). */
@@ -42,20 +29,21 @@ namespace flexmbd
                         const unsigned int                  row,
                         const unsigned int                  offset)
     {
-      // dw = -A (c + theta x c)~ dpi - A c~ Phi_r deta; the row is weight^T dw.
-      const Tensor<1, 3> c1 = c + cross_product_3d(modal(face.rotation_modes, pose.eta), c);
+      // dw = -A (c + theta x c)~ dpi - A c~ (dtheta/deta) deta; the row is weight^T dw.
+      const Tensor<1, 3> c1 = c + cross_product_3d(face.rotation(pose.eta), c);
       const Tensor<1, 3> At = transpose(pose.A) * weight; // A^T weight
       // weight^T (-A c1~) dpi = -(A^T weight) . (c1 x dpi) = (c1 x A^T weight) . dpi
       const Tensor<1, 3> g = cross_product_3d(c1, At);
       for (unsigned int i = 0; i < 3; ++i)
         B(row, offset + 3 + i) += g[i];
-      // weight^T (-A c~ Phi_r) deta = (c x A^T weight) . Phi_r deta
-      const Tensor<1, 3> gc = cross_product_3d(c, At);
-      for (unsigned int kk = 0; kk < face.rotation_modes.n(); ++kk)
+      // weight^T (-A c~ dtheta/deta) deta = (c x A^T weight) . (dtheta/deta) deta
+      const Tensor<1, 3>        gc = cross_product_3d(c, At);
+      const FullMatrix<double> &Jr = face.rotation_jacobian(pose.eta);
+      for (unsigned int kk = 0; kk < Jr.n(); ++kk)
         {
           double s = 0.0;
           for (unsigned int i = 0; i < 3; ++i)
-            s += gc[i] * face.rotation_modes(i, kk);
+            s += gc[i] * Jr(i, kk);
           B(row, offset + 6 + kk) += s;
         }
     }
@@ -69,19 +57,20 @@ namespace flexmbd
                        const unsigned int                  row,
                        const unsigned int                  offset)
     {
-      // dx = dR - A u~ dpi + A Phi_t deta, u = offset + Phi_t eta.
-      const Tensor<1, 3> u  = face.offset + modal(face.translation_modes, pose.eta);
-      const Tensor<2, 3> Au = pose.A * rotation::skew(u);
+      // dx = dR - A u~ dpi + A (du/deta) deta, u = offset + the face's translation.
+      const Tensor<1, 3>        u  = face.offset + face.translation(pose.eta);
+      const Tensor<2, 3>        Au = pose.A * rotation::skew(u);
+      const FullMatrix<double> &Jt = face.translation_jacobian(pose.eta);
       for (unsigned int d = 0; d < 3; ++d)
         {
           B(row + d, offset + d) += sign;
           for (unsigned int i = 0; i < 3; ++i)
             B(row + d, offset + 3 + i) -= sign * Au[d][i];
-          for (unsigned int kk = 0; kk < face.translation_modes.n(); ++kk)
+          for (unsigned int kk = 0; kk < Jt.n(); ++kk)
             {
               double s = 0.0;
               for (unsigned int i = 0; i < 3; ++i)
-                s += pose.A[d][i] * face.translation_modes(i, kk);
+                s += pose.A[d][i] * Jt(i, kk);
               B(row + d, offset + 6 + kk) += sign * s;
             }
         }

@@ -50,14 +50,17 @@ namespace flexmbd
         omega[d] = s.v[o + 3 + d];
         Rdot[d]  = s.v[o + d];
       }
+    // A face moves with its interface coordinates (with their second-order part, if any).
     const dealii::FullMatrix<double> &modes =
-        p.face >= 0 ? bodies[p.body].interfaces()[p.face].translation_modes : p.modes;
-    local =
-        p.face >= 0 ? bodies[p.body].interfaces()[p.face].offset : p.X - bodies[p.body].origin();
+        p.face >= 0 ? bodies[p.body].interfaces()[p.face].translation_jacobian(pose.eta) : p.modes;
+    local = p.face >= 0 ? bodies[p.body].interfaces()[p.face].offset +
+                              bodies[p.body].interfaces()[p.face].translation(pose.eta)
+                        : p.X - bodies[p.body].origin();
     for (unsigned int d = 0; d < 3; ++d)
       for (unsigned int k = 0; k < modes.n(); ++k)
         {
-          local[d] += modes(d, k) * pose.eta[k];
+          if (p.face < 0)
+            local[d] += modes(d, k) * pose.eta[k];
           local_rate[d] += modes(d, k) * s.v[o + 6 + k];
         }
     ProbeValue value;

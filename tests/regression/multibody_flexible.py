@@ -9,14 +9,14 @@
 2. The three-bar (16 Q2 per bar, 0.25 s, HHT dt = 2.5e-4; reduced: prm/three_bar_rom.prm, 4
    normal modes per bar): B and C displacement histories within 3 % of their motion, peak von
    Mises at P1, Q1, L1 within 10 %; the midpoint chord deflections P1, Q1, L1 (RMS of the
-   difference over the FE peak): with geometric stiffening P1 and Q1 within 3 %, L1 within 4.5 %
-   (measured 3.8 % on the 32-element mesh: issue 14's 3 % is not met for L1), and each smaller
-   than without stiffening (HHT against HHT at the same step; BDF's integration error differs
-   from HHT's by 1-3 % of these vibrations). The same with BDF (IDA). Energy balance |E_kin + E_int - W_ext| /
-   W_ext of the BDF run: below 1e-5 with the linear modes (the integrator's own balance), and
-   with Adams' modal damping with its dissipation E_damp (about 1 % of W_ext); with stiffening
-   below 1e-3 (the first-order K_g(s) forces are not conservative: the work of the changing load
-   factors, 1/2 int eta^T dK_g/dt eta dt, measured 1.7e-4)."""
+   difference over the FE peak): with geometric stiffening each within 1 % (issue 14 asks 3 %;
+   measured 0.10 / 0.10 / 0.13 %, the linear modes 4.7 / 3.4 / 5.6 %), and each below 0.9 x the
+   linear modes' (HHT against HHT at the same step; BDF's integration error differs from HHT's
+   by 1-3 % of these vibrations). The same with BDF (IDA). Energy balance |E_kin + E_int -
+   W_ext| / W_ext of the BDF run below 1e-5 (the integrator's own balance): with the linear
+   modes, with Adams' modal damping and its dissipation E_damp (about 1 % of W_ext), and with
+   stiffening (measured 1.2e-6: the second-order kinematics of doc/theory.md Sec. 9.3 keep the
+   equations conservative; the first-order forces -K_g(s) eta they replaced gave 1.7e-4)."""
 import os
 import numpy as np
 from _harness import run, prm, check_below, finish
@@ -61,7 +61,7 @@ for scheme in ['Multibody HHT', 'Multibody BDF']:
                  sets + ['Reduction/Geometric stiffening=false'])
     # The deflections against the FE HHT run with the same HHT step only: their 100-200 Hz
     # vibration carries HHT's period error (0.3 % a period at 35 steps), which BDF does not share.
-    for c, bound in ([('P1_defl', 0.03), ('Q1_defl', 0.03), ('L1_defl', 0.045)] if scheme == 'Multibody HHT' else []):
+    for c, bound in ([('P1_defl', 0.01), ('Q1_defl', 0.01), ('L1_defl', 0.01)] if scheme == 'Multibody HHT' else []):
         e, e_linear = rms_over_peak(rom, c), rms_over_peak(linear, c)
         check_below(f'{scheme}: {c} RMS |ROM - FE| / FE peak, stiffening (linear modes: {e_linear:.4f})', e, bound)
         check_below(f'{scheme}: {c} the same, stiffening / linear modes', e / e_linear, 0.9)
@@ -75,7 +75,7 @@ for scheme in ['Multibody HHT', 'Multibody BDF']:
         check_below('BDF energy balance, linear modes: max |E_total| / max W_ext',
                     abs(linear['E_total']).max() / linear['W_ext'].max(), 1e-5)
         check_below('BDF energy balance, geometric stiffening: max |E_total| / max W_ext',
-                    abs(rom['E_total']).max() / rom['W_ext'].max(), 1e-3)
+                    abs(rom['E_total']).max() / rom['W_ext'].max(), 1e-5)
 damped = run(prm('three_bar_rom.prm'), 'mb_three_bar_damped',
              coarse + ['Analysis=Multibody', 'Time integration/Scheme=BDF', 'Reduction/Modal damping=Adams',
                        'Reduction/Geometric stiffening=false'])

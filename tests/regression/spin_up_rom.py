@@ -4,9 +4,9 @@ tests/regression/expected/spin_up_fe_w6.csv (prm/spin_up.prm, 16 along, dt = 0.0
 benchmarks.md, "Spin-up of a hinged beam"), ws = 6 rad/s:
 
 - with geometric stiffening (doc/theory.md Sec. 9.3): the peak lag min TIP_frame_uy within 1 % of
-  the FE's -573.05 mm (measured 0.56 %), at the same time within 0.1 s, and the residual
+  the FE's -573.05 mm (measured 0.68 %), at the same time within 0.1 s, and the residual
   vibration after Ts (half the peak-to-peak of TIP_frame_uy) within 1 mm of the FE's 3.53 mm
-  (measured 0.40 mm); the hub follows theta_p(t) exactly (a constraint: 1e-9 rad);
+  (measured 3.14 mm, 0.40 mm below); the hub follows theta_p(t) exactly (a constraint: 1e-9 rad);
 - with the linear modes alone (Reduction/Geometric stiffening = false), the expected failure of
   the linear floating-frame model: its modes soften under the spin (lambda - ws^2 < 0 past the
   first bending frequency 3.80 rad/s) and nothing stiffens them, so the lag runs away from the

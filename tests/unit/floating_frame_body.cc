@@ -268,7 +268,6 @@ main(int argc, char **argv)
   //    linear in lambda: only round-off remains), which MultibodyHHT's matrix takes as exact;
   //  - M, Q and B do not change with the frames' positions R and rates R' (MultibodyHHT forms
   //    the translation columns of its matrix from M alone).
-  FloatingFrameBody               stiff_bar = system.bodies()[0];
   std::vector<FullMatrix<double>> cases;
   for (unsigned int c = 0; c < 18; ++c)
     {
@@ -278,16 +277,23 @@ main(int argc, char **argv)
           Kc(k, l) = Kc(l, k) = r(gen);
       cases.push_back(Kc);
     }
-  stiff_bar.set_geometric_stiffness(cases);
-  MultibodySystem stiff;
-  stiff.add_body(stiff_bar);
-  stiff.add_body(system.bodies()[1]);
-  for (const auto &j : system.joints())
-    stiff.add_joint(j);
-  stiff.add_moment(
-      {"TWIST", 0, 1, Tensor<1, 3>({1e3, -2e3, 5e3}), std::make_shared<ConstantAmplitude>(1.0)});
-  stiff.setup(1e-9);
-  Vector<double> v_stiff(stiff.n_velocities()), multipliers(stiff.n_constraints());
+  // The system with the bar stiffened by these cases: as forces, or as second-order kinematics.
+  const auto stiffened = [&](const bool second_order_kinematics) {
+    FloatingFrameBody bar = system.bodies()[0];
+    bar.set_geometric_stiffness(cases, second_order_kinematics);
+    MultibodySystem stiffened_system;
+    stiffened_system.add_body(bar);
+    stiffened_system.add_body(system.bodies()[1]);
+    for (const auto &j : system.joints())
+      stiffened_system.add_joint(j);
+    stiffened_system.add_moment(
+        {"TWIST", 0, 1, Tensor<1, 3>({1e3, -2e3, 5e3}), std::make_shared<ConstantAmplitude>(1.0)});
+    stiffened_system.setup(1e-9);
+    return stiffened_system;
+  };
+  const MultibodySystem    stiff     = stiffened(false);
+  const FloatingFrameBody &stiff_bar = stiff.bodies()[0];
+  Vector<double>           v_stiff(stiff.n_velocities()), multipliers(stiff.n_constraints());
   for (unsigned int i = 0; i < v_stiff.size(); ++i)
     v_stiff[i] = (i % (6 + nf) < 3 ? 1e3 : i % (6 + nf) < 6 ? 30.0 : 2.0) * r(gen);
   for (unsigned int k = 0; k < multipliers.size(); ++k)
@@ -336,6 +342,116 @@ main(int argc, char **argv)
           change = std::max(change, std::abs(e1.B(k, i) - e0.B(k, i)) / e0.B.linfty_norm());
       }
     test::check_below("M, Q, B at other R and R': max relative change", change, 1e-14);
+  }
+
+  // The same cases as second-order kinematics (the mean-axis form, doc/theory.md Sec. 9.3):
+  //  - the faces' coordinates gain -1/2 eta^T K_c eta: B against central differences of Phi;
+  //  - the joints' part of the first-order forces, -K_g(s(lambda)) eta, is what the faces'
+  //    second-order Jacobian adds to the modal rows of -B^T lambda (the same stiffening, now a
+  //    constraint force; the frames' rows differ at second order, the joints' lever arms
+  //    including the shortening);
+  //    the modal forces at lambda = 0 (centrifugal and the moment load's cases) are those of
+  //    the force form;
+  //  - power balance of the free body: v^T Q + 1/2 v^T M' v = -d/dt(1/2 eta^T Lambda eta)
+  //    holds with the centrifugal cases in the kinetic energy; as forces alone they miss
+  //    exactly the stiffening's power eta'^T K_g(omega) eta (the imbalance over it is -1).
+  {
+    const MultibodySystem       kinematic        = stiffened(true);
+    const FloatingFrameBody    &second_order_bar = kinematic.bodies()[0];
+    MultibodySystem::Evaluation ek, ekp, ekm, ef, ef0;
+    kinematic.evaluate(0.0, q, v_stiff, ek, &multipliers);
+    auto           qp = q, qm = q;
+    Vector<double> dzp(dz), dzm(dz);
+    dzp *= 1e-6;
+    dzm *= -1e-6;
+    kinematic.advance(qp, dzp);
+    kinematic.advance(qm, dzm);
+    kinematic.evaluate(0.0, qp, v_stiff, ekp, &multipliers);
+    kinematic.evaluate(0.0, qm, v_stiff, ekm, &multipliers);
+    Vector<double> Bdz_k(kinematic.n_constraints());
+    ek.B.vmult(Bdz_k, dz);
+    double jac_k = 0.0, jac_k_scale = 0.0;
+    for (unsigned int i = 0; i < Bdz_k.size(); ++i)
+      {
+        const double fd = (ekp.phi[i] - ekm.phi[i]) / 2e-6;
+        jac_k           = std::max(jac_k, std::abs(Bdz_k[i] - fd));
+        jac_k_scale     = std::max(jac_k_scale, std::abs(fd));
+      }
+    test::check_below("second-order faces: constraint Jacobian, max |B dz - FD| / max |FD|",
+                      jac_k / jac_k_scale,
+                      1e-6);
+
+    Vector<double> zero(multipliers.size());
+    stiff.evaluate(0.0, q, v_stiff, ef, &multipliers);
+    stiff.evaluate(0.0, q, v_stiff, ef0, &zero);
+    Vector<double> Bl_k(kinematic.n_velocities()), Bl_f(kinematic.n_velocities());
+    ek.B.Tvmult(Bl_k, multipliers);
+    ef.B.Tvmult(Bl_f, multipliers);
+    double same = 0.0, same_scale = 0.0, modal = 0.0, modal_scale = 0.0;
+    for (unsigned int i = 0; i < kinematic.n_velocities(); ++i)
+      {
+        if (i < 6 || i >= 6 + nf)
+          continue; // the frames' rows: the joints' lever arms now include the shortening
+        const double joints_force_form = ef.Q[i] - ef0.Q[i];
+        same        = std::max(same, std::abs(joints_force_form + (Bl_k[i] - Bl_f[i])));
+        same_scale  = std::max(same_scale, std::abs(joints_force_form));
+        modal       = std::max(modal, std::abs(ek.Q[i] - ef0.Q[i]));
+        modal_scale = std::max(modal_scale, std::abs(ef0.Q[i]));
+      }
+    test::check_below("second-order faces: modal rows of -(B - B_linear)^T lambda vs the joints' "
+                      "-K_g(s) eta (max difference / max force)",
+                      same / same_scale,
+                      1e-10);
+    test::check_below("second-order faces: modal forces at lambda = 0 vs the force form (relative)",
+                      modal / modal_scale,
+                      1e-12);
+
+    const auto power_imbalance = [&](const FloatingFrameBody &b) {
+      const BodyPose &p = q[0];
+      Vector<double>  v(b.n_velocities()), Q(b.n_velocities());
+      for (unsigned int i = 0; i < v.size(); ++i)
+        v[i] = v_stiff[i];
+      b.add_forces(p, v, Q, 0);
+      b.add_geometric_forces(p, v, std::vector<InterfaceLoad>(b.interfaces().size()), Q, 0);
+      // M' along the motion, by central differences of M at q (+) -eps v and q (+) eps v.
+      MultibodySystem alone;
+      alone.add_body(b);
+      alone.setup(1e-9);
+      std::vector<BodyPose> qa{p}, qb{p};
+      const double          eps = 1e-7;
+      Vector<double>        step(v);
+      step *= eps;
+      alone.advance(qa, step);
+      step *= -1.0;
+      alone.advance(qb, step);
+      FullMatrix<double> Ma(v.size(), v.size()), Mb(v.size(), v.size());
+      b.add_mass_matrix(qa[0], Ma, 0);
+      b.add_mass_matrix(qb[0], Mb, 0);
+      Ma.add(-1.0, Mb);
+      double elastic_power = 0.0; // d/dt 1/2 eta^T Lambda eta
+      for (unsigned int k = 0; k < nf; ++k)
+        elastic_power += lambda[k] * p.eta[k] * v[6 + k];
+      return Q * v + 0.5 * Ma.matrix_norm_square(v) / (2 * eps) + elastic_power;
+    };
+    // The stiffening's power eta'^T K_g(omega) eta, from the centrifugal forces alone.
+    Vector<double> v0(stiff_bar.n_velocities()), Qg(stiff_bar.n_velocities());
+    for (unsigned int i = 0; i < v0.size(); ++i)
+      v0[i] = v_stiff[i];
+    stiff_bar.add_geometric_forces(
+        q[0], v0, std::vector<InterfaceLoad>(stiff_bar.interfaces().size()), Qg, 0);
+    const double stiffening_power = -(Qg * v0);
+    test::check_below(
+        "power balance of the free body, linear modes: |imbalance| / stiffening power",
+        std::abs(power_imbalance(system.bodies()[0]) / stiffening_power),
+        1e-6);
+    test::check_below("power balance, centrifugal cases in the kinetic energy: the same",
+                      std::abs(power_imbalance(second_order_bar) / stiffening_power),
+                      1e-6);
+    test::check_close("power balance, centrifugal cases as forces only: imbalance / stiffening "
+                      "power (T + V changes by minus it)",
+                      power_imbalance(stiff_bar) / stiffening_power,
+                      -1.0,
+                      1e-5);
   }
 
   // The frame attached to face A (doc/theory.md Sec. 10, "Attached frame"): the modes of the

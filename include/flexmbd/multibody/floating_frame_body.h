@@ -59,6 +59,49 @@ namespace flexmbd
       /** The axes of the face's rotation coordinates (frame axes): the joint axis e and the
        *  in-plane e_h of the reduction (zero for a rigid body's face). */
       Tensor<1, 3> e, e_h;
+      /**
+       * Give the face's coordinates a second-order part (doc/theory.md Sec. 9.3): coordinate c
+       * of (t_x, t_y, t_z, theta_e, theta_h, theta_xi) gains -1/2 eta^T K_c eta, K_c (@p cases,
+       * six, over the flexible modes) the geometric stiffness of its unit load case: the face's
+       * shortening conjugate to that load (a pulled bar's chord shortens as it bends). A
+       * joint's reaction then stiffens the body through B^T lambda, and does no work. None
+       * (empty): the face moves linearly in eta.
+       */
+      void
+      set_second_order(std::vector<FullMatrix<double>> cases);
+      bool
+      has_second_order() const
+      {
+        return !second_order.empty();
+      }
+
+      /** Mean face translation Phi_t eta (+ its second-order part), frame axes. */
+      const Tensor<1, 3> &
+      translation(const Vector<double> &eta) const;
+      /** Small face rotation Phi_r eta (+ its second-order part), frame axes. */
+      const Tensor<1, 3> &
+      rotation(const Vector<double> &eta) const;
+      /** d translation / d eta at @p eta (3 x n). */
+      const FullMatrix<double> &
+      translation_jacobian(const Vector<double> &eta) const;
+      /** d rotation / d eta at @p eta (3 x n). */
+      const FullMatrix<double> &
+      rotation_jacobian(const Vector<double> &eta) const;
+
+    private:
+      /** The four above at kept.eta, recomputed when @p eta differs (a joint asks for them
+       *  several times per evaluation). */
+      void
+      update(const Vector<double> &eta) const;
+      struct Kinematics
+      {
+        Vector<double>     eta;
+        bool               valid = false;
+        Tensor<1, 3>       translation, rotation;
+        FullMatrix<double> translation_jacobian, rotation_jacobian;
+      };
+      std::vector<FullMatrix<double>> second_order;
+      mutable Kinematics              kept;
     };
 
     /**
@@ -156,10 +199,18 @@ namespace flexmbd
      * The geometric stiffness of a reduced body (doc/theory.md Sec. 9.3): one n x n matrix over
      * the flexible modes per unit load case, the six centrifugal cases (omega_i omega_j: xx, yy,
      * zz, xy, xz, yz) then six per interface in the order of interfaces() (force x, y, z;
-     * moment about e, e_h, e x e_h).
+     * moment about e, e_h, e x e_h). With @p second_order_kinematics (a mean-axis frame) the
+     * stiffening comes from the second-order displacement the cases stand for: the interface
+     * cases become the faces' second-order coordinates (Interface::set_second_order), so the
+     * loads on a face stiffen the body through its kinematics, and the centrifugal cases
+     * enter the kinetic energy as -1/2 eta^T K_g(omega) eta (the rotational inertia a
+     * shortening body loses; add_mass_matrix, add_forces): the equations stay conservative.
+     * Otherwise (a frame attached to an interface, whose face cannot shorten) every case is a
+     * force -K_g(s) eta with s from the current motion and interface loads (first order, not
+     * conservative).
      */
     void
-    set_geometric_stiffness(std::vector<FullMatrix<double>> cases);
+    set_geometric_stiffness(std::vector<FullMatrix<double>> cases, bool second_order_kinematics);
     bool
     stiffens() const
     {
@@ -171,7 +222,8 @@ namespace flexmbd
     load_factors(const Vector<double>             &v,
                  unsigned int                      offset,
                  const std::vector<InterfaceLoad> &loads) const;
-    /** Adds the geometric-stiffness forces -K_g(s) eta to the modal forces of @p Q. */
+    /** Adds the geometric-stiffness forces -K_g(s) eta to the modal forces of @p Q (the cases
+     *  that are not carried by the faces' second-order coordinates). */
     void
     add_geometric_forces(const BodyPose                   &pose,
                          const Vector<double>             &v,
@@ -189,7 +241,9 @@ namespace flexmbd
                                    const InterfaceLoad &load,
                                    Vector<double>      &Q,
                                    unsigned int         offset) const;
-    /** 1/2 eta^T K_g(s) eta: the strain energy of the modes in the stress of the loads. */
+    /** 1/2 eta^T K_g(s) eta over the cases that act as forces alone (none with second-order
+     *  kinematics, where the centrifugal part is kinetic energy and the faces' part does no
+     *  work): the strain energy of the modes in the stress of the loads. */
     double
     geometric_energy(const BodyPose                   &pose,
                      const Vector<double>             &v,
@@ -204,6 +258,17 @@ namespace flexmbd
     damping_power(const Vector<double> &v, unsigned int offset) const;
 
   private:
+    /** Whether case @p c acts as a force (centrifugal, or an interface's without second-order
+     *  coordinates) rather than through a face's kinematics. */
+    bool
+    acts_as_force(unsigned int c) const
+    {
+      return c < 6 || !faces[(c - 6) / 6].has_second_order();
+    }
+    /** H(eta) with omega^T H omega = eta^T K_g(omega) eta (the centrifugal cases), and, with
+     *  @p eta_dot, its rate: the kinetic energy's -1/2 omega^T H omega. */
+    Tensor<2, 3>
+    centrifugal_inertia(const Vector<double> &eta, const double *eta_dot = nullptr) const;
     /** Gram tensors of the fields (index 0: u0, k = 1..n: Phi_k). */
     double &
     gram(unsigned int a, unsigned int i, unsigned int b, unsigned int j)
@@ -233,6 +298,7 @@ namespace flexmbd
     std::vector<double>             stiffness, damping_coefficient;
     std::vector<Interface>          faces;
     std::vector<FullMatrix<double>> geometric; ///< K_g,k over the flexible modes
+    bool second_order_inertia = false;         ///< centrifugal cases in the kinetic energy
     /** K_g(s) for the loads at (v, loads). */
     FullMatrix<double>
                                 geometric_stiffness(const Vector<double>             &v,
