@@ -154,7 +154,8 @@ namespace flexmbd
     residual(s, h, a, lambda, r0, q, v);
     S.reinit(n + m, n + m);
     // The multiplier columns are exact: (1 + alpha) (B^T - dQ/dlambda), with dQ/dlambda the
-    // geometric-stiffness forces' (linear in lambda; zero where no body stiffens).
+    // geometric-stiffness forces' (linear in lambda; zero unless a body's stiffening acts as
+    // forces, as in an attached frame: a mean-axis body's is part of B).
     FullMatrix<double> dQ_dlambda;
     system.geometric_force_gradient(s.time + h, q, dQ_dlambda);
     for (unsigned int i = 0; i < m; ++i)

@@ -10,11 +10,12 @@ Multibody): the hinge HINGE turns the bar through theta_p = 1 rad S(t / 0.05), S
   test, and the step-size control around S's C^2 corner at 0.05 s leaves this), the energy
   balance to 1e-7.
 - Reduced bar (prm/pendulum_motion_driver_rom.prm, 4 flexible modes): the angle to 1e-9 rad,
-  the energy balance to 1e-3 with the linear modes and to 5e-3 with geometric stiffening (its
-  first-order K_g(s) forces are not conservative; measured 2.1e-3), and the driving moment
-  against the FE run of prm/pendulum_motion_driver.prm: rms difference over the drive below 5 %
-  of the peak (measured 4.1 % with stiffening, 3.1 % without), peak and the accelerating
-  impulse int_0^0.025 M dt within 4 % and 2 % (3.2 %, 0.6 %; without stiffening 2.4 %, 1.1 %).
+  the energy balance to 1e-3 with the linear modes and with geometric stiffening (measured
+  1.8e-4 both, HHT's own: the stiffening's second-order kinematics are conservative; the
+  first-order forces they replaced gave 2.1e-3), and the driving moment against the FE run of
+  prm/pendulum_motion_driver.prm: rms difference over the drive below 5 % of the peak
+  (measured 4.2 % with stiffening, 3.1 % without), peak and the accelerating impulse
+  int_0^0.025 M dt within 4 % and 2 % (3.3 %, 0.9 %; without stiffening 2.4 %, 1.1 %).
   The stiffening (the hub's pull, at up to 0.2 of the first bending frequency) moves the
   moment by 1 %, less than the models' other differences:
   the FE driver is a rotational penalty on the face
@@ -68,7 +69,7 @@ fe = run(prm('pendulum_motion_driver.prm'), 'mb_driver_fe')
 t = r['time']
 theta_p, _ = drive(t)
 check_below('max |HINGE_angle - theta_p| (rad)', np.abs(r['HINGE_angle'] - theta_p).max(), 1e-9)
-check_below('|E_total| / max W_ext, geometric stiffening', np.abs(r['E_total']).max() / r['W_ext'].max(), 5e-3)
+check_below('|E_total| / max W_ext, geometric stiffening', np.abs(r['E_total']).max() / r['W_ext'].max(), 1e-3)
 linear = run(prm('pendulum_motion_driver_rom.prm'), 'mb_driver_rom_linear', ['Reduction/Geometric stiffening=false'])
 check_below('|E_total| / max W_ext, linear modes', np.abs(linear['E_total']).max() / linear['W_ext'].max(), 1e-3)
 check_below('output times match the FE run', np.abs(fe['time'] - t).max(), 1e-12)

@@ -122,7 +122,8 @@ namespace flexmbd
      * geometric-stiffness forces in the multipliers, exact, since those forces are linear in
      * the interface loads (FloatingFrameBody::add_interface_geometric_forces), which are
      * linear in lambda at fixed q (interface_loads; the moment loads do not depend on it).
-     * Zero where no body stiffens.
+     * Zero unless a body's stiffening acts as forces (an attached frame; a mean-axis body's
+     * faces carry theirs in B).
      */
     void
     geometric_force_gradient(double                       t,
@@ -179,7 +180,8 @@ namespace flexmbd
     double
     external_power(double t, const std::vector<BodyPose> &q, const Vector<double> &v) const;
     /** The modal strain energy; with @p v and @p lambda also the geometric part
-     *  1/2 eta^T K_g(s) eta of the bodies that stiffen, in the stress of the current loads. */
+     *  1/2 eta^T K_g(s) eta of the bodies whose stiffening acts as forces (attached frames;
+     *  FloatingFrameBody::geometric_energy), in the stress of the current loads. */
     double
     strain_energy(const std::vector<BodyPose> &q,
                   double                       t      = 0.0,

@@ -55,9 +55,12 @@ namespace flexmbd
                       "Multibody: reduced bodies stiffen in the stress of their motion "
                       "(centrifugal loads, joint forces and moments): the modal stiffness "
                       "becomes K + sum_k s_k K_g,k with the unit load cases' geometric stiffness "
-                      "from the reduction (doc/theory.md Sec. 9.3). false: the linear modes "
-                      "alone, as Adams/Flex. A reduced-model file of format 1 has no K_g,k: its "
-                      "body does not stiffen (a note says so).");
+                      "from the reduction (doc/theory.md Sec. 9.3); in the mean-axis frame it "
+                      "comes from the second-order kinematics these stand for (the interfaces' "
+                      "shortening, the rotational inertia the body loses: conservative), in an "
+                      "attached frame as first-order forces. false: the linear modes alone, as "
+                      "Adams/Flex. A reduced-model file of format 1 has no K_g,k: its body does "
+                      "not stiffen (a note says so).");
     prm.leave_subsection();
   }
 
