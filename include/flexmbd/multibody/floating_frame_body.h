@@ -37,8 +37,10 @@ namespace flexmbd
    * The mass matrix and the quadratic-velocity forces follow from the inertia invariants
    * int rho f_i g_j dV of the fields f, g in {u0, Phi_1 .. Phi_n} (component i of f, j of g),
    * computed exactly from the FE consistent mass of the same mesh: every term of M(eta) and of
-   * the quadratic-velocity vector is a contraction of these with eta and eta'. A rigid body is
-   * the case n = 0, with its mass and inertia from the mesh (RigidBodyProperties).
+   * the quadratic-velocity vector is a contraction of these with eta and eta' (with geometric
+   * stiffening in the mean axes also of the centrifugal cases' K_g,c: the kinetic energy's
+   * -1/2 omega^T H(eta) omega, set_geometric_stiffness). A rigid body is the case n = 0, with
+   * its mass and inertia from the mesh (RigidBodyProperties).
    *
    * The flexible modes are mass-orthonormal (int rho Phi_k . Phi_l = delta_kl) with stiffness
    * lambda_k = omega_k^2 and modal damping 2 zeta_k omega_k: the orthonormalized Craig–Bampton
