@@ -153,7 +153,8 @@ namespace flexmbd
                                   e,
                                   e_h,
                                   cross_product_3d(e, e_h)};
-    Vector<double>     Ke(n_modes);
+    Vector<double>    &Ke      = kept.K_eta;
+    Ke.reinit(n_modes, true);
     for (unsigned int c = 0; c < 6; ++c)
       {
         second_order[c].vmult(Ke, eta);
@@ -471,13 +472,14 @@ namespace flexmbd
     products_valid = true;
     products.assign(geometric.size() * n, 0.0);
     for (unsigned int c = 0; c < geometric.size(); ++c)
-      for (unsigned int k = 0; k < n; ++k)
-        {
-          double g = 0.0;
-          for (unsigned int l = 0; l < n; ++l)
-            g += geometric[c](k, l) * eta[l];
-          products[c * n + k] = g;
-        }
+      if (acts_as_force(c)) // the faces' second-order cases are their own (Interface)
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            double g = 0.0;
+            for (unsigned int l = 0; l < n; ++l)
+              g += geometric[c](k, l) * eta[l];
+            products[c * n + k] = g;
+          }
     return products;
   }
 

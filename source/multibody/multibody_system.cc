@@ -255,7 +255,7 @@ namespace flexmbd
                                             FullMatrix<double>          &G) const
   {
     G.reinit(n_v, active.size());
-    if (!stiffens())
+    if (!interface_loads_stiffen())
       return;
     // Column k: the geometric-stiffness forces of the face loads of lambda = e_k alone.
     std::vector<Tensor<1, 3>> on_a, on_b;
@@ -310,7 +310,7 @@ namespace flexmbd
     add_moment_forces(t, q, r.Q);
     if (stiffens())
       {
-        if (lambda)
+        if (lambda && interface_loads_stiffen())
           interface_loads(t, q, *lambda, loads_scratch);
         else
           zero_interface_loads(loads_scratch);
@@ -397,13 +397,21 @@ namespace flexmbd
     double e = 0.0;
     for (unsigned int b = 0; b < body_list.size(); ++b)
       e += body_list[b].strain_energy(q[b]);
-    if (v && lambda && stiffens())
+    if (v && lambda && interface_loads_stiffen())
       {
         interface_loads(t, q, *lambda, loads_scratch);
         for (unsigned int b = 0; b < body_list.size(); ++b)
           e += body_list[b].geometric_energy(q[b], *v, loads_scratch[b], offsets[b]);
       }
     return e;
+  }
+
+  bool
+  MultibodySystem::interface_loads_stiffen() const
+  {
+    return std::any_of(body_list.begin(), body_list.end(), [](const FloatingFrameBody &b) {
+      return b.interface_loads_act_as_forces();
+    });
   }
 
   double

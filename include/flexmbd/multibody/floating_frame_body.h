@@ -8,6 +8,7 @@
 
 #include <flexmbd/multibody/interface_load.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,7 @@ namespace flexmbd
         bool               valid = false;
         Tensor<1, 3>       translation, rotation;
         FullMatrix<double> translation_jacobian, rotation_jacobian;
+        Vector<double>     K_eta; ///< scratch: K_c eta
       };
       std::vector<FullMatrix<double>> second_order;
       mutable Kinematics              kept;
@@ -217,6 +219,16 @@ namespace flexmbd
     stiffens() const
     {
       return !geometric.empty();
+    }
+    /** Whether the loads on an interface act through forces -K_g(s) eta (a face without
+     *  second-order coordinates on a stiffening body): only then do the forces depend on the
+     *  multipliers. */
+    bool
+    interface_loads_act_as_forces() const
+    {
+      return stiffens() && std::any_of(faces.begin(), faces.end(), [](const Interface &f) {
+               return !f.has_second_order();
+             });
     }
     /** The cases' load factors: omega_i omega_j from the body-frame angular velocity in @p v
      *  (at @p offset), and the components of @p loads, one per interface. */

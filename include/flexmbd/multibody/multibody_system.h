@@ -191,6 +191,11 @@ namespace flexmbd
     damping_power(const Vector<double> &v) const;
 
   private:
+    /** Whether a body's stiffening takes forces from its interface loads (an attached frame):
+     *  only then are they formed from the multipliers (evaluate, geometric_force_gradient,
+     *  strain_energy). */
+    bool
+    interface_loads_stiffen() const;
     /**
      * Adds to @p on_face_a and @p on_face_b (null for the ground) the loads that joint @p j's
      * multipliers @p l (one per equation, 0 for a dropped one) put on its faces, in each
