@@ -12,9 +12,10 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # The study (scripts/run_study.sh) renders its report with python3-markdown and its stress-wave
 # frames with ParaView's pvbatch, which on Debian 12 needs an X display (xvfb-run, xauth); python3-pil
 # writes the animated GIF. CI's study tests need them, so they are in the base list.
-# openmpi-bin: mpiexec, which the tests unit/mpi_* run on 2 ranks.
+# openmpi-bin: mpiexec, which the tests unit/mpi_* run on 2 ranks. clang-format (version 14 on
+# Debian 12): the test `format` and scripts/format.sh.
 packages=(libdeal.ii-dev gmsh cmake g++ make ccache python3-matplotlib python3-numpy libopenblas0-pthread
-  python3-markdown python3-pil paraview python3-paraview xvfb xauth openmpi-bin)
+  python3-markdown python3-pil paraview python3-paraview xvfb xauth openmpi-bin clang-format)
 benchmark_packages=(calculix-ccx python3-scipy python3-mpi4py)
 if [ "${FLEXMBD_BENCHMARK_PACKAGES:-0}" = 1 ]; then
   packages+=("${benchmark_packages[@]}")

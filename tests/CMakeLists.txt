@@ -78,3 +78,16 @@ add_test(NAME parameters_doc_current
 # The repository stands alone: no tracked file points to notes kept outside it.
 add_test(NAME standalone_check
          COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/standalone_check.py ${CMAKE_SOURCE_DIR})
+
+# Every tracked C++ file is as .clang-format says (scripts/format.sh applies it). Debian 12's
+# clang-format is version 14 (package clang-format, installed by scripts/setup.sh).
+find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14 clang-format-15
+             clang-format-16 DOC "clang-format of the format test")
+add_test(NAME format
+         COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/format_check.py ${CMAKE_SOURCE_DIR}
+                 ${CLANG_FORMAT_EXECUTABLE})
+
+# The module order of doc/architecture.md is the include graph's (a module includes only the
+# modules above it).
+add_test(NAME module_order
+         COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/module_order_check.py ${CMAKE_SOURCE_DIR})
