@@ -18,6 +18,19 @@ target_include_directories(flexmbd_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(flexmbd_lib PUBLIC FLEXMBD_VERSION="${PROJECT_VERSION}")
 deal_ii_setup_target(flexmbd_lib)
 
+# Test hooks (include/flexmbd/base/test_hooks.h): faults the regression tests inject through
+# environment variables. ON by default because CI's regression tests use them; OFF compiles
+# them out (the environment is never read) and disables the tests that need them. Only
+# test_hooks.cc sees the definition, so switching the option recompiles that file alone.
+option(FLEXMBD_TEST_HOOKS "Compile in the test hooks (FLEXMBD_TEST_* environment variables)" ON)
+if(FLEXMBD_TEST_HOOKS)
+  set(FLEXMBD_TEST_HOOKS_VALUE 1)
+else()
+  set(FLEXMBD_TEST_HOOKS_VALUE 0)
+endif()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/base/test_hooks.cc PROPERTIES
+                            COMPILE_DEFINITIONS FLEXMBD_TEST_HOOKS=${FLEXMBD_TEST_HOOKS_VALUE})
+
 # The multibody BDF drives SUNDIALS IDA itself and checkpoints IDA's memory (ida_impl.h).
 # deal.II links IDAS, which exports the same IDA* functions with another memory layout, so
 # IDA is the first library the executable needs: its functions are the ones every IDA* call

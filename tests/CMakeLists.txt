@@ -46,6 +46,8 @@ set(PYTHON /usr/bin/python3)
 set(FLEXMBD $<TARGET_FILE:flexmbd>)
 
 # Regression tests: short real runs checked by a Python script that asserts the physics.
+# A script that sets a FLEXMBD_TEST_* variable needs the test hooks: without FLEXMBD_TEST_HOOKS
+# it is disabled (ctest lists it as "Not Run (Disabled)").
 file(GLOB REGRESSION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.py)
 list(FILTER REGRESSION_TESTS EXCLUDE REGEX "/_[^/]*$")  # helpers
 foreach(script ${REGRESSION_TESTS})
@@ -54,6 +56,10 @@ foreach(script ${REGRESSION_TESTS})
            COMMAND ${PYTHON} ${script} ${FLEXMBD} ${CMAKE_SOURCE_DIR}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(regression/${name} PROPERTIES TIMEOUT 900)
+  file(STRINGS ${script} hook_lines REGEX "FLEXMBD_TEST_")
+  if(hook_lines AND NOT FLEXMBD_TEST_HOOKS)
+    set_tests_properties(regression/${name} PROPERTIES DISABLED TRUE)
+  endif()
 endforeach()
 
 # Bad input: each case must fail with a non-zero exit and its message (input_errors/cases.txt).

@@ -1,26 +1,17 @@
 #include <deal.II/base/mpi.h>
 
+#include <flexmbd/base/test_hooks.h>
 #include <flexmbd/time_integration/state_guard.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 namespace flexmbd
 {
   namespace
   {
-    double
-    poison_time()
-    {
-      static const double at = []() {
-        const char *hook = std::getenv("FLEXMBD_TEST_NON_FINITE_AT_TIME");
-        return hook ? std::strtod(hook, nullptr) : std::numeric_limits<double>::infinity();
-      }();
-      return at;
-    }
-    bool poisoned = false;
-  } // namespace
+    bool poisoned = false; ///< the test hook poisons one candidate only
+  }                        // namespace
 
   std::string
   non_finite_state(
@@ -57,7 +48,7 @@ namespace flexmbd
   bool
   poison_for_test(const double time, dealii::Vector<double> &candidate)
   {
-    if (poisoned || time < poison_time() || candidate.size() == 0)
+    if (poisoned || time < test_hooks::non_finite_at_time() || candidate.size() == 0)
       return false;
     candidate[0] = std::numeric_limits<double>::quiet_NaN();
     poisoned     = true;
@@ -67,7 +58,7 @@ namespace flexmbd
   bool
   poison_for_test(const double time, FieldVector &candidate)
   {
-    if (poisoned || time < poison_time() || candidate.size() == 0)
+    if (poisoned || time < test_hooks::non_finite_at_time() || candidate.size() == 0)
       return false;
     if (candidate.in_local_range(0))
       candidate(0) = std::numeric_limits<double>::quiet_NaN();

@@ -1,6 +1,7 @@
 #include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/interruption.h>
+#include <flexmbd/base/test_hooks.h>
 #include <flexmbd/base/time_control.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/time_integration/time_loop.h>
@@ -8,8 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
-#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -30,33 +29,6 @@ namespace flexmbd
       , out(out)
   {
   }
-
-  namespace
-  {
-    /**
-     * Test hook: FLEXMBD_TEST_SIGNAL_AT_INCREMENT = N (or N:INT, N:TWICE) sends this process
-     * SIGTERM (SIGINT; twice) after increment N, so the tests interrupt a run at a known increment
-     * through the real signal path (doc/outputs.md).
-     */
-    struct SignalHook
-    {
-      unsigned int increment = 0; ///< 0: off
-      int          signal    = SIGTERM;
-      bool         twice     = false; ///< N:TWICE: a second signal at once (ends the process)
-
-      SignalHook()
-      {
-        const char *hook = std::getenv("FLEXMBD_TEST_SIGNAL_AT_INCREMENT");
-        if (hook == nullptr)
-          return;
-        const std::string h(hook);
-        increment = static_cast<unsigned int>(std::strtoul(h.c_str(), nullptr, 10));
-        if (h.find(":INT") != std::string::npos)
-          signal = SIGINT;
-        twice = h.find(":TWICE") != std::string::npos;
-      }
-    };
-  } // namespace
 
   void
   TimeLoop::write_checkpoint(const TimeControl &time_control, const TimeStepper &stepper)
@@ -86,7 +58,6 @@ namespace flexmbd
     checkpointing = checkpointing_;
     start         = std::chrono::steady_clock::now();
     const InterruptionGuard signals;
-    const SignalHook        hook;
     const auto              timed_output = [&]() {
       const auto t0 = std::chrono::steady_clock::now();
       write_output();
@@ -160,9 +131,7 @@ namespace flexmbd
             timed_output();
             report_progress(dt, report, time_control.is_finished());
           }
-        if (hook.increment == increments)
-          for (int k = 0; k < (hook.twice ? 2 : 1); ++k)
-            std::raise(hook.signal);
+        test_hooks::raise_signal_after_increment(increments);
         if (p.checkpoint_interval > 0.0 &&
             seconds_since(start) - last_checkpoint_wall >= p.checkpoint_interval)
           write_checkpoint(time_control, stepper);

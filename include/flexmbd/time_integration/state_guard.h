@@ -26,9 +26,9 @@ namespace flexmbd
   non_finite_state(std::initializer_list<std::pair<const char *, const FieldVector *>> fields);
 
   /**
-   * Test hook: with FLEXMBD_TEST_NON_FINITE_AT_TIME = t in the environment, the first value of
-   * @p candidate is made NaN in the first candidate at or after t. Returns whether it was (on
-   * every rank alike).
+   * Test hook (base/test_hooks.h, for the tests only): with FLEXMBD_TEST_NON_FINITE_AT_TIME = t
+   * in the environment, the first value of @p candidate is made NaN in the first candidate at or
+   * after t. Returns whether it was (on every rank alike). Without FLEXMBD_TEST_HOOKS, never.
    */
   bool
   poison_for_test(double time, dealii::Vector<double> &candidate);

@@ -1,0 +1,50 @@
+#pragma once
+
+namespace flexmbd
+{
+  /**
+   * Test hooks: faults that the regression tests inject into a real run through environment
+   * variables, so that the failure paths (the NaN/Inf guard, signals, checkpoint and restart)
+   * run exactly as in production. For the tests only (doc/outputs.md, "Test hooks"); a run
+   * never needs them.
+   *
+   * They are compiled in only with the CMake option FLEXMBD_TEST_HOOKS (ON by default, since
+   * CI's regression tests use them; tests/CMakeLists.txt disables the tests that need them when
+   * it is OFF). Without it, the environment is never read and every hook is off. Each variable
+   * is read once, at the first call.
+   *
+   * A production code path calls a hook in one line: `poison_for_test` (state_guard.h) after
+   * each candidate state, `raise_signal_after_increment` after each accepted increment of the
+   * `TimeLoop`.
+   */
+  namespace test_hooks
+  {
+    /** Whether this build has the hooks (FLEXMBD_TEST_HOOKS=ON). */
+    bool
+    enabled();
+
+    /**
+     * FLEXMBD_TEST_NON_FINITE_AT_TIME = t: the simulated time (s) at or after which the first
+     * candidate state is made not finite (`poison_for_test`); +infinity when unset or compiled
+     * out.
+     */
+    double
+    non_finite_at_time();
+
+    /**
+     * FLEXMBD_TEST_SIGNAL_AT_INCREMENT = N, N:INT or N:TWICE: the increment N after which the
+     * process sends itself SIGTERM (N:INT: SIGINT; N:TWICE: the signal twice at once, which ends
+     * the process); 0 when unset or compiled out.
+     */
+    unsigned int
+    signal_at_increment();
+
+    /**
+     * Raises the signal of FLEXMBD_TEST_SIGNAL_AT_INCREMENT (once or twice) if @p increment,
+     * the number of increments accepted so far, is its N: the tests interrupt a run at a known
+     * increment through the real signal path.
+     */
+    void
+    raise_signal_after_increment(unsigned int increment);
+  } // namespace test_hooks
+} // namespace flexmbd
