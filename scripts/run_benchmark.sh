@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The README's first command: set up, build, and run the main job.
+# The README's first command: set up, build the executable (only: the tests are built by
+# scripts/run_tests.sh, the second command), and run the main job.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$root/scripts/setup.sh"
+"$root/scripts/setup.sh" flexmbd
 export OPENBLAS_NUM_THREADS=1
 cd "$root"
 # The three-bar mechanism of doc/three_bar.md, full 0.25 s, default mesh.

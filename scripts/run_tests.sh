@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The README's second command: set up, build, and run the whole test suite.
+# The README's second command: set up, build everything (the executable and every test), and
+# run the whole test suite.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"

@@ -6,7 +6,11 @@
 # (benchmark_packages below: CalculiX's ccx for benchmarks/calculix_three_bar.py, SciPy for
 # benchmarks/three_bar_deflection_bands.py, mpi4py for benchmarks/mpi_latency.py); without it
 # the set-up is unchanged.
+# Usage: scripts/setup.sh [TARGET]: builds only TARGET (default: all, every test included);
+# scripts/run_benchmark.sh asks for `flexmbd`, the executable, so a fresh machine reaches the
+# main job before the tests are compiled.
 set -euo pipefail
+target="${1:-all}"
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # The study (scripts/run_study.sh) renders its report with python3-markdown and its stress-wave
@@ -40,4 +44,4 @@ export CCACHE_MAXSIZE=2G
 
 jobs="${FLEXMBD_JOBS:-$(nproc)}"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
-cmake --build "$root/build" -j "$jobs"
+cmake --build "$root/build" -j "$jobs" --target "$target"
