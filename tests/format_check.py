@@ -5,9 +5,9 @@ Usage: /usr/bin/python3 tests/format_check.py SOURCE_DIR [CLANG_FORMAT]
 Runs `clang-format --dry-run -Werror` on every tracked .h and .cc under include/, source/ and
 tests/ (`git ls-files`; without git, every such file there). CLANG_FORMAT is the program (CMake
 finds it: clang-format, else clang-format-NN); without it, `clang-format` on the PATH. Debian
-12's clang-format is version 14, so .clang-format uses only options that version reads.
-Prints each file that is not clean with its first offending line and column and exits 1, or prints the
-summary and exits 0.
+12's clang-format is version 14, so .clang-format uses only options that version reads (a key
+it does not know fails the test). Prints each file that is not clean with its first offending
+line and column and exits 1, or prints the summary and exits 0.
 """
 import os
 import shutil
@@ -46,26 +46,42 @@ def main():
                              universal_newlines=True).stdout.strip()
 
     files = cpp_files(source)
-    unclean = []
-    for name in files:
-        # Run from SOURCE_DIR so that clang-format finds the project's .clang-format.
-        p = subprocess.run([program, '--dry-run', '-Werror', name], cwd=source,
+    # A few files per clang-format process (one process per file is slow on a busy machine);
+    # each file that is not clean reports "FILE:LINE:COL: error: code should be
+    # clang-formatted": keep the first such place per file. Run from SOURCE_DIR so that
+    # clang-format finds the project's .clang-format.
+    first_error = {}
+    failures, unchecked = [], 0
+    for k in range(0, len(files), 40):
+        chunk = files[k:k + 40]
+        p = subprocess.run([program, '--dry-run', '-Werror', *chunk], cwd=source,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            universal_newlines=True)
-        if p.returncode != 0:
-            # "FILE:LINE:COL: error: code should be clang-formatted": keep where.
-            lines = p.stderr.splitlines()
-            first = next((line for line in lines if ': error: ' in line), None)
-            where = first.split(': error: ')[0] if first else name + ': ' + p.stderr.strip()
-            unclean.append(where)
+        if p.returncode == 0:
+            continue
+        found = False
+        for line in p.stderr.splitlines():
+            if ': error: ' not in line:
+                continue
+            where = line.split(': error: ')[0]
+            name = where.split(':')[0]
+            if name in chunk:
+                first_error.setdefault(name, where)
+                found = True
+        if not found:
+            failures.append(p.stderr.strip()[:1000])
+            unchecked += len(chunk)
+    unclean = [first_error[name] for name in files if name in first_error]
 
     for where in unclean:
         print(f'{where}: not formatted as .clang-format says')
-    print(f'{len(files) - len(unclean)} of {len(files)} files clean ({version})')
+    for failure in failures:
+        print(f'clang-format failed (is .clang-format readable by {version}?):\n{failure}')
+    print(f'{len(files) - len(unclean) - unchecked} of {len(files)} files clean ({version})')
     if unclean:
         print(f'{len(unclean)} files are not formatted as .clang-format says: run '
               f'scripts/format.sh (clang-format -i) and commit the result')
-    sys.exit(1 if unclean else 0)
+    sys.exit(1 if unclean or failures else 0)
 
 
 if __name__ == '__main__':
