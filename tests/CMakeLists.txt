@@ -46,6 +46,8 @@ set(PYTHON /usr/bin/python3)
 set(FLEXMBD $<TARGET_FILE:flexmbd>)
 
 # Regression tests: short real runs checked by a Python script that asserts the physics.
+# A script that sets a FLEXMBD_TEST_* variable needs the test hooks: without FLEXMBD_TEST_HOOKS
+# it is disabled (ctest lists it as "Not Run (Disabled)").
 file(GLOB REGRESSION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.py)
 list(FILTER REGRESSION_TESTS EXCLUDE REGEX "/_[^/]*$")  # helpers
 foreach(script ${REGRESSION_TESTS})
@@ -54,6 +56,10 @@ foreach(script ${REGRESSION_TESTS})
            COMMAND ${PYTHON} ${script} ${FLEXMBD} ${CMAKE_SOURCE_DIR}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(regression/${name} PROPERTIES TIMEOUT 900)
+  file(STRINGS ${script} hook_lines REGEX "FLEXMBD_TEST_")
+  if(hook_lines AND NOT FLEXMBD_TEST_HOOKS)
+    set_tests_properties(regression/${name} PROPERTIES DISABLED TRUE)
+  endif()
 endforeach()
 
 # Bad input: each case must fail with a non-zero exit and its message (input_errors/cases.txt).
@@ -78,3 +84,16 @@ add_test(NAME parameters_doc_current
 # The repository stands alone: no tracked file points to notes kept outside it.
 add_test(NAME standalone_check
          COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/standalone_check.py ${CMAKE_SOURCE_DIR})
+
+# Every tracked C++ file is as .clang-format says (scripts/format.sh applies it). Debian 12's
+# clang-format is version 14 (package clang-format, installed by scripts/setup.sh).
+find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14 clang-format-15
+             clang-format-16 DOC "clang-format of the format test")
+add_test(NAME format
+         COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/format_check.py ${CMAKE_SOURCE_DIR}
+                 ${CLANG_FORMAT_EXECUTABLE})
+
+# The module order of doc/architecture.md is the include graph's (a module includes only the
+# modules above it).
+add_test(NAME module_order
+         COMMAND ${PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/module_order_check.py ${CMAKE_SOURCE_DIR})
