@@ -183,21 +183,22 @@ namespace flexmbd
       for (const auto &a : parts.amplitudes)
         {
           const std::string ctx = prm.file() + ": Amplitude " + a.name;
-          if ((a.type == "Sum") != sums)
+          if ((a.type == AmplitudeParameters::Type::sum) != sums)
             continue;
-          if (a.type == "Constant")
+          if (a.type == AmplitudeParameters::Type::constant)
             amplitudes[a.name] = std::make_shared<ConstantAmplitude>(a.value);
-          else if (a.type == "Step" || a.type == "Smooth step")
+          else if (a.type == AmplitudeParameters::Type::step ||
+                   a.type == AmplitudeParameters::Type::smooth_step)
             amplitudes[a.name] = std::make_shared<RampAmplitude>(
-                a.type == "Step" ? RampAmplitude::Shape::cubic_step
-                                 : RampAmplitude::Shape::smooth_step,
+                a.type == AmplitudeParameters::Type::step ? RampAmplitude::Shape::cubic_step
+                                                          : RampAmplitude::Shape::smooth_step,
                 a.start_time,
                 a.end_time,
                 a.start_value,
                 a.end_value);
-          else if (a.type == "Table")
+          else if (a.type == AmplitudeParameters::Type::table)
             amplitudes[a.name] = TableAmplitude::from_csv(a.table_file, ctx + "/Table file");
-          else if (a.type == "Function")
+          else if (a.type == AmplitudeParameters::Type::function)
             try
               {
                 amplitudes[a.name] = std::make_shared<FunctionAmplitude>(a.expression, a.constants);
@@ -233,7 +234,7 @@ namespace flexmbd
         std::shared_ptr<const Material> material;
         try
           {
-            if (b.material_model == "Neo-Hookean")
+            if (b.material_model == BodyParameters::MaterialModel::neo_hookean)
               material = std::make_shared<NeoHooke>(b.youngs_modulus, b.poissons_ratio, b.density);
             else
               material = std::make_shared<StVenantKirchhoff>(
@@ -277,9 +278,9 @@ namespace flexmbd
       {
         const std::string ctx  = file + ": Load " + load.name;
         const auto        ampl = amplitude(load.amplitude, ctx + "/Amplitude");
-        if (load.type == "Moment")
+        if (load.type == LoadParameters::Type::moment)
           continue; // attached to a face after setup(), with the couplings
-        if (load.type == "Traction")
+        if (load.type == LoadParameters::Type::traction)
           solid_model->add_traction(names->tag(load.face, 2, ctx + "/Face"), load.vector, ampl);
         else
           {
@@ -290,10 +291,11 @@ namespace flexmbd
             check_input(!targets.empty(),
                         ctx + "/Body: unknown body '" + load.body + "' (not listed in Bodies)");
             for (const auto &b : targets)
-              solid_model->add_body_force(
-                  b.id,
-                  load.type == "Gravity" ? b.material->density() * load.vector : load.vector,
-                  ampl);
+              solid_model->add_body_force(b.id,
+                                          load.type == LoadParameters::Type::gravity
+                                              ? b.material->density() * load.vector
+                                              : load.vector,
+                                          ampl);
           }
       }
     solid_model->setup();
@@ -305,7 +307,7 @@ namespace flexmbd
     for (const auto &joint : parts.joints)
       add_joint(joint);
     for (const auto &load : parts.loads)
-      if (load.type == "Moment")
+      if (load.type == LoadParameters::Type::moment)
         add_face_moment(load);
   }
 

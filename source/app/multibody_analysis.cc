@@ -71,11 +71,12 @@ namespace flexmbd
   {
     model.joints_are_constraints = true;
     time.parse(input);
-    const std::string &scheme = time.scheme;
-    check_input(scheme == "HHT" || scheme == "BDF",
-                input.file() + ": Time integration/Scheme = " + scheme +
+    using Scheme = TimeIntegrationParameters::Scheme;
+    check_input(time.scheme == Scheme::hht || time.scheme == Scheme::bdf,
+                input.file() +
+                    ": Time integration/Scheme = " + TimeIntegrationParameters::name(time.scheme) +
                     " is not a multibody integrator: Analysis = Multibody takes HHT or BDF");
-    bdf = scheme == "BDF";
+    bdf = time.scheme == Scheme::bdf;
     reduction.parse(input);
     check_supported();
     redundancy_tolerance = input.get_double("Multibody/Redundancy tolerance");
@@ -183,11 +184,11 @@ namespace flexmbd
     for (const auto &load : model.components().loads)
       {
         const std::string ctx = file + ": Load " + load.name;
-        check_input(load.type == "Moment",
+        check_input(load.type == LoadParameters::Type::moment,
                     ctx +
                         "/Type: only Moment loads (on an interface face) are available in the "
                         "multibody analysis (got " +
-                        load.type + ")");
+                        LoadParameters::type_name(load.type) + ")");
         MomentInput m;
         m.name      = load.name;
         m.face      = load.face;

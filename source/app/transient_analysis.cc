@@ -125,10 +125,10 @@ namespace flexmbd
     const std::string file = input.file();
     time.parse(input);
     newton.parse(input);
-    check_input(time.scheme != "BDF",
+    check_input(time.scheme != TimeIntegrationParameters::Scheme::bdf,
                 file + ": Time integration/Scheme = BDF is for Analysis = Multibody; a "
                        "transient FE analysis takes HHT, Newmark, Static or Central difference");
-    explicit_scheme = time.scheme == "Central difference";
+    explicit_scheme = time.scheme == TimeIntegrationParameters::Scheme::central_difference;
     check_input(explicit_scheme || !time.automatic_increments ||
                     (time.minimum_increment > 0.0 &&
                      time.minimum_increment <= time.time_step_size &&
@@ -239,7 +239,7 @@ namespace flexmbd
     for (const auto &[name, id] : model.body_ids())
       bodies.push_back(name);
     return {{"analysis", "Transient"},
-            {"scheme", time.scheme},
+            {"scheme", TimeIntegrationParameters::name(time.scheme)},
             {"mesh", std::filesystem::path(model.mesh_file()).filename().string()},
             {"cells", std::to_string(model.triangulation().n_global_active_cells())},
             {"element", "FE_Q(" + std::to_string(solid.degree()) + ")^3"},
@@ -363,7 +363,11 @@ namespace flexmbd
   TransientAnalysis::run_implicit(RunInfo &info, const Checkpoint *restart_from)
   {
     ImplicitIntegrator::Parameters ip;
-    ip.scheme          = time.scheme;
+    ip.scheme          = time.scheme == TimeIntegrationParameters::Scheme::newmark
+                             ? ImplicitIntegrator::Scheme::newmark
+                         : time.scheme == TimeIntegrationParameters::Scheme::static_loading
+                             ? ImplicitIntegrator::Scheme::static_loading
+                             : ImplicitIntegrator::Scheme::hht;
     ip.alpha           = time.hht_alpha;
     ip.spectral_radius = time.spectral_radius;
     ip.beta            = time.newmark_beta;
@@ -372,7 +376,7 @@ namespace flexmbd
       model.solid().setup_residual_sweep();
     ImplicitIntegrator integrator(ip, newton.solver, model.solid(), out);
     info.set("integrator", integrator.describe());
-    info.set("linear_solver", model.linear_solver_parameters().solver.type);
+    info.set("linear_solver", LinearSolver::name(model.linear_solver_parameters().solver.type));
     out << "  integrator  " << integrator.describe() << '\n';
     if (integrator.is_static())
       state.v = 0.0;
@@ -396,12 +400,12 @@ namespace flexmbd
       }
     catch (const SolverError &e)
       {
-        const std::string why = e.what();
-        throw SolverError(input.file() + ": " + why +
-                          (why.find("minimum increment") != std::string::npos
-                               ? " (Time integration/Minimum increment; with fixed increments a "
-                                 "failed increment is halved down to it)"
-                               : ""));
+        throw SolverError(input.file() + ": " + e.what() +
+                              (e.kind() == SolverFailure::minimum_increment
+                                   ? " (Time integration/Minimum increment; with fixed increments "
+                                     "a failed increment is halved down to it)"
+                                   : ""),
+                          e.kind());
       }
     info.set("end_time", state.time);
     info.set("increments", loop.n_increments());
@@ -484,15 +488,14 @@ namespace flexmbd
       }
     catch (const SolverError &e)
       {
-        // The hint only where the increment is the likely cause (not a forced NaN).
-        const std::string why      = e.what();
-        const bool        unstable = why.find("energy balance") != std::string::npos ||
-                              why.find("stable increment") != std::string::npos;
-        throw SolverError(file + ": " + why +
-                          (!unstable  ? ""
-                           : sp.fixed ? " (Time integration/Time step size)"
-                                      : "; lower Explicit/Safety factor (Explicit/Energy guard "
-                                        "stopped the run)"));
+        // The hint only where the increment is the likely cause.
+        const bool unstable = e.kind() == SolverFailure::unstable_increment;
+        throw SolverError(file + ": " + e.what() +
+                              (!unstable  ? ""
+                               : sp.fixed ? " (Time integration/Time step size)"
+                                          : "; lower Explicit/Safety factor (Explicit/Energy "
+                                            "guard stopped the run)"),
+                          e.kind());
       }
     const double stepping = loop.loop_seconds() - loop.output_seconds() - stepper.refresh_seconds();
     const double per_dof_step =

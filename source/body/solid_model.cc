@@ -84,7 +84,7 @@ namespace flexmbd
       check_input(!cell->is_locally_owned() || materials.count(cell->material_id()) > 0,
                   "the mesh has cells of volume tag " + std::to_string(cell->material_id()) +
                       " that no body claims (list every body's physical group in Bodies)");
-    check_input(linear_solver.type != "UMFPACK" ||
+    check_input(linear_solver.type != LinearSolver::Type::umfpack ||
                     Utilities::MPI::n_mpi_processes(mpi_communicator) == 1,
                 "Linear solver/Type: UMFPACK runs on one MPI rank; with several use MUMPS, KLU "
                 "or CG+AMG");

@@ -1,4 +1,5 @@
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/named_choice.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
 
 #include <cmath>
@@ -68,31 +69,24 @@ namespace flexmbd
     }
   } // namespace
 
-  Formulation
-  parse_formulation(const std::string &name)
+  namespace
   {
-    if (name == "Total Lagrangian")
-      return Formulation::total_lagrangian;
-    if (name == "Updated Lagrangian")
-      return Formulation::updated_lagrangian;
-    if (name == "Geometrically linear")
-      return Formulation::geometrically_linear;
-    throw InputError("Discretization/Formulation: unknown '" + name +
-                     "' (use Total Lagrangian, Updated Lagrangian or Geometrically linear)");
-  }
+    constexpr NamedChoices<Formulation, 3> formulation_names{
+        {{Formulation::total_lagrangian, "Total Lagrangian"},
+         {Formulation::updated_lagrangian, "Updated Lagrangian"},
+         {Formulation::geometrically_linear, "Geometrically linear"}}};
+  } // namespace
 
   std::string
   to_string(const Formulation f)
   {
-    switch (f)
-      {
-        case Formulation::total_lagrangian:
-          return "Total Lagrangian";
-        case Formulation::updated_lagrangian:
-          return "Updated Lagrangian";
-        default:
-          return "Geometrically linear";
-      }
+    return choice_name(formulation_names, f);
+  }
+
+  Formulation
+  parse_formulation(const std::string &name)
+  {
+    return parse_choice(formulation_names, name);
   }
 
   std::unique_ptr<KinematicsKernel>

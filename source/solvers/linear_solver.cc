@@ -4,6 +4,7 @@
 #include <deal.II/lac/trilinos_precondition.h>
 
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/named_choice.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/solvers/linear_solver.h>
 
@@ -23,13 +24,31 @@
 
 namespace flexmbd
 {
+  namespace
+  {
+    using Type = LinearSolver::Type;
+    constexpr NamedChoices<Type, 5> type_names{{{Type::klu, "KLU"},
+                                                {Type::mumps, "MUMPS"},
+                                                {Type::umfpack, "UMFPACK"},
+                                                {Type::cg_amg, "CG+AMG"},
+                                                {Type::gmres_amg, "GMRES+AMG"}}};
+  } // namespace
+
+  std::string
+  LinearSolver::name(const Type type)
+  {
+    return choice_name(type_names, type);
+  }
+
+  LinearSolver::Type
+  LinearSolver::parse_type(const std::string &name)
+  {
+    return parse_choice(type_names, name);
+  }
+
   LinearSolver::LinearSolver(const Parameters &parameters)
       : parameters(parameters)
   {
-    check_input(parameters.type == "UMFPACK" || parameters.type == "KLU" ||
-                    parameters.type == "MUMPS" || is_iterative(),
-                "Linear solver/Type: unknown '" + parameters.type +
-                    "' (use KLU, MUMPS, UMFPACK, CG+AMG or GMRES+AMG)");
   }
 
   // Out of line: the Trilinos types are complete here only.
@@ -42,7 +61,7 @@ namespace flexmbd
   bool
   LinearSolver::is_iterative() const
   {
-    return parameters.type == "CG+AMG" || parameters.type == "GMRES+AMG";
+    return parameters.type == Type::cg_amg || parameters.type == Type::gmres_amg;
   }
 
   void
@@ -72,8 +91,8 @@ namespace flexmbd
       }
     catch (const std::exception &)
       {
-        throw SolverError("Linear solver: the tangent could not be factorized (" + parameters.type +
-                          ": singular?)");
+        throw SolverError("Linear solver: the tangent could not be factorized (" +
+                          name(parameters.type) + ": singular?)");
       }
   }
 
@@ -106,11 +125,10 @@ namespace flexmbd
     if (mapped_matrix != &A.trilinos_matrix() ||
         mapped_entries != static_cast<long long>(A.n_nonzero_elements()))
       set_up_pattern(A);
-    if (parameters.type == "UMFPACK")
+    if (parameters.type == Type::umfpack)
       {
         check_input(A.local_size() == A.m(),
-                    "Linear solver/Type: UMFPACK runs on one MPI rank; with several use MUMPS, "
-                    "KLU or CG+AMG");
+                    "UMFPACK runs on one MPI rank; with several use MUMPS, KLU or CG+AMG");
         if (!umfpack_copy)
           umfpack_copy = std::make_unique<SerialMatrix>(A);
         else
@@ -128,8 +146,8 @@ namespace flexmbd
       {
         Amesos factory;
         direct.reset(
-            factory.Create(parameters.type == "KLU" ? "Amesos_Klu" : "Amesos_Mumps", *problem));
-        AssertThrow(direct, dealii::ExcMessage("Amesos lacks " + parameters.type));
+            factory.Create(parameters.type == Type::klu ? "Amesos_Klu" : "Amesos_Mumps", *problem));
+        AssertThrow(direct, dealii::ExcMessage("Amesos lacks " + name(parameters.type)));
         // MUMPS's analysis would otherwise permute columns by the values (ICNTL(6) = 7, a
         // maximum transversal). Without it the analysis is structural, like KLU's, and is
         // kept for the pattern; the mass term keeps the tangent's diagonal strong, and the
@@ -144,12 +162,12 @@ namespace flexmbd
       {
         if (direct->SymbolicFactorization() != 0)
           throw SolverError("Linear solver: the analysis of the tangent failed (" +
-                            parameters.type + ")");
+                            name(parameters.type) + ")");
         symbolic_done = true;
       }
     if (direct->NumericFactorization() != 0)
-      throw SolverError("Linear solver: the tangent could not be factorized (" + parameters.type +
-                        ": singular?)");
+      throw SolverError("Linear solver: the tangent could not be factorized (" +
+                        name(parameters.type) + ": singular?)");
     if (auto *mumps = dynamic_cast<Amesos_Mumps *>(direct.get()))
       {
         // INFOG(29): entries in the factors; negative: millions.
@@ -236,7 +254,7 @@ namespace flexmbd
   {
     iterations         = 0;
     const auto n_owned = b.locally_owned_size();
-    if (parameters.type == "UMFPACK")
+    if (parameters.type == Type::umfpack)
       {
         dealii::Vector<double> serial(b.begin(), b.begin() + n_owned);
         umfpack.solve(serial);
@@ -250,7 +268,7 @@ namespace flexmbd
         std::copy(b.begin(), b.begin() + n_owned, trilinos_b->Values());
         if (direct->Solve() != 0)
           throw SolverError("Linear solver: the solve with the factorized tangent failed (" +
-                            parameters.type + ")");
+                            name(parameters.type) + ")");
         std::copy(trilinos_x->Values(), trilinos_x->Values() + n_owned, x.begin());
       }
   }
@@ -263,7 +281,7 @@ namespace flexmbd
     x = 0.0;
     try
       {
-        if (parameters.type == "CG+AMG")
+        if (parameters.type == Type::cg_amg)
           {
             dealii::SolverCG<FieldVector> cg(control);
             cg.solve(*matrix, x, b, *amg);
@@ -278,10 +296,10 @@ namespace flexmbd
       }
     catch (const dealii::SolverControl::NoConvergence &e)
       {
-        throw SolverError("Linear solver: " + parameters.type + " did not converge in " +
+        throw SolverError("Linear solver: " + name(parameters.type) + " did not converge in " +
                           std::to_string(e.last_step) + " iterations (residual " +
                           std::to_string(e.last_residual) +
-                          "); raise Linear solver/Maximum iterations or use KLU");
+                          "); allow more iterations or use a direct solver (KLU)");
       }
     iterations = control.last_step();
     iteration_count += iterations;

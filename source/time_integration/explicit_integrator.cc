@@ -155,7 +155,7 @@ namespace flexmbd
         why << "at t = " << t_new << " s: " << e.what() << ". The increment " << dt
             << " s against the stable increment " << dt_critical
             << " s: an unstable run inverts elements within a few dozen increments";
-        throw SolverError(why.str());
+        throw SolverError(why.str(), SolverFailure::unstable_increment);
       }
     const SystemForces &f0 = forces_old, &f1 = forces_new;
     // Energy account: trapezoidal work of each force over du (theory Eq. 28).
@@ -212,11 +212,12 @@ namespace flexmbd
         const std::string what = non_finite_state(
             {{"displacement", &u_new}, {"velocity", &v_new}, {"acceleration", &a_new}});
         throw SolverError("at t = " + std::to_string(t_new) + " s " +
-                          (what.empty() ? std::string("the energy is not finite") : what) +
-                          " (the state at t = " + std::to_string(state.time) +
-                          " s is kept); the increment " + std::to_string(dt) +
-                          " s may exceed the stable increment " + std::to_string(dt_critical) +
-                          " s");
+                              (what.empty() ? std::string("the energy is not finite") : what) +
+                              " (the state at t = " + std::to_string(state.time) +
+                              " s is kept); the increment " + std::to_string(dt) +
+                              " s may exceed the stable increment " + std::to_string(dt_critical) +
+                              " s",
+                          SolverFailure::unstable_increment);
       }
     if (++n_steps > guard_warm_up && error > guard * scale)
       {
@@ -226,7 +227,7 @@ namespace flexmbd
             << error / scale << " of the largest energy " << scale << " (guard " << guard
             << "). The increment " << dt << " s against the stable increment " << dt_critical
             << " s: the run is unstable";
-        throw SolverError(why.str());
+        throw SolverError(why.str(), SolverFailure::unstable_increment);
       }
 
     energy         = e;
@@ -242,10 +243,7 @@ namespace flexmbd
   void
   ExplicitIntegrator::save(Checkpoint &c, const State &state) const
   {
-    state_checkpoint::save(c, "state/", state);
-    state_checkpoint::save(c, "explicit/forces/", forces_old);
-    state_checkpoint::save(c, "explicit/", energy);
-    c.put("explicit/reactions", reactions_old);
+    state_checkpoint::save_increment(c, "explicit/", state, forces_old, energy, reactions_old);
     c.put("explicit/guard",
           std::vector<double>{largest_energy, initial_total, static_cast<double>(n_steps)});
     c.put("explicit/stable_increment",
@@ -262,11 +260,8 @@ namespace flexmbd
   {
     FieldVector layout;
     system.initialize_vector(layout);
-    state_checkpoint::load(c, "state/", state, layout);
-    state_checkpoint::load(c, "explicit/forces/", forces_old, layout);
-    reactions_old.reinit(layout);
-    state_checkpoint::load(c, "explicit/", energy);
-    c.get("explicit/reactions", reactions_old);
+    state_checkpoint::load_increment(
+        c, "explicit/", layout, state, forces_old, energy, reactions_old);
     const auto &g      = c.get("explicit/guard");
     largest_energy     = g.at(0);
     initial_total      = g.at(1);

@@ -38,7 +38,7 @@ namespace flexmbd
             why << "at t = " << state.time << " s the stable increment fell to "
                 << integrator.critical_increment() << " s, below the fixed increment "
                 << p.fixed_increment << " s";
-            throw SolverError(why.str());
+            throw SolverError(why.str(), SolverFailure::unstable_increment);
           }
         if (!p.fixed)
           report.next_increment = integrator.stable_increment();

@@ -17,11 +17,9 @@ namespace flexmbd
       : system(system)
       , newton(newton_parameters, out)
       , out(out)
-      , static_analysis(p.scheme == "Static")
+      , static_analysis(p.scheme == Scheme::static_loading)
   {
-    check_input(p.scheme == "HHT" || p.scheme == "Newmark" || p.scheme == "Static",
-                "unknown implicit scheme '" + p.scheme + "' (HHT, Newmark or Static)");
-    if (p.scheme == "HHT")
+    if (p.scheme == Scheme::hht)
       {
         alpha_hht = p.alpha;
         if (p.spectral_radius >= 0.0)
@@ -36,7 +34,7 @@ namespace flexmbd
         beta_nm  = 0.25 * (1.0 - alpha_hht) * (1.0 - alpha_hht);
         gamma_nm = 0.5 - alpha_hht;
       }
-    else if (p.scheme == "Newmark")
+    else if (p.scheme == Scheme::newmark)
       {
         beta_nm  = p.beta;
         gamma_nm = p.gamma;
@@ -295,10 +293,7 @@ namespace flexmbd
   void
   ImplicitIntegrator::save(Checkpoint &c, const State &state) const
   {
-    state_checkpoint::save(c, "state/", state);
-    state_checkpoint::save(c, "implicit/forces/", forces_old);
-    state_checkpoint::save(c, "implicit/", energy);
-    c.put("implicit/reactions", reactions_old);
+    state_checkpoint::save_increment(c, "implicit/", state, forces_old, energy, reactions_old);
     c.put("implicit/tangent/coefficients",
           std::vector<double>{
               last_coefficients.mass, last_coefficients.damping, last_coefficients.stiffness});
@@ -312,11 +307,8 @@ namespace flexmbd
   {
     FieldVector layout;
     system.initialize_vector(layout);
-    state_checkpoint::load(c, "state/", state, layout);
-    state_checkpoint::load(c, "implicit/forces/", forces_old, layout);
-    reactions_old.reinit(layout);
-    state_checkpoint::load(c, "implicit/", energy);
-    c.get("implicit/reactions", reactions_old);
+    state_checkpoint::load_increment(
+        c, "implicit/", layout, state, forces_old, energy, reactions_old);
     const auto &k                = c.get("implicit/tangent/coefficients");
     last_coefficients            = {k.at(0), k.at(1), k.at(2)};
     tangent_point.time           = c.number("implicit/tangent/time");

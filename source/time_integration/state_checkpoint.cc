@@ -101,5 +101,35 @@ namespace flexmbd
       f.strain_energy = e[0];
       f.joint_energy  = e[1];
     }
+
+    void
+    save_increment(Checkpoint             &c,
+                   const std::string      &prefix,
+                   const IntegrationState &state,
+                   const SystemForces     &forces,
+                   const EnergyAccount    &energy,
+                   const FieldVector      &reactions)
+    {
+      save(c, "state/", state);
+      save(c, prefix + "forces/", forces);
+      save(c, prefix, energy);
+      c.put(prefix + "reactions", reactions);
+    }
+
+    void
+    load_increment(const Checkpoint  &c,
+                   const std::string &prefix,
+                   const FieldVector &layout,
+                   IntegrationState  &state,
+                   SystemForces      &forces,
+                   EnergyAccount     &energy,
+                   FieldVector       &reactions)
+    {
+      load(c, "state/", state, layout);
+      load(c, prefix + "forces/", forces, layout);
+      reactions.reinit(layout);
+      load(c, prefix, energy);
+      c.get(prefix + "reactions", reactions);
+    }
   } // namespace state_checkpoint
 } // namespace flexmbd

@@ -108,9 +108,9 @@ namespace flexmbd
     else
       timed_output();
     // A failure, once the state is saved as the last good one, ends the run.
-    const auto stop = [&](const std::string &why) {
+    const auto stop = [&](const std::string &why, const SolverFailure kind) {
       write_checkpoint(time_control, stepper);
-      throw SolverError(why);
+      throw SolverError(why, kind);
     };
     while (!time_control.is_finished())
       {
@@ -131,20 +131,22 @@ namespace flexmbd
           }
         catch (const SolverError &e)
           {
-            stop(e.what()); // the state is the last accepted one
+            stop(e.what(), e.kind()); // the state is the last accepted one
           }
         if (!report.success)
           {
             const std::string at = "at t = " + std::to_string(time_control.time()) + " s";
             if (report.fatal || report.next_increment <= 0.0)
               stop(at + ", " + report.failure + " with an increment of " + std::to_string(dt) +
-                   " s");
+                       " s",
+                   SolverFailure::other);
             ++cutbacks;
             out << "  cutback at t = " << time_control.time() << " s: " << report.failure << "; dt "
                 << dt << " -> " << report.next_increment << " s\n";
             if (report.next_increment < p.minimum_increment)
               stop(at + " the increment fell below the minimum increment (" +
-                   std::to_string(p.minimum_increment) + " s): " + report.failure);
+                       std::to_string(p.minimum_increment) + " s): " + report.failure,
+                   SolverFailure::minimum_increment);
             time_control.set_wanted_increment(report.next_increment);
             continue;
           }

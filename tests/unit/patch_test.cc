@@ -87,7 +87,7 @@ namespace
     model.setup();
 
     ImplicitIntegrator::Parameters p;
-    p.scheme = "Static";
+    p.scheme = ImplicitIntegrator::Scheme::static_loading;
     NewtonSolver::Parameters np;
     np.residual_tolerance   = 1e-12;
     np.correction_tolerance = 1e-12;

@@ -20,16 +20,39 @@ namespace flexmbd
   };
 
   /**
+   * What kind of failure a SolverError reports, so that the code which knows the input (app/)
+   * can name the entry to change by the kind, never by the words of the message.
+   */
+  enum class SolverFailure
+  {
+    other,              ///< nothing an entry is known to cure
+    minimum_increment,  ///< a cutback would take the increment below its minimum
+    unstable_increment, ///< the explicit increment exceeds the stable one (energy, inversion)
+  };
+
+  /**
    * A failure of the computation itself (Newton diverged, the increment fell below its minimum,
    * the energy blew up). Reported like an InputError, with what was written kept.
    */
   class SolverError : public std::runtime_error
   {
   public:
-    explicit SolverError(const std::string &message)
+    explicit SolverError(const std::string  &message,
+                         const SolverFailure failure = SolverFailure::other)
         : std::runtime_error(message)
+        , failure(failure)
     {
     }
+
+    /** The kind of failure (SolverFailure::other unless the thrower knows better). */
+    SolverFailure
+    kind() const
+    {
+      return failure;
+    }
+
+  private:
+    SolverFailure failure;
   };
 
   /** Throw an InputError with @p message unless @p condition holds. */

@@ -18,10 +18,12 @@ namespace flexmbd
     geometrically_linear
   };
 
-  Formulation
-  parse_formulation(const std::string &name);
+  /** The formulation's name ("Total Lagrangian"). */
   std::string
   to_string(Formulation f);
+  /** The formulation named @p name (one of to_string's). */
+  Formulation
+  parse_formulation(const std::string &name);
 
   /**
    * What a kinematics kernel returns at one quadrature point, in the form the assembly needs.

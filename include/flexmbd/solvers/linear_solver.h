@@ -40,9 +40,26 @@ namespace flexmbd
   class LinearSolver
   {
   public:
+    /** The solver: sparse direct (KLU, MUMPS, UMFPACK) or AMG-preconditioned Krylov. */
+    enum class Type
+    {
+      klu,
+      mumps,
+      umfpack,
+      cg_amg,
+      gmres_amg
+    };
+
+    /** The solver's usual name ("KLU", "CG+AMG"), as messages and run_info.json give it. */
+    static std::string
+    name(Type type);
+    /** The type named @p name (one of name()'s). */
+    static Type
+    parse_type(const std::string &name);
+
     struct Parameters
     {
-      std::string  type                  = "KLU"; ///< KLU | MUMPS | UMFPACK | CG+AMG | GMRES+AMG
+      Type         type                  = Type::klu;
       double       relative_tolerance    = 1e-10; ///< Krylov solvers: |r| / |b|
       unsigned int max_iterations        = 5000;  ///< Krylov solvers
       double       aggregation_threshold = 1e-4;  ///< ML's drop tolerance for the aggregation

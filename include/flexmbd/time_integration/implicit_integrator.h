@@ -26,13 +26,20 @@ namespace flexmbd
   class ImplicitIntegrator
   {
   public:
+    enum class Scheme
+    {
+      hht,           ///< HHT-alpha
+      newmark,       ///< Newmark with free (beta, gamma)
+      static_loading ///< static load stepping (no inertia, no damping)
+    };
+
     struct Parameters
     {
-      std::string scheme          = "HHT"; ///< HHT | Newmark | Static
-      double      alpha           = -0.05; ///< HHT only
-      double      spectral_radius = -1.0;  ///< HHT: if in [0.5, 1], sets alpha = (rho-1)/(rho+1)
-      double      beta            = 0.25;  ///< Newmark only
-      double      gamma           = 0.5;   ///< Newmark only
+      Scheme scheme          = Scheme::hht;
+      double alpha           = -0.05; ///< HHT only
+      double spectral_radius = -1.0;  ///< HHT: if in [0.5, 1], sets alpha = (rho-1)/(rho+1)
+      double beta            = 0.25;  ///< Newmark only
+      double gamma           = 0.5;   ///< Newmark only
     };
 
     using State    = IntegrationState;

@@ -38,5 +38,24 @@ namespace flexmbd
          const std::string &prefix,
          SystemForces      &forces,
          const FieldVector &layout);
+
+    /** What every FE integrator keeps of its last accepted increment, under @p prefix (the
+     *  state under "state/"): its forces, energy account and reactions. */
+    void
+    save_increment(Checkpoint             &c,
+                   const std::string      &prefix,
+                   const IntegrationState &state,
+                   const SystemForces     &forces,
+                   const EnergyAccount    &energy,
+                   const FieldVector      &reactions);
+    /** The inverse of save_increment(); @p layout gives the fields' distribution. */
+    void
+    load_increment(const Checkpoint  &c,
+                   const std::string &prefix,
+                   const FieldVector &layout,
+                   IntegrationState  &state,
+                   SystemForces      &forces,
+                   EnergyAccount     &energy,
+                   FieldVector       &reactions);
   } // namespace state_checkpoint
 } // namespace flexmbd

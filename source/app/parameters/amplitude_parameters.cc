@@ -1,10 +1,22 @@
 #include <flexmbd/app/parameters/amplitude_parameters.h>
 #include <flexmbd/app/parameters/vector_pattern.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/named_choice.h>
 #include <flexmbd/base/text.h>
 
 namespace flexmbd
 {
+  namespace
+  {
+    using Type = AmplitudeParameters::Type;
+    constexpr NamedChoices<Type, 6> type_names{{{Type::constant, "Constant"},
+                                                {Type::step, "Step"},
+                                                {Type::smooth_step, "Smooth step"},
+                                                {Type::table, "Table"},
+                                                {Type::function, "Function"},
+                                                {Type::sum, "Sum"}}};
+  } // namespace
+
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
@@ -48,24 +60,30 @@ namespace flexmbd
                       "Sum: comma-separated 'coefficient*NAME' terms, e.g. '1*UP, -1*DOWN'.");
   }
 
+  std::string
+  AmplitudeParameters::type_name(const Type type)
+  {
+    return choice_name(type_names, type);
+  }
+
   void
   AmplitudeParameters::parse(const ModelInput &input, const std::string &item)
   {
     name                    = item;
     const std::string s     = "Amplitude " + name + "/";
     const std::string where = input.file() + ": Amplitude " + name;
-    type                    = input.get(s + "Type");
+    type                    = parse_choice(type_names, input.get(s + "Type"));
     value                   = input.get_double(s + "Value");
     start_time              = input.get_double(s + "Start time");
     end_time                = input.get_double(s + "End time");
     start_value             = input.get_double(s + "Start value");
     end_value               = input.get_double(s + "End value");
     table_file              = input.get_path(s + "Table file");
-    if ((type == "Step" || type == "Smooth step"))
+    if (type == Type::step || type == Type::smooth_step)
       check_input(end_time > start_time, where + ": End time must be greater than Start time");
-    if (type == "Table")
+    if (type == Type::table)
       check_input(!table_file.empty(), where + "/Table file: empty");
-    if (type == "Function")
+    if (type == Type::function)
       {
         constants = text::parse_assignments(input.get(s + "Constants"), where + "/Constants");
         check_input(constants.count("t") == 0,
@@ -73,10 +91,10 @@ namespace flexmbd
         expression = text::trim(input.get(s + "Expression"));
         check_input(!expression.empty(), where + "/Expression: empty (give A(t), e.g. 'sin(t)')");
       }
-    if (type == "Sum")
+    if (type == Type::sum)
       check_input(!input.get_list(s + "Terms").empty(),
                   where + "/Terms: empty; give 'coefficient*NAME' terms, e.g. '1*UP, -1*DOWN'");
-    if (type == "Sum")
+    if (type == Type::sum)
       for (const auto &term : input.get_list(s + "Terms"))
         {
           const auto star = term.find('*');

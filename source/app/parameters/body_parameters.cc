@@ -75,7 +75,9 @@ namespace flexmbd
     physical_group = input.get(s + "Physical group");
     if (physical_group.empty())
       physical_group = name;
-    material_model     = input.get(s + "Material model");
+    material_model     = input.get(s + "Material model") == "Neo-Hookean"
+                             ? MaterialModel::neo_hookean
+                             : MaterialModel::st_venant_kirchhoff;
     youngs_modulus     = input.get_double(s + "Young's modulus");
     poissons_ratio     = input.get_double(s + "Poisson's ratio");
     density            = input.get_double(s + "Density");

@@ -49,7 +49,7 @@ namespace flexmbd
   LinearSolverParameters::parse(const ModelInput &input)
   {
     const std::string s          = "Linear solver/";
-    solver.type                  = input.get(s + "Type");
+    solver.type                  = LinearSolver::parse_type(input.get(s + "Type"));
     solver.relative_tolerance    = input.get_double(s + "Relative tolerance");
     solver.max_iterations        = input.get_integer(s + "Maximum iterations");
     solver.aggregation_threshold = input.get_double(s + "AMG aggregation threshold");

@@ -1,10 +1,20 @@
 #include <flexmbd/app/parameters/load_parameters.h>
 #include <flexmbd/app/parameters/vector_pattern.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/named_choice.h>
 #include <flexmbd/base/text.h>
 
 namespace flexmbd
 {
+  namespace
+  {
+    using Type = LoadParameters::Type;
+    constexpr NamedChoices<Type, 4> type_names{{{Type::traction, "Traction"},
+                                                {Type::body_force, "Body force"},
+                                                {Type::gravity, "Gravity"},
+                                                {Type::moment, "Moment"}}};
+  } // namespace
+
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
@@ -31,18 +41,24 @@ namespace flexmbd
                       "Name of an amplitude that scales the load; empty: 1.");
   }
 
+  std::string
+  LoadParameters::type_name(const Type type)
+  {
+    return choice_name(type_names, type);
+  }
+
   void
   LoadParameters::parse(const ModelInput &input, const std::string &item)
   {
     name                    = item;
     const std::string s     = "Load " + name + "/";
     const std::string where = input.file() + ": Load " + name;
-    type                    = input.get(s + "Type");
+    type                    = parse_choice(type_names, input.get(s + "Type"));
     face                    = input.get(s + "Face");
     body                    = input.get(s + "Body");
     vector                  = text::parse_point(input.get(s + "Vector"), where + "/Vector");
     amplitude               = input.get(s + "Amplitude");
-    if (type == "Moment")
+    if (type == Type::moment)
       {
         check_input(vector.norm() > 0.0,
                     where + "/Vector: a moment needs a nonzero vector (its direction is the axis)");

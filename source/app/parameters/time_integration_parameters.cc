@@ -1,9 +1,21 @@
 #include <flexmbd/app/parameters/time_integration_parameters.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/named_choice.h>
 #include <flexmbd/base/text.h>
 
 namespace flexmbd
 {
+  namespace
+  {
+    using Scheme = TimeIntegrationParameters::Scheme;
+    constexpr NamedChoices<Scheme, 5> scheme_names{
+        {{Scheme::hht, "HHT"},
+         {Scheme::newmark, "Newmark"},
+         {Scheme::static_loading, "Static"},
+         {Scheme::central_difference, "Central difference"},
+         {Scheme::bdf, "BDF"}}};
+  } // namespace
+
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
@@ -56,11 +68,17 @@ namespace flexmbd
     prm.leave_subsection();
   }
 
+  std::string
+  TimeIntegrationParameters::name(const Scheme scheme)
+  {
+    return choice_name(scheme_names, scheme);
+  }
+
   void
   TimeIntegrationParameters::parse(const ModelInput &input)
   {
     const std::string s  = "Time integration/";
-    scheme               = input.get(s + "Scheme");
+    scheme               = parse_choice(scheme_names, input.get(s + "Scheme"));
     end_time             = input.get_double(s + "End time");
     time_step_size       = input.get_double(s + "Time step size");
     hht_alpha            = input.get_double(s + "HHT alpha");
@@ -78,7 +96,7 @@ namespace flexmbd
                     "Spectral radius must lie in [0.5, 1], or be negative "
                     "for none (got " +
                     input.get(s + "Spectral radius") + ")");
-    check_input(scheme != "Newmark" ||
+    check_input(scheme != Scheme::newmark ||
                     (newmark_gamma >= 0.5 &&
                      newmark_beta >= 0.25 * (0.5 + newmark_gamma) * (0.5 + newmark_gamma) - 1e-14),
                 input.file() + ": " + s +

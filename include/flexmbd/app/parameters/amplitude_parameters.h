@@ -18,7 +18,21 @@ namespace flexmbd
   struct AmplitudeParameters
   {
     std::string name;
-    std::string type; ///< Constant | Step | Smooth step | Table | Function | Sum
+    /** Amplitude NAME/Type. */
+    enum class Type
+    {
+      constant,
+      step,
+      smooth_step,
+      table,
+      function,
+      sum
+    };
+    /** The entry's spelling of @p type ("Smooth step"). */
+    static std::string
+    type_name(Type type);
+
+    Type        type  = Type::constant;
     double      value = 1.0, start_time = 0.0, end_time = 1.0, start_value = 0.0, end_value = 1.0;
     std::string table_file;                                ///< path resolved against the .prm
     std::string expression;                                ///< Function: A(t)

@@ -14,15 +14,21 @@ namespace flexmbd
    */
   struct BodyParameters
   {
-    std::string  name;
-    std::string  physical_group; ///< the volume group; the body's name when not given
-    std::string  material_model; ///< St. Venant-Kirchhoff | Neo-Hookean
-    double       youngs_modulus = 0.0, poissons_ratio = 0.0, density = 0.0;
-    bool         rigid = false;      ///< Multibody model = Rigid
-    std::string  reduced_model_file; ///< path resolved against the .prm; empty: reduce
-    unsigned int n_normal_modes = 4;
-    bool         attached_frame = false; ///< Floating frame = Attached to interface
-    std::string  frame_interface;        ///< the face it is attached to
+    std::string name;
+    std::string physical_group; ///< the volume group; the body's name when not given
+    /** Body NAME/Material model. */
+    enum class MaterialModel
+    {
+      st_venant_kirchhoff,
+      neo_hookean
+    };
+    MaterialModel material_model = MaterialModel::st_venant_kirchhoff;
+    double        youngs_modulus = 0.0, poissons_ratio = 0.0, density = 0.0;
+    bool          rigid = false;      ///< Multibody model = Rigid
+    std::string   reduced_model_file; ///< path resolved against the .prm; empty: reduce
+    unsigned int  n_normal_modes = 4;
+    bool          attached_frame = false; ///< Floating frame = Attached to interface
+    std::string   frame_interface;        ///< the face it is attached to
 
     /** The entries of one such subsection (the caller enters it). */
     static void

@@ -15,8 +15,20 @@ namespace flexmbd
    */
   struct LoadParameters
   {
-    std::string          name;
-    std::string          type; ///< Traction | Body force | Gravity | Moment
+    std::string name;
+    /** Load NAME/Type. */
+    enum class Type
+    {
+      traction,
+      body_force,
+      gravity,
+      moment
+    };
+    /** The entry's spelling of @p type ("Body force"). */
+    static std::string
+    type_name(Type type);
+
+    Type                 type = Type::traction;
     std::string          face, body, amplitude;
     dealii::Tensor<1, 3> vector;
 

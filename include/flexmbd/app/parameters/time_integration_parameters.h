@@ -14,17 +14,30 @@ namespace flexmbd
    */
   struct TimeIntegrationParameters
   {
-    std::string scheme               = "HHT"; ///< HHT | Newmark | Static | Central difference | BDF
-    double      end_time             = 1.0;   ///< s
-    double      time_step_size       = 1e-3;  ///< s, the (initial) increment
-    double      hht_alpha            = -0.05;
-    double      spectral_radius      = -1.0; ///< in [0.5, 1]: sets alpha; otherwise unused
-    double      newmark_beta         = 0.25;
-    double      newmark_gamma        = 0.5;
-    bool        automatic_increments = false;
-    double      minimum_increment    = 1e-9; ///< s
-    double      maximum_increment    = 1e-2; ///< s
-    double      error_tolerance      = 1e-3; ///< on the local displacement error (length)
+    /** Time integration/Scheme. */
+    enum class Scheme
+    {
+      hht,
+      newmark,
+      static_loading,
+      central_difference,
+      bdf
+    };
+    /** The entry's spelling of @p scheme ("Central difference"). */
+    static std::string
+    name(Scheme scheme);
+
+    Scheme scheme               = Scheme::hht;
+    double end_time             = 1.0;  ///< s
+    double time_step_size       = 1e-3; ///< s, the (initial) increment
+    double hht_alpha            = -0.05;
+    double spectral_radius      = -1.0; ///< in [0.5, 1]: sets alpha; otherwise unused
+    double newmark_beta         = 0.25;
+    double newmark_gamma        = 0.5;
+    bool   automatic_increments = false;
+    double minimum_increment    = 1e-9; ///< s
+    double maximum_increment    = 1e-2; ///< s
+    double error_tolerance      = 1e-3; ///< on the local displacement error (length)
 
     /** HHT's alpha: from the spectral radius when that is in [0.5, 1], else HHT alpha. */
     double
