@@ -10,13 +10,6 @@ namespace flexmbd
     // Levi-Civita: (a x b)_c = eps_cij a_i b_j.
     constexpr unsigned int next[3] = {1, 2, 0};
     constexpr unsigned int prev[3] = {2, 0, 1};
-
-    /** Whether a kept result of @p kept still holds for @p eta: the same values, bit for bit. */
-    bool
-    same_coordinates(const Vector<double> &kept, const Vector<double> &eta)
-    {
-      return kept.size() == eta.size() && std::equal(kept.begin(), kept.end(), eta.begin());
-    }
   } // namespace
 
   FloatingFrameBody::FloatingFrameBody(const std::string  &name,
@@ -96,123 +89,11 @@ namespace flexmbd
       damping_coefficient.push_back(2.0 * damping[k] * std::sqrt(std::max(eigenvalues[k], 0.0)));
   }
 
-  FloatingFrameBody::Interface
-  FloatingFrameBody::reduced_interface(const std::string        &name,
-                                       const Tensor<1, 3>       &offset,
-                                       const FullMatrix<double> &Q,
-                                       const unsigned int        f,
-                                       const Tensor<1, 3>       &e,
-                                       const Tensor<1, 3>       &e_h)
-  {
-    const unsigned int n_flexible = Q.n();
-    const Tensor<1, 3> e_xi       = cross_product_3d(e, e_h);
-    Interface          face;
-    face.name   = name;
-    face.offset = offset;
-    face.e      = e;
-    face.e_h    = e_h;
-    face.translation_modes.reinit(3, n_flexible);
-    face.rotation_modes.reinit(3, n_flexible);
-    for (unsigned int k = 0; k < n_flexible; ++k)
-      {
-        const Tensor<1, 3> theta =
-            Q(6 * f + 3, k) * e + Q(6 * f + 4, k) * e_h + Q(6 * f + 5, k) * e_xi;
-        for (unsigned int d = 0; d < 3; ++d)
-          {
-            face.translation_modes(d, k) = Q(6 * f + d, k);
-            face.rotation_modes(d, k)    = theta[d];
-          }
-      }
-    return face;
-  }
-
-  void
-  FloatingFrameBody::Interface::update(const Vector<double> &eta) const
-  {
-    if (kept.valid && same_coordinates(kept.eta, eta))
-      return;
-    kept.eta                   = eta;
-    kept.valid                 = true;
-    const unsigned int n_modes = eta.size();
-    kept.translation_jacobian  = translation_modes;
-    kept.rotation_jacobian     = rotation_modes;
-    kept.translation           = Tensor<1, 3>();
-    kept.rotation              = Tensor<1, 3>();
-    for (unsigned int i = 0; i < 3; ++i)
-      for (unsigned int k = 0; k < n_modes; ++k)
-        {
-          kept.translation[i] += translation_modes(i, k) * eta[k];
-          kept.rotation[i] += rotation_modes(i, k) * eta[k];
-        }
-    if (second_order.empty())
-      return;
-    // Coordinate c gains -1/2 eta^T K_c eta along its axis, its derivative -(K_c eta)^T.
-    const Tensor<1, 3> axes[6] = {Tensor<1, 3>({1.0, 0.0, 0.0}),
-                                  Tensor<1, 3>({0.0, 1.0, 0.0}),
-                                  Tensor<1, 3>({0.0, 0.0, 1.0}),
-                                  e,
-                                  e_h,
-                                  cross_product_3d(e, e_h)};
-    Vector<double>    &Ke      = kept.K_eta;
-    Ke.reinit(n_modes, true);
-    for (unsigned int c = 0; c < 6; ++c)
-      {
-        second_order[c].vmult(Ke, eta);
-        Tensor<1, 3>       &value    = c < 3 ? kept.translation : kept.rotation;
-        FullMatrix<double> &jacobian = c < 3 ? kept.translation_jacobian : kept.rotation_jacobian;
-        value -= (0.5 * (Ke * eta)) * axes[c];
-        for (unsigned int i = 0; i < 3; ++i)
-          if (axes[c][i] != 0.0)
-            for (unsigned int k = 0; k < n_modes; ++k)
-              jacobian(i, k) -= axes[c][i] * Ke[k];
-      }
-  }
-
-  void
-  FloatingFrameBody::Interface::set_second_order(std::vector<FullMatrix<double>> cases)
-  {
-    Assert(cases.empty() || cases.size() == 6, dealii::ExcDimensionMismatch(cases.size(), 6));
-    second_order = std::move(cases);
-    kept.valid   = false;
-  }
-
-  const Tensor<1, 3> &
-  FloatingFrameBody::Interface::translation(const Vector<double> &eta) const
-  {
-    update(eta);
-    return kept.translation;
-  }
-
-  const Tensor<1, 3> &
-  FloatingFrameBody::Interface::rotation(const Vector<double> &eta) const
-  {
-    update(eta);
-    return kept.rotation;
-  }
-
-  const FullMatrix<double> &
-  FloatingFrameBody::Interface::translation_jacobian(const Vector<double> &eta) const
-  {
-    update(eta);
-    return kept.translation_jacobian;
-  }
-
-  const FullMatrix<double> &
-  FloatingFrameBody::Interface::rotation_jacobian(const Vector<double> &eta) const
-  {
-    update(eta);
-    return kept.rotation_jacobian;
-  }
-
   void
   FloatingFrameBody::add_interface(Interface face)
   {
-    if (face.translation_modes.m() == 0)
-      {
-        face.translation_modes.reinit(3, n);
-        face.rotation_modes.reinit(3, n);
-      }
-    AssertDimension(face.translation_modes.n(), n);
+    Assert(!stiffens(), dealii::ExcMessage("the geometric stiffness has cases per interface"));
+    face.fit_to_modes(n);
     faces.push_back(std::move(face));
   }
 
@@ -228,10 +109,8 @@ namespace flexmbd
   void
   FloatingFrameBody::deformed_moments(const Vector<double> &eta) const
   {
-    if (moments_valid && same_coordinates(moments_eta, eta))
+    if (moments_at.holds(eta))
       return;
-    moments_eta            = eta;
-    moments_valid          = true;
     Tensor<2, 3>        &U = U_scratch;
     std::vector<double> &Y = Y_scratch;
     Y.assign(9 * n, 0.0);
@@ -305,37 +184,7 @@ namespace flexmbd
       for (unsigned int l = 0; l < n; ++l)
         M(o + 6 + k, o + 6 + l) +=
             gram(k + 1, 0, l + 1, 0) + gram(k + 1, 1, l + 1, 1) + gram(k + 1, 2, l + 1, 2);
-    if (second_order_inertia)
-      {
-        const Tensor<2, 3> H = centrifugal_inertia(pose.eta);
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int j = 0; j < 3; ++j)
-            M(o + 3 + i, o + 3 + j) -= H[i][j];
-      }
-  }
-
-  Tensor<2, 3>
-  FloatingFrameBody::centrifugal_inertia(const Vector<double> &eta, const double *eta_dot) const
-  {
-    // omega^T H omega = sum_c s_c eta^T K_c eta over s = (wx^2, wy^2, wz^2, wx wy, wx wz, wy wz):
-    // H_ii = eta^T K_ii eta, H_ij = eta^T K_ij eta / 2; the rate has d(eta^T K eta) = 2 (K
-    // eta).deta.
-    const std::vector<double> &P = geometric_products(eta);
-    double                     h[6];
-    for (unsigned int c = 0; c < 6; ++c)
-      {
-        h[c] = 0.0;
-        for (unsigned int k = 0; k < n; ++k)
-          h[c] += P[c * n + k] * (eta_dot ? 2.0 * eta_dot[k] : eta[k]);
-      }
-    Tensor<2, 3> H;
-    H[0][0] = h[0];
-    H[1][1] = h[1];
-    H[2][2] = h[2];
-    H[0][1] = H[1][0] = 0.5 * h[3];
-    H[0][2] = H[2][0] = 0.5 * h[4];
-    H[1][2] = H[2][1] = 0.5 * h[5];
-    return H;
+    stiffening.add_mass_matrix(pose.eta, M, o);
   }
 
   void
@@ -373,13 +222,8 @@ namespace flexmbd
         for (unsigned int k = 0; k < n; ++k)
           Yd[i][j] += Y[(3 * i + j) * n + k] * v[o + 6 + k];
     Tensor<1, 3> Qw = -cross_product_3d(w, J * w) - 2.0 * (trace(Yd) * w - transpose(Yd) * w);
-    if (second_order_inertia)
-      {
-        // The kinetic energy's -1/2 omega^T H(eta) omega: d/dt(-H w) + w x (-H w) moved to Q.
-        const Tensor<2, 3> H      = centrifugal_inertia(pose.eta);
-        const Tensor<2, 3> H_rate = centrifugal_inertia(pose.eta, v.data() + o + 6);
-        Qw += H_rate * w + cross_product_3d(w, H * w);
-      }
+    if (stiffening.has_second_order_kinematics())
+      Qw += stiffening.rotation_forces(pose.eta, v, o);
     for (unsigned int i = 0; i < 3; ++i)
       {
         Q[o + i] += QR[i];
@@ -416,71 +260,7 @@ namespace flexmbd
   FloatingFrameBody::set_geometric_stiffness(std::vector<FullMatrix<double>> cases,
                                              const bool second_order_kinematics)
   {
-    AssertDimension(cases.size(), 6 + 6 * faces.size());
-    for ([[maybe_unused]] const auto &Kk : cases)
-      {
-        AssertDimension(Kk.m(), n);
-        AssertDimension(Kk.n(), n);
-      }
-    geometric            = std::move(cases);
-    products_valid       = false;
-    second_order_inertia = second_order_kinematics;
-    for (unsigned int f = 0; f < faces.size(); ++f)
-      faces[f].set_second_order(
-          second_order_kinematics ? std::vector<FullMatrix<double>>(geometric.begin() + 6 + 6 * f,
-                                                                    geometric.begin() + 12 + 6 * f)
-                                  : std::vector<FullMatrix<double>>());
-  }
-
-  std::vector<double>
-  FloatingFrameBody::load_factors(const Vector<double>             &v,
-                                  const unsigned int                o,
-                                  const std::vector<InterfaceLoad> &loads) const
-  {
-    AssertDimension(loads.size(), faces.size());
-    const double        wx = v[o + 3], wy = v[o + 4], wz = v[o + 5];
-    std::vector<double> s = {wx * wx, wy * wy, wz * wz, wx * wy, wx * wz, wy * wz};
-    for (unsigned int f = 0; f < faces.size(); ++f)
-      {
-        const Tensor<1, 3> &F = loads[f].force, &M = loads[f].moment;
-        const Tensor<1, 3>  e_xi = cross_product_3d(faces[f].e, faces[f].e_h);
-        s.insert(s.end(), {F[0], F[1], F[2], M * faces[f].e, M * faces[f].e_h, M * e_xi});
-      }
-
-    return s;
-  }
-
-  FullMatrix<double>
-  FloatingFrameBody::geometric_stiffness(const Vector<double>             &v,
-                                         const unsigned int                o,
-                                         const std::vector<InterfaceLoad> &loads) const
-  {
-    const std::vector<double> s = load_factors(v, o, loads);
-    FullMatrix<double>        K(n, n);
-    for (unsigned int k = 0; k < geometric.size(); ++k)
-      if (s[k] != 0.0 && acts_as_force(k))
-        K.add(s[k], geometric[k]);
-    return K;
-  }
-
-  const std::vector<double> &
-  FloatingFrameBody::geometric_products(const Vector<double> &eta) const
-  {
-    if (products_valid && same_coordinates(products_eta, eta))
-      return products;
-    products_eta   = eta;
-    products_valid = true;
-    products.assign(geometric.size() * n, 0.0);
-    for (unsigned int c = 0; c < geometric.size(); ++c)
-      if (acts_as_force(c)) // the faces' second-order cases are their own (Interface)
-        for (unsigned int k = 0; k < n; ++k)
-          {
-            double g = 0.0;
-            for (unsigned int l = 0; l < n; ++l)
-              g += geometric[c](k, l) * eta[l];
-            products[c * n + k] = g;
-          }
-    return products;
+    stiffening = GeometricStiffening(std::move(cases), second_order_kinematics, faces);
   }
 
   void
@@ -490,19 +270,7 @@ namespace flexmbd
                                           Vector<double>                   &Q,
                                           const unsigned int                o) const
   {
-    if (!stiffens())
-      return;
-    // -K_g(s) eta = -sum_c s_c (K_g,c eta): the products depend on eta alone.
-    const std::vector<double>  s = load_factors(v, o, loads);
-    const std::vector<double> &P = geometric_products(pose.eta);
-    for (unsigned int k = 0; k < n; ++k)
-      {
-        double f = 0.0;
-        for (unsigned int c = 0; c < s.size(); ++c)
-          if (acts_as_force(c))
-            f += s[c] * P[c * n + k];
-        Q[o + 6 + k] -= f;
-      }
+    stiffening.add_forces(pose.eta, v, faces, loads, Q, o);
   }
 
   void
@@ -513,20 +281,7 @@ namespace flexmbd
                                                     const unsigned int   o) const
   {
     AssertIndexRange(f, faces.size());
-    if (!stiffens() || !acts_as_force(6 + 6 * f))
-      return;
-    // The factors of face f's six cases, as load_factors() forms them.
-    const Tensor<1, 3> &F = load.force, &M = load.moment;
-    const Tensor<1, 3>  e_xi     = cross_product_3d(faces[f].e, faces[f].e_h);
-    const double        s[6]     = {F[0], F[1], F[2], M * faces[f].e, M * faces[f].e_h, M * e_xi};
-    const std::vector<double> &P = geometric_products(pose.eta);
-    for (unsigned int k = 0; k < n; ++k)
-      {
-        double g = 0.0;
-        for (unsigned int c = 0; c < 6; ++c)
-          g += s[c] * P[(6 + 6 * f + c) * n + k];
-        Q[o + 6 + k] -= g;
-      }
+    stiffening.add_interface_forces(pose.eta, f, faces[f], load, Q, o);
   }
 
   double
@@ -535,9 +290,7 @@ namespace flexmbd
                                       const std::vector<InterfaceLoad> &loads,
                                       const unsigned int                o) const
   {
-    if (!stiffens() || second_order_inertia)
-      return 0.0;
-    return 0.5 * geometric_stiffness(v, o, loads).matrix_norm_square(pose.eta);
+    return stiffening.energy(pose.eta, v, faces, loads, o);
   }
 
   double

@@ -2,18 +2,16 @@
 
 #include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/multibody/ida_memory_checkpoint.h>
 #include <flexmbd/multibody/multibody_bdf.h>
 #include <flexmbd/multibody/multibody_checkpoint.h>
 #include <flexmbd/multibody/rotation.h>
 #include <flexmbd/time_integration/state_guard.h>
 
-// IDA's own memory (ida_impl.h, installed with SUNDIALS): a checkpoint saves and restores its
-// step history, which the public interface neither reads nor sets.
 #include <cmath>
 #include <sstream>
 
 #include <ida/ida.h>
-#include <ida/ida_impl.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
@@ -110,35 +108,6 @@ namespace flexmbd
     of(void *data)
     {
       return static_cast<MultibodyBDF::Ida *>(data);
-    }
-
-    /** IDA's vectors a checkpoint holds: the divided differences phi_j (as many as were
-     *  allocated for the maximum order), the weights and the last step's work vectors. */
-    std::vector<std::pair<std::string, N_Vector>>
-    history_vectors(IDAMemRec *m)
-    {
-      std::vector<std::pair<std::string, N_Vector>> v;
-      for (int j = 0; j <= m->ida_maxord_alloc; ++j)
-        v.emplace_back("phi/" + std::to_string(j), m->ida_phi[j]);
-      v.insert(v.end(),
-               {{"ewt", m->ida_ewt},
-                {"ee", m->ida_ee},
-                {"yy", m->ida_yy},
-                {"yp", m->ida_yp},
-                {"delta", m->ida_delta},
-                {"savres", m->ida_savres}});
-      return v;
-    }
-
-    /** IDA's coefficient arrays of the variable-step BDF. */
-    std::vector<std::pair<std::string, realtype *>>
-    history_arrays(IDAMemRec *m)
-    {
-      return {{"psi", m->ida_psi},
-              {"alpha", m->ida_alpha},
-              {"beta", m->ida_beta},
-              {"sigma", m->ida_sigma},
-              {"gamma", m->ida_gamma}};
     }
 
     void
@@ -493,47 +462,7 @@ namespace flexmbd
   void
   MultibodyBDF::Ida::save_history(Checkpoint &c) const
   {
-    auto *m = static_cast<IDAMemRec *>(mem);
-    for (const auto &[name, x] : history_vectors(m))
-      {
-        const double *d = N_VGetArrayPointer(x);
-        c.put("bdf/" + name, std::vector<double>(d, d + L.size));
-      }
-    for (const auto &[name, values] : history_arrays(m))
-      c.put("bdf/" + name, std::vector<double>(values, values + MXORDP1));
-    c.put("bdf/scalars",
-          std::vector<double>{m->ida_hin,
-                              m->ida_h0u,
-                              m->ida_hh,
-                              m->ida_hused,
-                              m->ida_eta,
-                              m->ida_tn,
-                              m->ida_tretlast,
-                              m->ida_cj,
-                              m->ida_cjlast,
-                              m->ida_cjold,
-                              m->ida_cjratio,
-                              m->ida_ss,
-                              m->ida_oldnrm,
-                              m->ida_epsNewt,
-                              m->ida_toldel,
-                              m->ida_tolsf,
-                              m->ida_tstop});
-    c.put("bdf/integers",
-          std::vector<double>{double(m->ida_kk),
-                              double(m->ida_kused),
-                              double(m->ida_knew),
-                              double(m->ida_phase),
-                              double(m->ida_ns),
-                              double(m->ida_nst),
-                              double(m->ida_nre),
-                              double(m->ida_ncfn),
-                              double(m->ida_netf),
-                              double(m->ida_nni),
-                              double(m->ida_nnf),
-                              double(m->ida_nsetups),
-                              double(m->ida_tstopset),
-                              double(m->ida_maxord_alloc)});
+    ida_memory_checkpoint::save(mem, L.size, c);
     c.put("bdf/jacobian/point", std::vector<double>{jacobian_point.t, jacobian_point.alpha});
     c.put("bdf/jacobian/Y", jacobian_point.Y);
     c.put("bdf/jacobian/Yp", jacobian_point.Yp);
@@ -543,53 +472,7 @@ namespace flexmbd
   void
   MultibodyBDF::Ida::load_history(const Checkpoint &c)
   {
-    auto       *m    = static_cast<IDAMemRec *>(mem);
-    const auto &ints = c.get("bdf/integers");
-    check_input(ints.size() == 14 && int(ints[13]) == m->ida_maxord_alloc &&
-                    c.get("bdf/ewt").size() == L.size,
-                "the checkpoint " + c.file() +
-                    " holds another BDF (maximum order or size of the state differs)");
-    for (const auto &[name, x] : history_vectors(m))
-      {
-        const auto &d = c.get("bdf/" + name);
-        std::copy(d.begin(), d.end(), N_VGetArrayPointer(x));
-      }
-    for (const auto &[name, values] : history_arrays(m))
-      {
-        const auto &d = c.get("bdf/" + name);
-        std::copy(d.begin(), d.end(), values);
-      }
-    const auto &s   = c.get("bdf/scalars");
-    m->ida_hin      = s.at(0);
-    m->ida_h0u      = s.at(1);
-    m->ida_hh       = s.at(2);
-    m->ida_hused    = s.at(3);
-    m->ida_eta      = s.at(4);
-    m->ida_tn       = s.at(5);
-    m->ida_tretlast = s.at(6);
-    m->ida_cj       = s.at(7);
-    m->ida_cjlast   = s.at(8);
-    m->ida_cjold    = s.at(9);
-    m->ida_cjratio  = s.at(10);
-    m->ida_ss       = s.at(11);
-    m->ida_oldnrm   = s.at(12);
-    m->ida_epsNewt  = s.at(13);
-    m->ida_toldel   = s.at(14);
-    m->ida_tolsf    = s.at(15);
-    m->ida_tstop    = s.at(16);
-    m->ida_kk       = int(ints[0]);
-    m->ida_kused    = int(ints[1]);
-    m->ida_knew     = int(ints[2]);
-    m->ida_phase    = int(ints[3]);
-    m->ida_ns       = int(ints[4]);
-    m->ida_nst      = long(ints[5]);
-    m->ida_nre      = long(ints[6]);
-    m->ida_ncfn     = long(ints[7]);
-    m->ida_netf     = long(ints[8]);
-    m->ida_nni      = long(ints[9]);
-    m->ida_nnf      = long(ints[10]);
-    m->ida_nsetups  = long(ints[11]);
-    m->ida_tstopset = int(ints[12]);
+    ida_memory_checkpoint::load(c, L.size, mem);
     // The kept Jacobian, formed again where it was: the same factors, bit for bit.
     const auto    &point = c.get("bdf/jacobian/point");
     Vector<double> Yj, Ypj;
@@ -627,7 +510,7 @@ namespace flexmbd
       {
         std::ostringstream why;
         why << "Multibody BDF: IDA failed on the way to t = " << tout << " s (" << d.ida_message
-            << "); check the model, or loosen Multibody/Relative tolerance";
+            << "); check the model, or loosen the BDF's relative error tolerance";
         report.success = false;
         report.failure = why.str();
         return report; // no increment of ours can help: IDA has cut its steps already

@@ -45,8 +45,8 @@ namespace flexmbd
       catch (const dealii::ExceptionBase &)
         {
           throw SolverError("Multibody: [M B^T; B 0] is singular at t = 0: the joint equations "
-                            "are dependent (raise Multibody/Redundancy tolerance) or a body has "
-                            "no mass");
+                            "are dependent (the redundancy tolerance is too small to drop them) "
+                            "or a body has no mass");
         }
       K.solve(x);
       a.reinit(n);
@@ -195,7 +195,8 @@ namespace flexmbd
       {
         std::ostringstream msg;
         msg << "Multibody HHT: singular iteration matrix at t = " << s.time + h
-            << " s (dependent joint equations: raise Multibody/Redundancy tolerance)";
+            << " s (dependent joint equations: the redundancy tolerance is too small to drop "
+               "them)";
         throw SolverError(msg.str());
       }
     have_matrix = true;

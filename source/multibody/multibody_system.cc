@@ -339,17 +339,10 @@ namespace flexmbd
     // A moment m on a face does the virtual work m . A (dpi + (dtheta/deta) deta).
     for (const auto &load : moments)
       {
-        const auto        &face = body_list[load.body].interfaces()[load.face];
         const Tensor<1, 3> mb =
             transpose(q[load.body].A) * (load.amplitude->value(t) * load.moment);
-        const unsigned int        o  = offsets[load.body];
-        const FullMatrix<double> &Jr = face.rotation_jacobian(q[load.body].eta);
-        for (unsigned int i = 0; i < 3; ++i)
-          {
-            Q[o + 3 + i] += mb[i];
-            for (unsigned int k = 0; k < Jr.n(); ++k)
-              Q[o + 6 + k] += Jr(i, k) * mb[i];
-          }
+        body_list[load.body].interfaces()[load.face].add_moment_forces(
+            q[load.body], mb, Q, offsets[load.body]);
       }
   }
 

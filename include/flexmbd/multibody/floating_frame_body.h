@@ -6,9 +6,12 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <flexmbd/multibody/body_pose.h>
+#include <flexmbd/multibody/geometric_stiffening.h>
 #include <flexmbd/multibody/interface_load.h>
+#include <flexmbd/multibody/interface_marker.h>
+#include <flexmbd/multibody/kept_coordinates.h>
 
-#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -17,14 +20,6 @@ namespace flexmbd
   using dealii::FullMatrix;
   using dealii::Tensor;
   using dealii::Vector;
-
-  /** Where a body is: frame origin R (global), frame rotation A, modal coordinates eta. */
-  struct BodyPose
-  {
-    Tensor<1, 3>   R;
-    Tensor<2, 3>   A;
-    Vector<double> eta;
-  };
 
   /**
    * One body of the multibody model in the floating frame of reference (FFRF; Shabana,
@@ -53,66 +48,14 @@ namespace flexmbd
   {
   public:
     /** An attachment face: its reference point in the frame and its modal kinematics. */
-    struct Interface
-    {
-      std::string        name;
-      Tensor<1, 3>       offset;            ///< reference point - X0 (frame axes)
-      FullMatrix<double> translation_modes; ///< 3 x n: mean face translation per mode
-      FullMatrix<double> rotation_modes;    ///< 3 x n: small face rotation per mode
-      /** The axes of the face's rotation coordinates (frame axes): the joint axis e and the
-       *  in-plane e_h of the reduction (zero for a rigid body's face). */
-      Tensor<1, 3> e, e_h;
-      /**
-       * Give the face's coordinates a second-order part (doc/theory.md Sec. 9.3): coordinate c
-       * of (t_x, t_y, t_z, theta_e, theta_h, theta_xi) gains -1/2 eta^T K_c eta, K_c (@p cases,
-       * six, over the flexible modes) the geometric stiffness of its unit load case: the face's
-       * shortening conjugate to that load (a pulled bar's chord shortens as it bends). A
-       * joint's reaction then stiffens the body through B^T lambda, and does no work. None
-       * (empty): the face moves linearly in eta.
-       */
-      void
-      set_second_order(std::vector<FullMatrix<double>> cases);
-      bool
-      has_second_order() const
-      {
-        return !second_order.empty();
-      }
-
-      /** Mean face translation Phi_t eta (+ its second-order part), frame axes. */
-      const Tensor<1, 3> &
-      translation(const Vector<double> &eta) const;
-      /** Small face rotation Phi_r eta (+ its second-order part), frame axes. */
-      const Tensor<1, 3> &
-      rotation(const Vector<double> &eta) const;
-      /** d translation / d eta at @p eta (3 x n). */
-      const FullMatrix<double> &
-      translation_jacobian(const Vector<double> &eta) const;
-      /** d rotation / d eta at @p eta (3 x n). */
-      const FullMatrix<double> &
-      rotation_jacobian(const Vector<double> &eta) const;
-
-    private:
-      /** The four above at kept.eta, recomputed when @p eta differs (a joint asks for them
-       *  several times per evaluation). */
-      void
-      update(const Vector<double> &eta) const;
-      struct Kinematics
-      {
-        Vector<double>     eta;
-        bool               valid = false;
-        Tensor<1, 3>       translation, rotation;
-        FullMatrix<double> translation_jacobian, rotation_jacobian;
-        Vector<double>     K_eta; ///< scratch: K_c eta
-      };
-      std::vector<FullMatrix<double>> second_order;
-      mutable Kinematics              kept;
-    };
+    using Interface = InterfaceMarker;
 
     /**
      * Interface @p f of a Craig–Bampton body from the coordinates Q of its flexible modes in T
      * (column k: mode k): the boundary coordinates of a field T c are c's first 6 x interfaces
      * entries, (t_x, t_y, t_z, theta_e, theta_h, theta_xi) per interface, so mode k moves the
-     * face by Q(6 f + 0..2, k) and turns it by Q(6 f + 3..5, k) about (e, e_h, e x e_h).
+     * face by Q(6 f + 0..2, k) and turns it by Q(6 f + 3..5, k) about (e, e_h, e x e_h)
+     * (InterfaceMarker's constructor).
      */
     static Interface
     reduced_interface(const std::string        &name,
@@ -120,7 +63,10 @@ namespace flexmbd
                       const FullMatrix<double> &Q,
                       unsigned int              f,
                       const Tensor<1, 3>       &e,
-                      const Tensor<1, 3>       &e_h);
+                      const Tensor<1, 3>       &e_h)
+    {
+      return InterfaceMarker(name, offset, Q, f, e, e_h);
+    }
 
     /** A rigid body: mass @p m, centre @p X0, inertia @p J about it (global axes). */
     FloatingFrameBody(const std::string  &name,
@@ -146,6 +92,7 @@ namespace flexmbd
                       const std::vector<double>           &eigenvalues,
                       const std::vector<double>           &damping);
 
+    /** Attach the face @p face (before set_geometric_stiffness, whose cases are per face). */
     void
     add_interface(Interface face);
 
@@ -204,21 +151,16 @@ namespace flexmbd
      * the flexible modes per unit load case, the six centrifugal cases (omega_i omega_j: xx, yy,
      * zz, xy, xz, yz) then six per interface in the order of interfaces() (force x, y, z;
      * moment about e, e_h, e x e_h). With @p second_order_kinematics (a mean-axis frame) the
-     * stiffening comes from the second-order displacement the cases stand for: the interface
-     * cases become the faces' second-order coordinates (Interface::set_second_order), so the
-     * loads on a face stiffen the body through its kinematics, and the centrifugal cases
-     * enter the kinetic energy as -1/2 eta^T K_g(omega) eta (the rotational inertia a
-     * shortening body loses; add_mass_matrix, add_forces): the equations stay conservative.
-     * Otherwise (a frame attached to an interface, whose face cannot shorten) every case is a
-     * force -K_g(s) eta with s from the current motion and interface loads (first order, not
-     * conservative).
+     * interface cases become the faces' second-order coordinates and the centrifugal cases
+     * enter the kinetic energy (add_mass_matrix, add_forces); otherwise every case is a force
+     * -K_g(s) eta (GeometricStiffening).
      */
     void
     set_geometric_stiffness(std::vector<FullMatrix<double>> cases, bool second_order_kinematics);
     bool
     stiffens() const
     {
-      return !geometric.empty();
+      return stiffening.is_active();
     }
     /** Whether the loads on an interface act through forces -K_g(s) eta (a face without
      *  second-order coordinates on a stiffening body): only then do the forces depend on the
@@ -226,18 +168,11 @@ namespace flexmbd
     bool
     interface_loads_act_as_forces() const
     {
-      return stiffens() && std::any_of(faces.begin(), faces.end(), [](const Interface &f) {
-               return !f.has_second_order();
-             });
+      return stiffening.interface_loads_act_as_forces();
     }
-    /** The cases' load factors: omega_i omega_j from the body-frame angular velocity in @p v
-     *  (at @p offset), and the components of @p loads, one per interface. */
-    std::vector<double>
-    load_factors(const Vector<double>             &v,
-                 unsigned int                      offset,
-                 const std::vector<InterfaceLoad> &loads) const;
     /** Adds the geometric-stiffness forces -K_g(s) eta to the modal forces of @p Q (the cases
-     *  that are not carried by the faces' second-order coordinates). */
+     *  that are not carried by the faces' second-order coordinates), s from the body-frame
+     *  angular velocity in @p v and @p loads (one per interface). */
     void
     add_geometric_forces(const BodyPose                   &pose,
                          const Vector<double>             &v,
@@ -272,17 +207,6 @@ namespace flexmbd
     damping_power(const Vector<double> &v, unsigned int offset) const;
 
   private:
-    /** Whether case @p c acts as a force (centrifugal, or an interface's without second-order
-     *  coordinates) rather than through a face's kinematics. */
-    bool
-    acts_as_force(unsigned int c) const
-    {
-      return c < 6 || !faces[(c - 6) / 6].has_second_order();
-    }
-    /** H(eta) with omega^T H omega = eta^T K_g(omega) eta (the centrifugal cases), and, with
-     *  @p eta_dot, its rate: the kinetic energy's -1/2 omega^T H omega. */
-    Tensor<2, 3>
-    centrifugal_inertia(const Vector<double> &eta, const double *eta_dot = nullptr) const;
     /** Gram tensors of the fields (index 0: u0, k = 1..n: Phi_k). */
     double &
     gram(unsigned int a, unsigned int i, unsigned int b, unsigned int j)
@@ -299,31 +223,18 @@ namespace flexmbd
      *  share them, and the differences of an iteration matrix move one body at a time). */
     void
     deformed_moments(const Vector<double> &eta) const;
-    /** K_g,c eta for every case c (n per case, case-major), kept while eta is the same. */
-    const std::vector<double> &
-    geometric_products(const Vector<double> &eta) const;
 
-    std::string                     body_name;
-    unsigned int                    n = 0;
-    double                          m = 0.0;
-    Tensor<1, 3>                    X0;
-    std::vector<double>             G; ///< int rho f_a,i f_b,j, (n+1)^2 x 9
-    std::vector<double>             S; ///< int rho f_a,i, (n+1) x 3 (S_0 = 0 when X0 is the centre)
-    std::vector<double>             stiffness, damping_coefficient;
-    std::vector<Interface>          faces;
-    std::vector<FullMatrix<double>> geometric; ///< K_g,k over the flexible modes
-    bool second_order_inertia = false;         ///< centrifugal cases in the kinetic energy
-    /** K_g(s) for the loads at (v, loads). */
-    FullMatrix<double>
-                                geometric_stiffness(const Vector<double>             &v,
-                                                    unsigned int                      offset,
-                                                    const std::vector<InterfaceLoad> &loads) const;
+    std::string                 body_name;
+    unsigned int                n = 0;
+    double                      m = 0.0;
+    Tensor<1, 3>                X0;
+    std::vector<double>         G; ///< int rho f_a,i f_b,j, (n+1)^2 x 9
+    std::vector<double>         S; ///< int rho f_a,i, (n+1) x 3 (S_0 = 0 when X0 is the centre)
+    std::vector<double>         stiffness, damping_coefficient;
+    std::vector<Interface>      faces;
+    GeometricStiffening         stiffening;
     mutable Tensor<2, 3>        U_scratch;
     mutable std::vector<double> Y_scratch;
-    mutable Vector<double>      moments_eta; ///< the eta of U_scratch, Y_scratch
-    mutable bool                moments_valid = false;
-    mutable std::vector<double> products; ///< geometric_products() at products_eta
-    mutable Vector<double>      products_eta;
-    mutable bool                products_valid = false;
+    mutable KeptCoordinates     moments_at; ///< the eta of U_scratch, Y_scratch
   };
 } // namespace flexmbd

@@ -25,8 +25,9 @@ namespace flexmbd
    *
    * As a TimeStepper, one increment is one output interval: IDA takes its own steps and returns
    * the state interpolated at the output time. A checkpoint holds IDA's whole step history
-   * (its divided differences, step sizes, order, coefficients and counters) and the point at
-   * which the kept Jacobian was formed, so a restart continues bit for bit.
+   * (its divided differences, step sizes, order, coefficients and counters;
+   * ida_memory_checkpoint) and the point at which the kept Jacobian was formed, so a restart
+   * continues bit for bit.
    */
   class MultibodyBDF : public TimeStepper
   {

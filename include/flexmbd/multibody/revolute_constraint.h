@@ -16,13 +16,12 @@ namespace flexmbd
    *  - the axis e carried by face a stays normal to two in-plane vectors h, k carried by face b,
    *    w_a(e) . w_b(h) = 0 and w_a(e) . w_b(k) = 0,
    * where a face carries a vector c as w(c) = A (c + theta x c), theta = Phi_r eta the face's
-   * small modal rotation: the same face functionals the FE joints and the Craig–Bampton
-   * boundary coordinates use. A motion driver (an Adams MOTION) adds a sixth, rheonomic
-   * equation: the rotation theta of face a relative to face b about the axis (angle()) follows
-   * theta_p(t) = value x A(t),
-   *    w_a(h) . (-sin theta_p w_b(h) + cos theta_p w_b(k)) = sin(theta - theta_p) = 0,
-   * smooth through any number of turns (doc/theory.md Eq. 38). The Jacobian B of all
-   * equations, with respect to the virtual displacements (dR, dpi, deta) of each body, is exact.
+   * small modal rotation: the kinematics of each face's InterfaceMarker. A motion driver (an Adams
+   * MOTION) adds a sixth, rheonomic equation: the rotation theta of face a relative to face b about
+   * the axis (angle()) follows theta_p(t) = value x A(t), w_a(h) . (-sin theta_p w_b(h) + cos
+   * theta_p w_b(k)) = sin(theta - theta_p) = 0, smooth through any number of turns (doc/theory.md
+   * Eq. 38). The Jacobian B of all equations, with respect to the virtual displacements (dR, dpi,
+   * deta) of each body, is exact.
    */
   class RevoluteConstraint
   {
@@ -77,7 +76,10 @@ namespace flexmbd
              const std::vector<unsigned int>      &offsets,
              double                               *phi,
              FullMatrix<double>                   &B,
-             unsigned int                          row) const;
+             unsigned int                          row) const
+    {
+      evaluate_at_angle(driven_angle(t), bodies, poses, offsets, phi, B, row);
+    }
     /** The same at a given driven angle @p theta_p. Since Phi_6 is linear in
      *  (sin theta_p, cos theta_p), its derivative in theta_p is Phi_6 at theta_p + pi/2 (and
      *  the second derivative -Phi_6): the drivers' time derivatives at fixed q are exact. */
@@ -143,14 +145,4 @@ namespace flexmbd
     std::shared_ptr<const Amplitude> amplitude; ///< null: no driver
   };
 
-  /** Face kinematics of a body: mean point and carried vectors, with their derivatives. */
-  namespace face_kinematics
-  {
-    /** x = R + A (offset + Phi_t eta) */
-    Tensor<1, 3>
-    point(const FloatingFrameBody::Interface &face, const BodyPose &pose);
-    /** w(c) = A (c + theta x c), theta = Phi_r eta */
-    Tensor<1, 3>
-    vector(const FloatingFrameBody::Interface &face, const BodyPose &pose, const Tensor<1, 3> &c);
-  } // namespace face_kinematics
 } // namespace flexmbd
