@@ -49,7 +49,7 @@ namespace flexmbd
                     const Tensor<1, 3>       &e,
                     const Tensor<1, 3>       &e_h);
 
-    std::string  name;
+    std::string  name;   ///< the interface's name (a physical group of the mesh)
     Tensor<1, 3> offset; ///< reference point - X0 (frame axes, mm)
 
     /** The number of modal coordinates the face moves with. */
@@ -73,6 +73,7 @@ namespace flexmbd
      */
     void
     set_second_order(std::vector<FullMatrix<double>> cases);
+    /** Whether the face's coordinates have a second-order part. */
     bool
     has_second_order() const
     {
