@@ -513,6 +513,7 @@ namespace flexmbd
             << "); check the model, or loosen the BDF's relative error tolerance";
         report.success = false;
         report.failure = why.str();
+        report.kind    = SolverFailure::error_tolerance;
         return report; // no increment of ours can help: IDA has cut its steps already
       }
     Vector<double> Y(d.L.size), Yp(d.L.size);

@@ -46,7 +46,8 @@ namespace flexmbd
         {
           throw SolverError("Multibody: [M B^T; B 0] is singular at t = 0: the joint equations "
                             "are dependent (the redundancy tolerance is too small to drop them) "
-                            "or a body has no mass");
+                            "or a body has no mass",
+                            SolverFailure::dependent_constraints);
         }
       K.solve(x);
       a.reinit(n);
@@ -197,7 +198,7 @@ namespace flexmbd
         msg << "Multibody HHT: singular iteration matrix at t = " << s.time + h
             << " s (dependent joint equations: the redundancy tolerance is too small to drop "
                "them)";
-        throw SolverError(msg.str());
+        throw SolverError(msg.str(), SolverFailure::dependent_constraints);
       }
     have_matrix = true;
     matrix_h    = h;

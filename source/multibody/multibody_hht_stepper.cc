@@ -28,6 +28,7 @@ namespace flexmbd
       {
         report.success        = false;
         report.failure        = e.what();
+        report.kind           = e.kind();
         report.next_increment = 0.5 * dt;
       }
     report.iterations = hht.n_iterations() - before;

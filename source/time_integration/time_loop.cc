@@ -110,14 +110,15 @@ namespace flexmbd
             if (report.fatal || report.next_increment <= 0.0)
               stop(at + ", " + report.failure + " with an increment of " + std::to_string(dt) +
                        " s",
-                   SolverFailure::other);
+                   report.kind);
             ++cutbacks;
             out << "  cutback at t = " << time_control.time() << " s: " << report.failure << "; dt "
                 << dt << " -> " << report.next_increment << " s\n";
             if (report.next_increment < p.minimum_increment)
               stop(at + " the increment fell below the minimum increment (" +
                        std::to_string(p.minimum_increment) + " s): " + report.failure,
-                   SolverFailure::minimum_increment);
+                   report.kind != SolverFailure::other ? report.kind
+                                                       : SolverFailure::minimum_increment);
             time_control.set_wanted_increment(report.next_increment);
             continue;
           }

@@ -25,9 +25,11 @@ namespace flexmbd
    */
   enum class SolverFailure
   {
-    other,              ///< nothing an entry is known to cure
-    minimum_increment,  ///< a cutback would take the increment below its minimum
-    unstable_increment, ///< the explicit increment exceeds the stable one (energy, inversion)
+    other,                 ///< nothing an entry is known to cure
+    minimum_increment,     ///< a cutback would take the increment below its minimum
+    unstable_increment,    ///< the explicit increment exceeds the stable one (energy, inversion)
+    dependent_constraints, ///< the joint equations are dependent: none was dropped as redundant
+    error_tolerance,       ///< an error-controlled integrator failed at its smallest step
   };
 
   /**

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <flexmbd/base/input_error.h>
+
 #include <string>
 
 namespace flexmbd
@@ -24,6 +26,8 @@ namespace flexmbd
     double next_increment = 0.0;
     /** A failure no cutback may cure (a state that is not finite): the run stops. */
     bool fatal = false;
+    /** What kind of failure, where the stepper knows (the run's error then carries it). */
+    SolverFailure kind = SolverFailure::other;
   };
 
   /**
