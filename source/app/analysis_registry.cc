@@ -1,10 +1,10 @@
 #include <flexmbd/app/analysis_registry.h>
-#include <flexmbd/base/root_process.h>
 #include <flexmbd/app/frequency_analysis.h>
 #include <flexmbd/app/multibody_analysis.h>
 #include <flexmbd/app/reduction_analysis.h>
 #include <flexmbd/app/transient_analysis.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/root_process.h>
 
 namespace flexmbd
 {

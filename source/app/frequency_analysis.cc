@@ -1,4 +1,5 @@
 #include <flexmbd/app/frequency_analysis.h>
+#include <flexmbd/app/restart.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/wall_clock.h>
 #include <flexmbd/postprocessing/run_info.h>
@@ -54,17 +55,9 @@ namespace flexmbd
   }
 
   void
-  FrequencyAnalysis::print_summary(std::ostream &o) const
-  {
-    model.print_summary(o);
-  }
-
-  void
   FrequencyAnalysis::run(const RunOptions &options)
   {
-    check_input(!options.restart,
-                input.file() + ": --restart continues a transient or multibody run; Analysis = "
-                               "Frequency has no time loop");
+    restart::refuse(options, input.file(), "Frequency");
     const std::string              file  = input.file();
     const std::string             &dir   = model.open_output_directory();
     const auto                     start = std::chrono::steady_clock::now();
@@ -73,8 +66,8 @@ namespace flexmbd
     std::unique_ptr<ModalAnalysis> modes;
     try
       {
-        modes =
-            std::make_unique<ModalAnalysis>(K, solid.serial_mass(), solid.prescribed_dofs(), parameters);
+        modes = std::make_unique<ModalAnalysis>(
+            K, solid.serial_mass(), solid.prescribed_dofs(), parameters);
       }
     catch (const InputError &e)
       {

@@ -3,7 +3,6 @@
 #include <flexmbd/app/analysis_registry.h>
 #include <flexmbd/app/model_components.h>
 #include <flexmbd/app/model_input.h>
-#include <flexmbd/base/root_process.h>
 #include <flexmbd/app/parameters/discretization_parameters.h>
 #include <flexmbd/app/parameters/initial_conditions_parameters.h>
 #include <flexmbd/app/parameters/linear_solver_parameters.h>
@@ -12,6 +11,7 @@
 #include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/app/parameters/time_integration_parameters.h>
 #include <flexmbd/base/input_error.h>
+#include <flexmbd/base/root_process.h>
 #include <flexmbd/base/text.h>
 
 #include <algorithm>

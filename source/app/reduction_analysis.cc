@@ -1,6 +1,7 @@
 #include <flexmbd/app/body_reduction.h>
 #include <flexmbd/app/parameters/vector_pattern.h>
 #include <flexmbd/app/reduction_analysis.h>
+#include <flexmbd/app/restart.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
 #include <flexmbd/base/wall_clock.h>
@@ -48,17 +49,9 @@ namespace flexmbd
   }
 
   void
-  ReductionAnalysis::print_summary(std::ostream &o) const
-  {
-    model.print_summary(o);
-  }
-
-  void
   ReductionAnalysis::run(const RunOptions &options)
   {
-    check_input(!options.restart,
-                input.file() + ": --restart continues a transient or multibody run; Analysis = "
-                               "Reduction has no time loop");
+    restart::refuse(options, input.file(), "Reduction");
     const std::string  file  = input.file();
     const std::string &dir   = model.open_output_directory();
     const auto         start = std::chrono::steady_clock::now();

@@ -91,6 +91,14 @@ namespace flexmbd
              std::to_string(::getpid());
     }
 
+    void
+    refuse(const RunOptions &options, const std::string &prm_file, const std::string &analysis)
+    {
+      check_input(!options.restart,
+                  prm_file + ": --restart continues a transient or multibody run; Analysis = " +
+                      analysis + " has no time loop");
+    }
+
     std::string
     how_to_continue(const std::string &prm_file)
     {

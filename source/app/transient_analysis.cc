@@ -163,26 +163,6 @@ namespace flexmbd
                     input.get(s + "Energy guard") + ")");
   }
 
-  TimeLoop::Parameters
-  TransientAnalysis::loop_parameters(const double initial_increment,
-                                     const double minimum_increment) const
-  {
-    TimeLoop::Parameters lp;
-    lp.end_time            = time.end_time;
-    lp.initial_increment   = initial_increment;
-    lp.output_interval     = output.output_interval;
-    lp.progress_interval   = output.progress_interval;
-    lp.minimum_increment   = minimum_increment;
-    lp.checkpoint_interval = output.checkpoint_interval;
-    return lp;
-  }
-
-  void
-  TransientAnalysis::print_summary(std::ostream &o) const
-  {
-    model.print_summary(o);
-  }
-
   void
   TransientAnalysis::build_outputs()
   {
@@ -227,8 +207,8 @@ namespace flexmbd
   TransientAnalysis::write_outputs()
   {
     history->write_row();
-    if (vtu && frames.take(state.time))
-      vtu->write(state.time, state.u, state.v);
+    if (scaffold->frame_due(state.time))
+      scaffold->vtu().write(state.time, state.u, state.v);
   }
 
   restart::Identity
@@ -250,76 +230,52 @@ namespace flexmbd
   void
   TransientAnalysis::run(const RunOptions &options)
   {
-    const auto                  wall_start = std::chrono::steady_clock::now();
-    const std::clock_t          cpu_start  = std::clock();
-    const std::string           file       = input.file();
-    const std::string          &dir        = model.open_output_directory();
-    std::unique_ptr<Checkpoint> restart_from;
-    if (options.restart)
+    const auto         wall_start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start  = std::clock();
+    const std::string  file       = input.file();
+    const std::string &dir        = model.open_output_directory();
+    scaffold = std::make_unique<TimeHistoryRun>(file, dir, options, identity());
+    if (scaffold->restart_from())
       {
-        restart_from = std::make_unique<Checkpoint>(restart::read(file, dir, identity()));
         // Refused before the history and the VTU record are cut back to the checkpoint.
         try
           {
-            state_checkpoint::check_ranks(*restart_from, "state/", model.solid().communicator());
+            state_checkpoint::check_ranks(
+                *scaffold->restart_from(), "state/", model.solid().communicator());
           }
         catch (const InputError &e)
           {
             throw InputError(file + ": --restart: " + e.what());
           }
       }
-    if (restart_from)
-      history->resume(dir + "/history.csv", *restart_from, restart::history_note(*restart_from));
-    else
-      history->open(dir + "/history.csv", history_input::provenance(input, model.mesh_file(), {}));
-    frames = FrameSchedule(output.vtu_interval);
-    if (output.vtu_interval > 0.0)
-      {
-        vtu = std::make_unique<VtuWriter>(model.solid(), dir);
-        if (restart_from)
-          restart::load_frames(*restart_from, *vtu, frames);
-      }
-    checkpointing.directory = dir;
-    checkpointing.save      = [this](Checkpoint &c) {
-      restart::save_outputs(c, identity(), *history, vtu.get(), frames);
-    };
-
     const SolidModel &solid = model.solid();
-    RunInfo           info(dir + "/run_info.json");
+    scaffold->open_outputs(*history,
+                           history_input::provenance(input, model.mesh_file(), {}),
+                           solid,
+                           output.vtu_interval);
+
+    RunInfo &info = scaffold->info();
     info.set("model", file);
     info.set("mesh", model.mesh_file());
     info.set("cells", model.triangulation().n_global_active_cells());
     info.set("element", "FE_Q(" + std::to_string(solid.degree()) + ")^3");
     info.set("formulation", to_string(solid.kinematic_formulation()));
     info.set("dofs", solid.n_dofs());
-    if (restart_from)
-      info.set("restarted_from", restart_from->file());
-    info.write("running");
-    try
-      {
-        if (explicit_scheme)
-          run_explicit(info, restart_from.get());
-        else
-          run_implicit(info, restart_from.get());
-      }
-    catch (const Interrupted &e)
-      {
-        restart::report_interruption(info, state.time, file, e);
-      }
-    catch (const SolverError &e)
-      {
-        history->write_last_good_row();
-        info.set("time_reached", state.time);
-        info.write("failed", e.what());
-        throw;
-      }
+    scaffold->integrate(
+        [&]() {
+          if (explicit_scheme)
+            run_explicit(info, scaffold->restart_from());
+          else
+            run_implicit(info, scaffold->restart_from());
+        },
+        state.time);
     const double wall = seconds_since(wall_start);
     info.set("wall_seconds", wall);
     info.set("cpu_seconds", double(std::clock() - cpu_start) / CLOCKS_PER_SEC);
     info.set("assembly_seconds", solid.assembly_seconds);
     info.set("solver_seconds", solid.solver_seconds);
     record_ranks(info);
-    info.write("completed");
+    scaffold->complete();
     out << "  done: " << state.time << " s" << std::setprecision(4) << ", " << wall << " s wall\n";
   }
 
@@ -360,6 +316,24 @@ namespace flexmbd
   }
 
   void
+  TransientAnalysis::run_loop(TimeLoop                                              &loop,
+                              TimeStepper                                           &stepper,
+                              const Checkpoint                                      *restart_from,
+                              const std::function<std::string(const std::string &)> &hint)
+  {
+    try
+      {
+        loop.run(
+            stepper, [this]() { write_outputs(); }, &scaffold->checkpointing(), restart_from);
+      }
+    catch (const SolverError &e)
+      {
+        const std::string why = e.what();
+        throw SolverError(input.file() + ": " + why + hint(why));
+      }
+  }
+
+  void
   TransientAnalysis::run_implicit(RunInfo &info, const Checkpoint *restart_from)
   {
     ImplicitIntegrator::Parameters ip;
@@ -388,21 +362,15 @@ namespace flexmbd
     ImplicitStepper                    stepper(integrator, state, sp);
     EnergyRecorder<ImplicitIntegrator> recording(stepper, integrator, energies);
 
-    TimeLoop loop(loop_parameters(time.time_step_size, time.minimum_increment), out);
-    try
-      {
-        loop.run(
-            recording, [this]() { write_outputs(); }, &checkpointing, restart_from);
-      }
-    catch (const SolverError &e)
-      {
-        const std::string why = e.what();
-        throw SolverError(input.file() + ": " + why +
-                          (why.find("minimum increment") != std::string::npos
-                               ? " (Time integration/Minimum increment; with fixed increments a "
-                                 "failed increment is halved down to it)"
-                               : ""));
-      }
+    TimeLoop loop(
+        TimeHistoryRun::loop_parameters(time, output, time.time_step_size, time.minimum_increment),
+        out);
+    run_loop(loop, recording, restart_from, [](const std::string &why) -> std::string {
+      return why.find("minimum increment") != std::string::npos
+                 ? " (Time integration/Minimum increment; with fixed increments a failed "
+                   "increment is halved down to it)"
+                 : "";
+    });
     info.set("end_time", state.time);
     info.set("increments", loop.n_increments());
     info.set("newton_iterations", loop.n_iterations());
@@ -421,8 +389,7 @@ namespace flexmbd
     if (linear_solver.factor_nonzeros() > 0.0)
       info.set("factor_nonzeros", linear_solver.factor_nonzeros());
     info.set("output_seconds", loop.output_seconds());
-    info.set("checkpoints", loop.n_checkpoints());
-    info.set("checkpoint_seconds", loop.checkpoint_seconds());
+    scaffold->record_checkpoints(loop);
     out << "  done: " << loop.n_increments() << " increments, " << loop.n_iterations()
         << " Newton iterations, " << loop.n_cutbacks() << " cutbacks\n";
   }
@@ -476,24 +443,17 @@ namespace flexmbd
     EnergyRecorder<ExplicitIntegrator> recording(stepper, integrator, energies);
 
     TimeLoop loop(
-        loop_parameters(sp.fixed ? sp.fixed_increment : integrator.stable_increment(), 0.0), out);
-    try
-      {
-        loop.run(
-            recording, [this]() { write_outputs(); }, &checkpointing, restart_from);
-      }
-    catch (const SolverError &e)
-      {
-        // The hint only where the increment is the likely cause (not a forced NaN).
-        const std::string why      = e.what();
-        const bool        unstable = why.find("energy balance") != std::string::npos ||
-                              why.find("stable increment") != std::string::npos;
-        throw SolverError(file + ": " + why +
-                          (!unstable  ? ""
-                           : sp.fixed ? " (Time integration/Time step size)"
-                                      : "; lower Explicit/Safety factor (Explicit/Energy guard "
-                                        "stopped the run)"));
-      }
+        TimeHistoryRun::loop_parameters(
+            time, output, sp.fixed ? sp.fixed_increment : integrator.stable_increment(), 0.0),
+        out);
+    run_loop(loop, recording, restart_from, [&](const std::string &why) -> std::string {
+      // The hint only where the increment is the likely cause (not a forced NaN).
+      const bool unstable = why.find("energy balance") != std::string::npos ||
+                            why.find("stable increment") != std::string::npos;
+      return !unstable  ? ""
+             : sp.fixed ? " (Time integration/Time step size)"
+                        : "; lower Explicit/Safety factor (Explicit/Energy guard stopped the run)";
+    });
     const double stepping = loop.loop_seconds() - loop.output_seconds() - stepper.refresh_seconds();
     const double per_dof_step =
         1e9 * stepping / (double(std::max(loop.n_increments(), 1u)) * solid.n_dofs());
@@ -506,8 +466,7 @@ namespace flexmbd
     info.set("added_mass", added_mass);
     info.set("ns_per_dof_per_step", per_dof_step);
     info.set("output_seconds", loop.output_seconds());
-    info.set("checkpoints", loop.n_checkpoints());
-    info.set("checkpoint_seconds", loop.checkpoint_seconds());
+    scaffold->record_checkpoints(loop);
     out << "  explicit: " << per_dof_step << " ns per DoF per increment, smallest dt_crit "
         << stepper.smallest_critical_increment() << " s, " << stepper.n_refreshes()
         << " refreshes (" << stepper.refresh_seconds() << " s)\n"

@@ -1,11 +1,13 @@
 #pragma once
 
-#include <flexmbd/app/restart.h>
+#include <flexmbd/app/run_options.h>
 
 #include <ostream>
 
 namespace flexmbd
 {
+  class FiniteElementModel;
+
   /**
    * One kind of analysis of a model (transient FE, frequency, reduction, multibody), chosen by
    * the .prm's top-level `Analysis` entry and registered in analysis_registry.cc. Its
@@ -18,13 +20,19 @@ namespace flexmbd
   public:
     virtual ~Analysis() = default;
 
-    /** What was built (mesh, DoFs, bodies, joints, integrator settings). */
-    virtual void
-    print_summary(std::ostream &out) const = 0;
+    /** What was built (mesh, DoFs, bodies, joints): the summary of the FE model the analysis
+     *  is of (the multibody model's too: it is made from one). */
+    void
+    print_summary(std::ostream &out) const;
 
     /** Solve, writing the outputs to the output directory; with options.restart, continue
      *  from the newest checkpoint there (a transient analysis; the others refuse). */
     virtual void
     run(const RunOptions &options) = 0;
+
+  protected:
+    /** The mesh, bodies and components the analysis is of. */
+    virtual const FiniteElementModel &
+    finite_element_model() const = 0;
   };
 } // namespace flexmbd

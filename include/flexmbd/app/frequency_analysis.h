@@ -26,12 +26,15 @@ namespace flexmbd
     FrequencyAnalysis(const ModelInput &input, std::ostream &out);
 
     void
-    print_summary(std::ostream &out) const override;
-
-    void
     run(const RunOptions &options) override;
 
   private:
+    const FiniteElementModel &
+    finite_element_model() const override
+    {
+      return model;
+    }
+
     const ModelInput         &input;
     std::ostream             &out;
     FiniteElementModel        model;

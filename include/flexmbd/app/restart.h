@@ -1,5 +1,6 @@
 #pragma once
 
+#include <flexmbd/app/run_options.h>
 #include <flexmbd/base/checkpoint.h>
 #include <flexmbd/base/interruption.h>
 #include <flexmbd/postprocessing/frame_schedule.h>
@@ -13,12 +14,6 @@
 
 namespace flexmbd
 {
-  /** How `flexmbd run` runs an analysis (the command line's options). */
-  struct RunOptions
-  {
-    bool restart = false; ///< --restart: continue from the newest checkpoint
-  };
-
   /**
    * Checkpoints seen from an analysis (doc/outputs.md): which model wrote one, and finding
    * the one to restart from.
@@ -65,6 +60,11 @@ namespace flexmbd
     /** The `#` line a restarted history.csv gets: when, from which checkpoint, which process. */
     std::string
     history_note(const Checkpoint &checkpoint);
+
+    /** An InputError naming @p prm_file when @p options ask for a restart of @p analysis
+     *  (the .prm's Analysis value), which has no time loop to continue. */
+    void
+    refuse(const RunOptions &options, const std::string &prm_file, const std::string &analysis);
 
     /** What to type to continue an interrupted run of @p prm_file. */
     std::string

@@ -9,12 +9,11 @@
 #include <flexmbd/app/parameters/output_parameters.h>
 #include <flexmbd/app/parameters/time_integration_parameters.h>
 #include <flexmbd/app/restart.h>
+#include <flexmbd/app/time_history_run.h>
 #include <flexmbd/body/internal_force_operator.h>
 #include <flexmbd/postprocessing/fe_history_source.h>
-#include <flexmbd/postprocessing/frame_schedule.h>
 #include <flexmbd/postprocessing/model_history.h>
 #include <flexmbd/postprocessing/run_info.h>
-#include <flexmbd/postprocessing/vtu_writer.h>
 #include <flexmbd/time_integration/explicit_integrator.h>
 #include <flexmbd/time_integration/explicit_stepper.h>
 #include <flexmbd/time_integration/implicit_integrator.h>
@@ -40,12 +39,14 @@ namespace flexmbd
     TransientAnalysis(const ModelInput &input, std::ostream &out);
 
     void
-    print_summary(std::ostream &out) const override;
-
-    void
     run(const RunOptions &options) override;
 
   private:
+    const FiniteElementModel &
+    finite_element_model() const override
+    {
+      return model;
+    }
     /** The ranks' shares, exchange times and memory, into run_info.json. */
     void
     record_ranks(RunInfo &info) const;
@@ -58,11 +59,16 @@ namespace flexmbd
     /** Subsection Explicit, read whatever the scheme (so every entry is checked). */
     void
     parse_explicit();
-    TimeLoop::Parameters
-    loop_parameters(double initial_increment, double minimum_increment) const;
     /** What a checkpoint of this model must match. */
     restart::Identity
     identity() const;
+    /** @p stepper on @p loop to the end time; a SolverError gets the file and @p hint(its
+     *  message): the entry to change. */
+    void
+    run_loop(TimeLoop                                              &loop,
+             TimeStepper                                           &stepper,
+             const Checkpoint                                      *restart_from,
+             const std::function<std::string(const std::string &)> &hint);
     void
     run_implicit(RunInfo &info, const Checkpoint *restart_from);
     void
@@ -87,8 +93,6 @@ namespace flexmbd
     EnergyAccount                    energies;
     std::unique_ptr<FeHistorySource> history_source;
     std::unique_ptr<ModelHistory>    history;
-    std::unique_ptr<VtuWriter>       vtu;
-    FrameSchedule                    frames;
-    TimeLoop::Checkpointing          checkpointing;
+    std::unique_ptr<TimeHistoryRun>  scaffold; ///< during run()
   };
 } // namespace flexmbd

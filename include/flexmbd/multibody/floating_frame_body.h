@@ -6,6 +6,7 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <flexmbd/multibody/body_pose.h>
 #include <flexmbd/multibody/interface_load.h>
 
 #include <algorithm>
@@ -17,14 +18,6 @@ namespace flexmbd
   using dealii::FullMatrix;
   using dealii::Tensor;
   using dealii::Vector;
-
-  /** Where a body is: frame origin R (global), frame rotation A, modal coordinates eta. */
-  struct BodyPose
-  {
-    Tensor<1, 3>   R;
-    Tensor<2, 3>   A;
-    Vector<double> eta;
-  };
 
   /**
    * One body of the multibody model in the floating frame of reference (FFRF; Shabana,

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <flexmbd/multibody/floating_frame_body.h>
+#include <flexmbd/multibody/body_pose.h>
 
 #include <vector>
 
