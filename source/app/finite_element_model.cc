@@ -6,12 +6,14 @@
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/root_process.h>
 #include <flexmbd/base/text.h>
+#include <flexmbd/loads/face_moment.h>
 #include <flexmbd/loads/function_amplitude.h>
 #include <flexmbd/materials/neo_hooke.h>
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 #include <flexmbd/mesh/gmsh_mesher.h>
 #include <flexmbd/mesh/mesh_partition.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -251,6 +253,23 @@ namespace flexmbd
                   file + ": Bodies: the mesh's volume group '" + group +
                       "' belongs to no body (list it in Bodies)");
 
+    // The model's own checks, each with the entry that sets the value.
+    try
+      {
+        SolidModel::check_degree(discretization.degree);
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(file + ": Discretization/Polynomial degree: " + e.what());
+      }
+    try
+      {
+        SolidModel::check_linear_solver(linear_solver.solver, mesh->get_communicator());
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(file + ": Linear solver/Type: " + e.what());
+      }
     solid_model = std::make_unique<SolidModel>(*mesh,
                                                solid_bodies,
                                                discretization.degree,
@@ -302,11 +321,22 @@ namespace flexmbd
   void
   FiniteElementModel::add_couplings()
   {
+    // The model evaluates its couplings in the order they are added: the joints, the face
+    // moments, then the drivers (which add_joint builds with their joints).
     for (const auto &joint : parts.joints)
       add_joint(joint);
     for (const auto &load : parts.loads)
       if (load.type == "Moment")
         add_face_moment(load);
+    for (const auto &driver : fe_drivers)
+      solid_model->add_coupling(driver);
+  }
+
+  bool
+  FiniteElementModel::has_nitsche_joints() const
+  {
+    return std::any_of(
+        fe_joints.begin(), fe_joints.end(), [](const auto &j) { return j->is_nitsche(); });
   }
 
   void
@@ -376,7 +406,7 @@ namespace flexmbd
           }
         auto joint =
             std::make_shared<RevoluteJoint>(j.name, type, a, b, kappa, resultant_a, resultant_b);
-        solid_model->add_joint(joint);
+        solid_model->add_coupling(joint);
         fe_joints.push_back(joint);
         if (!j.driver_amplitude.empty())
           {
@@ -388,7 +418,6 @@ namespace flexmbd
                 j.driven_rotation,
                 amplitude(j.driver_amplitude, ctx + "/Driver amplitude"),
                 kappa * a->axial_inertia());
-            solid_model->add_rotation_driver(driver);
             fe_drivers.push_back(driver);
           }
       }
@@ -429,7 +458,7 @@ namespace flexmbd
       {
         throw InputError(ctx + ": " + e.what());
       }
-    solid_model->add_face_moment(std::make_shared<FaceMoment>(
+    solid_model->add_coupling(std::make_shared<FaceMoment>(
         attachment, load.vector.norm(), amplitude(load.amplitude, ctx + "/Amplitude")));
   }
 

@@ -45,7 +45,7 @@ namespace flexmbd
       , model(input)
   {
     model.add_couplings();
-    check_input(!model.solid().has_nitsche_joints(),
+    check_input(!model.has_nitsche_joints(),
                 input.file() + ": Analysis = Frequency needs penalty joints (Nitsche's tangent "
                                "is not symmetric); set Enforcement = Penalty");
     parameters.n_modes         = input.get_integer("Frequency/Number of modes");
@@ -73,8 +73,8 @@ namespace flexmbd
     std::unique_ptr<ModalAnalysis> modes;
     try
       {
-        modes =
-            std::make_unique<ModalAnalysis>(K, solid.serial_mass(), solid.prescribed_dofs(), parameters);
+        modes = std::make_unique<ModalAnalysis>(
+            K, solid.serial_mass(), solid.prescribed_dofs(), parameters);
       }
     catch (const InputError &e)
       {

@@ -41,6 +41,142 @@ namespace flexmbd
       const Number W = 0.5 * m.lambda * tr * tr + m.mu * scalar_product(E, E);
       return {S, W};
     }
+
+    /** The rates of the viscous stresses at a quadrature point: beta_R (s), the bulk
+     *  viscosity's b1 and b2, and which are on. */
+    struct PointRates
+    {
+      double             beta_R, b1, b2;
+      bool               with_damping, with_bulk;
+      std::atomic<bool> *inverted; ///< set when an element inverts (det F <= 0)
+    };
+
+    /** The stresses of one quadrature point that the sweep submits: the elastic P, the
+     *  damping P_d and the bulk viscosity's P_b. */
+    template <typename Gradient>
+    struct PointStresses
+    {
+      Gradient P, P_d, P_b;
+    };
+
+    /**
+     * St. Venant-Kirchhoff in TL at one quadrature point, all lanes at once (theory Eqs. 8,
+     * 15, 26): the stresses @p out; @p energy += W JxW over the active lanes.
+     */
+    template <typename Gradient, typename VA, typename Parameters>
+    inline void
+    svk_point_stresses(const Gradient          &grad_u,
+                       const Gradient          &grad_v,
+                       const VA                &JxW,
+                       const Parameters        &m,
+                       const unsigned int       lanes,
+                       const PointRates        &rates,
+                       PointStresses<Gradient> &out,
+                       double                  &energy)
+    {
+      Gradient    &P = out.P, &P_d = out.P_d, &P_b = out.P_b;
+      const double beta_R = rates.beta_R, b2 = rates.b2;
+      Gradient     F = grad_u;
+      for (unsigned int d = 0; d < 3; ++d)
+        F[d][d] += 1.0;
+      const auto S = svk_stress(grad_u, m);
+      P            = F * Tensor<2, 3, VA>(S.first);
+      const VA W   = S.second * JxW;
+      for (unsigned int lane = 0; lane < lanes; ++lane)
+        energy += W[lane];
+      if (rates.with_damping)
+        {
+          // S_v = beta_R C : sym(F^T grad v) (theory Eq. 15).
+          const Tensor<2, 3, VA> E_dot_full = transpose(F) * grad_v;
+          Tensor<2, 3, VA>       E_dot;
+          for (unsigned int i = 0; i < 3; ++i)
+            for (unsigned int j = 0; j < 3; ++j)
+              E_dot[i][j] = 0.5 * (E_dot_full[i][j] + E_dot_full[j][i]);
+          VA               tr  = E_dot[0][0] + E_dot[1][1] + E_dot[2][2];
+          Tensor<2, 3, VA> S_v = (2.0 * beta_R) * m.mu * E_dot;
+          for (unsigned int d = 0; d < 3; ++d)
+            S_v[d][d] += beta_R * m.lambda * tr;
+          P_d = F * S_v;
+        }
+      if (rates.with_bulk)
+        {
+          const VA J = determinant(F);
+          for (unsigned int lane = 0; lane < lanes; ++lane)
+            if (!(J[lane] > 0.0))
+              *rates.inverted = true;
+          // cof F = J F^-T: P_bv = q cof F, rate = cof F : F_dot / J.
+          const Tensor<2, 3, VA> cof  = cofactor(F);
+          const VA               rate = scalar_product(cof, grad_v) / J;
+          const VA               q_bv =
+              m.density * m.length * rate *
+              (rates.b1 * m.wave_speed - (b2 * b2) * m.length * std::min(VA(0.0), rate));
+          P_b = q_bv * cof;
+        }
+    }
+
+    /**
+     * Any material through its kinematics kernel at one quadrature point, lane by lane: the
+     * stresses @p out (the bulk viscosity's from the volumetric strain rate, theory Eq. 26);
+     * @p energy += W JxW. A lane whose element inverted is flagged and left out.
+     */
+    template <typename Gradient, typename VA, typename Parameters>
+    inline void
+    material_point_stresses(const Gradient                      &grad_u,
+                            const Gradient                      &grad_v,
+                            const VA                            &JxW,
+                            const std::vector<const Material *> &materials,
+                            const Parameters                    &parameters,
+                            const unsigned int                   lanes,
+                            const bool                           need_v,
+                            const bool                           linear,
+                            const KinematicsKernel              &kernel,
+                            const PointRates                    &rates,
+                            PointStresses<Gradient>             &out,
+                            double                              &energy)
+    {
+      Gradient    &P = out.P, &P_d = out.P_d, &P_b = out.P_b;
+      const double b2 = rates.b2;
+      for (unsigned int lane = 0; lane < lanes; ++lane)
+        {
+          Tensor<2, 3> H, H_dot;
+          for (unsigned int i = 0; i < 3; ++i)
+            for (unsigned int j = 0; j < 3; ++j)
+              {
+                H[i][j]     = grad_u[i][j][lane];
+                H_dot[i][j] = need_v ? grad_v[i][j][lane] : 0.0;
+              }
+          const Material      &mat = *materials[lane];
+          const KernelResponse r   = kernel.evaluate(mat, H, H_dot, rates.beta_R, false);
+          energy += r.energy_density * JxW[lane];
+          Tensor<2, 3> P_bulk;
+          if (rates.with_bulk)
+            {
+              // q from the volumetric strain rate tr(F_dot F^-1) (theory Eq. 26).
+              const Tensor<2, 3> F = linear ? Tensor<2, 3>(unit_symmetric_tensor<3>())
+                                            : Tensor<2, 3>(unit_symmetric_tensor<3>()) + H;
+              const double       J = determinant(F);
+              if (!(J > 0.0))
+                {
+                  *rates.inverted = true;
+                  continue;
+                }
+              const Tensor<2, 3> F_inv_T = transpose(invert(F));
+              const double       rate    = scalar_product(F_inv_T, H_dot);
+              const double       L_e     = parameters.length[lane];
+              const double       q_bv =
+                  mat.density() * L_e * rate *
+                  (rates.b1 * mat.dilatational_wave_speed() - b2 * b2 * L_e * std::min(0.0, rate));
+              P_bulk = (J * q_bv) * F_inv_T;
+            }
+          for (unsigned int i = 0; i < 3; ++i)
+            for (unsigned int j = 0; j < 3; ++j)
+              {
+                P[i][j][lane]   = r.stress[i][j];
+                P_d[i][j][lane] = r.viscous_stress[i][j];
+                P_b[i][j][lane] = P_bulk[i][j];
+              }
+        }
+    }
   } // namespace
 
   InternalForceOperator::InternalForceOperator(
@@ -134,15 +270,9 @@ namespace flexmbd
     copy_out(sweep.damping, out);
   }
 
-  template <int fe_degree>
-  double
-  InternalForceOperator::apply_degree(const FieldVector &u_in,
-                                      const FieldVector &v_in,
-                                      const double       b2) const
+  void
+  InternalForceOperator::load_sweep_state(const FieldVector &u_in, const FieldVector &v_in) const
   {
-    using VA       = VectorizedArray<double>;
-    using Gradient = Tensor<2, 3, VA>;
-    using Eval     = FEEvaluation<3, fe_degree, fe_degree + 1, 3, double>;
     // The sweep reads and writes vectors of MatrixFree's own layout (its ghosts are the DoFs
     // of the owned cells): the caller's owned values are copied in, the ghosts exchanged.
     FieldVector &u = sweep.u, &v = sweep.v;
@@ -156,18 +286,64 @@ namespace flexmbd
       u.update_ghost_values();
       v.update_ghost_values();
     }
+    for (FieldVector *f : {&sweep.elastic, &sweep.damping, &sweep.bulk_viscosity})
+      *f = 0.0;
+  }
+
+  double
+  InternalForceOperator::finish_sweep(const std::vector<double> &batch_energy,
+                                      const bool                 inverted) const
+  {
     FieldVector &elastic = sweep.elastic, &damping = sweep.damping,
                 &bulk_viscosity = sweep.bulk_viscosity;
-    for (FieldVector *f : {&elastic, &damping, &bulk_viscosity})
-      *f = 0.0;
     // Owned and ghost entries: the threads' parts are summed over both before the ghosts'
     // contributions go to their owners.
-    const unsigned int  n = u.locally_owned_size() + u.get_partitioner()->n_ghost_indices();
-    const bool          with_damping = beta_R != 0.0;
-    const bool          with_bulk    = bulk.linear != 0.0 || b2 != 0.0;
-    const bool          linear       = linear_kinematics;
+    const unsigned int n =
+        sweep.u.locally_owned_size() + sweep.u.get_partitioner()->n_ghost_indices();
+    for (const ThreadForces &f : thread_forces)
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          // Plain loops: threaded vector operations cost more than they save at this size.
+          elastic.local_element(i) += f.elastic.local_element(i);
+          damping.local_element(i) += f.damping.local_element(i);
+          bulk_viscosity.local_element(i) += f.bulk_viscosity.local_element(i);
+        }
+    double strain_energy = 0.0;
+    for (const double e : batch_energy)
+      strain_energy += e;
+    CommunicationClock::Scope exchange;
+    for (FieldVector *f : {&elastic, &damping, &bulk_viscosity})
+      f->compress(VectorOperation::add);
+    sweep.u.zero_out_ghost_values();
+    sweep.v.zero_out_ghost_values();
+    // One reduction for both: the energy, and whether an element inverted on any rank (so
+    // that every rank stops alike).
+    double reduced[2] = {strain_energy, inverted ? 1.0 : 0.0};
+    Utilities::MPI::sum(ArrayView<const double>(reduced, 2),
+                        sweep.u.get_mpi_communicator(),
+                        ArrayView<double>(reduced, 2));
+    if (reduced[1] > 0.0)
+      throw SolverError("explicit sweep: an element inverted (det F <= 0)");
+    return reduced[0];
+  }
+
+  template <int fe_degree>
+  double
+  InternalForceOperator::apply_degree(const FieldVector &u_in,
+                                      const FieldVector &v_in,
+                                      const double       b2) const
+  {
+    using VA       = VectorizedArray<double>;
+    using Gradient = Tensor<2, 3, VA>;
+    using Eval     = FEEvaluation<3, fe_degree, fe_degree + 1, 3, double>;
+    load_sweep_state(u_in, v_in);
+    const FieldVector &u = sweep.u, &v = sweep.v;
+    const bool         with_damping = beta_R != 0.0;
+    const bool         with_bulk    = bulk.linear != 0.0 || b2 != 0.0;
+
     std::vector<double> batch_energy(matrix_free.n_cell_batches(), 0.0);
     std::atomic<bool>   inverted{false};
+    const PointRates    rates{beta_R, bulk.linear, b2, with_damping, with_bulk, &inverted};
 
     // Each thread sweeps a contiguous range of cell batches into its own force vectors, which
     // are summed afterwards. (MatrixFree's own task parallelism is off in Debian's deal.II 9.4,
@@ -177,12 +353,11 @@ namespace flexmbd
                             FieldVector                                 &f_elastic,
                             FieldVector                                 &damping,
                             FieldVector                                 &bulk_viscosity) {
-      const FieldVector &displacement = u;
-      Eval               phi_u(data), phi_v(data), phi_d(data), phi_b(data);
+      Eval phi_u(data), phi_v(data), phi_d(data), phi_b(data);
       for (unsigned int batch = range.first; batch < range.second; ++batch)
         {
           phi_u.reinit(batch);
-          phi_u.read_dof_values(displacement);
+          phi_u.read_dof_values(u);
           phi_u.evaluate(EvaluationFlags::gradients);
           const bool need_v = with_damping || with_bulk;
           if (need_v)
@@ -199,98 +374,31 @@ namespace flexmbd
           double             energy = 0.0;
           for (const unsigned int q : phi_u.quadrature_point_indices())
             {
-              const Gradient grad_u = phi_u.get_gradient(q);
-              const Gradient grad_v = need_v ? phi_v.get_gradient(q) : Gradient();
-              const VA       JxW    = phi_u.JxW(q);
-              Gradient       P, P_d, P_b;
+              const Gradient          grad_u = phi_u.get_gradient(q);
+              const Gradient          grad_v = need_v ? phi_v.get_gradient(q) : Gradient();
+              const VA                JxW    = phi_u.JxW(q);
+              PointStresses<Gradient> stresses;
               if (all_st_venant_kirchhoff)
-                {
-                  // St. Venant-Kirchhoff in TL, all lanes at once (theory Eqs. 8, 26).
-                  const auto &m = batch_parameters[batch];
-                  Gradient    F = grad_u;
-                  for (unsigned int d = 0; d < 3; ++d)
-                    F[d][d] += 1.0;
-                  const auto S = svk_stress(grad_u, m);
-                  P            = F * Tensor<2, 3, VA>(S.first);
-                  const VA W   = S.second * JxW;
-                  for (unsigned int lane = 0; lane < lanes; ++lane)
-                    energy += W[lane];
-                  if (with_damping)
-                    {
-                      // S_v = beta_R C : sym(F^T grad v) (theory Eq. 15).
-                      const Tensor<2, 3, VA> E_dot_full = transpose(F) * grad_v;
-                      Tensor<2, 3, VA>       E_dot;
-                      for (unsigned int i = 0; i < 3; ++i)
-                        for (unsigned int j = 0; j < 3; ++j)
-                          E_dot[i][j] = 0.5 * (E_dot_full[i][j] + E_dot_full[j][i]);
-                      VA               tr  = E_dot[0][0] + E_dot[1][1] + E_dot[2][2];
-                      Tensor<2, 3, VA> S_v = (2.0 * beta_R) * m.mu * E_dot;
-                      for (unsigned int d = 0; d < 3; ++d)
-                        S_v[d][d] += beta_R * m.lambda * tr;
-                      P_d = F * S_v;
-                    }
-                  if (with_bulk)
-                    {
-                      const VA J = determinant(F);
-                      for (unsigned int lane = 0; lane < lanes; ++lane)
-                        if (!(J[lane] > 0.0))
-                          inverted = true;
-                      // cof F = J F^-T: P_bv = q cof F, rate = cof F : F_dot / J.
-                      const Tensor<2, 3, VA> cof  = cofactor(F);
-                      const VA               rate = scalar_product(cof, grad_v) / J;
-                      const VA               q_bv = m.density * m.length * rate *
-                                      (bulk.linear * m.wave_speed -
-                                       (b2 * b2) * m.length * std::min(VA(0.0), rate));
-                      P_b = q_bv * cof;
-                    }
-                }
+                svk_point_stresses(
+                    grad_u, grad_v, JxW, batch_parameters[batch], lanes, rates, stresses, energy);
               else
-                for (unsigned int lane = 0; lane < lanes; ++lane)
-                  {
-                    Tensor<2, 3> H, H_dot;
-                    for (unsigned int i = 0; i < 3; ++i)
-                      for (unsigned int j = 0; j < 3; ++j)
-                        {
-                          H[i][j]     = grad_u[i][j][lane];
-                          H_dot[i][j] = need_v ? grad_v[i][j][lane] : 0.0;
-                        }
-                    const Material      &mat = *batch_material[batch][lane];
-                    const KernelResponse r   = kernel->evaluate(mat, H, H_dot, beta_R, false);
-                    energy += r.energy_density * JxW[lane];
-                    Tensor<2, 3> P_bulk;
-                    if (with_bulk)
-                      {
-                        // q from the volumetric strain rate tr(F_dot F^-1) (theory Eq. 26).
-                        const Tensor<2, 3> F = linear
-                                                   ? Tensor<2, 3>(unit_symmetric_tensor<3>())
-                                                   : Tensor<2, 3>(unit_symmetric_tensor<3>()) + H;
-                        const double       J = determinant(F);
-                        if (!(J > 0.0))
-                          {
-                            inverted = true;
-                            continue;
-                          }
-                        const Tensor<2, 3> F_inv_T = transpose(invert(F));
-                        const double       rate    = scalar_product(F_inv_T, H_dot);
-                        const double       L_e     = batch_parameters[batch].length[lane];
-                        const double       q_bv    = mat.density() * L_e * rate *
-                                            (bulk.linear * mat.dilatational_wave_speed() -
-                                             b2 * b2 * L_e * std::min(0.0, rate));
-                        P_bulk = (J * q_bv) * F_inv_T;
-                      }
-                    for (unsigned int i = 0; i < 3; ++i)
-                      for (unsigned int j = 0; j < 3; ++j)
-                        {
-                          P[i][j][lane]   = r.stress[i][j];
-                          P_d[i][j][lane] = r.viscous_stress[i][j];
-                          P_b[i][j][lane] = P_bulk[i][j];
-                        }
-                  }
-              phi_u.submit_gradient(P, q);
+                material_point_stresses(grad_u,
+                                        grad_v,
+                                        JxW,
+                                        batch_material[batch],
+                                        batch_parameters[batch],
+                                        lanes,
+                                        need_v,
+                                        linear_kinematics,
+                                        *kernel,
+                                        rates,
+                                        stresses,
+                                        energy);
+              phi_u.submit_gradient(stresses.P, q);
               if (with_damping)
-                phi_d.submit_gradient(P_d, q);
+                phi_d.submit_gradient(stresses.P_d, q);
               if (with_bulk)
-                phi_b.submit_gradient(P_b, q);
+                phi_b.submit_gradient(stresses.P_b, q);
             }
           batch_energy[batch] = energy;
           phi_u.integrate(EvaluationFlags::gradients);
@@ -327,33 +435,10 @@ namespace flexmbd
                  f.bulk_viscosity);
         });
       }
-    worker(matrix_free, {0, n_batches / n_parts}, elastic, damping, bulk_viscosity);
+    worker(
+        matrix_free, {0, n_batches / n_parts}, sweep.elastic, sweep.damping, sweep.bulk_viscosity);
     tasks.join_all();
-    for (const ThreadForces &f : thread_forces)
-      for (unsigned int i = 0; i < n; ++i)
-        {
-          // Plain loops: threaded vector operations cost more than they save at this size.
-          elastic.local_element(i) += f.elastic.local_element(i);
-          damping.local_element(i) += f.damping.local_element(i);
-          bulk_viscosity.local_element(i) += f.bulk_viscosity.local_element(i);
-        }
-    double strain_energy = 0.0;
-    for (const double e : batch_energy)
-      strain_energy += e;
-    CommunicationClock::Scope exchange;
-    for (FieldVector *f : {&elastic, &damping, &bulk_viscosity})
-      f->compress(VectorOperation::add);
-    u.zero_out_ghost_values();
-    v.zero_out_ghost_values();
-    // One reduction for both: the energy, and whether an element inverted on any rank (so
-    // that every rank stops alike).
-    double reduced[2] = {strain_energy, inverted ? 1.0 : 0.0};
-    Utilities::MPI::sum(ArrayView<const double>(reduced, 2),
-                        u.get_mpi_communicator(),
-                        ArrayView<double>(reduced, 2));
-    if (reduced[1] > 0.0)
-      throw SolverError("explicit sweep: an element inverted (det F <= 0)");
-    return reduced[0];
+    return finish_sweep(batch_energy, inverted);
   }
 
 } // namespace flexmbd

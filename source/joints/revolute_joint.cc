@@ -227,4 +227,51 @@ namespace flexmbd
     const double theta = a->angle(u) - (b ? b->angle(u) : 0.0);
     return std::remainder(theta, 2.0 * M_PI);
   }
+
+  void
+  RevoluteJoint::add_force(const double,
+                           const FieldVector &u,
+                           FieldVector       &internal,
+                           FieldVector &) const
+  {
+    add_force(u, internal);
+  }
+
+  double
+  RevoluteJoint::stored_energy(const FieldVector &u) const
+  {
+    return energy(u);
+  }
+
+  void
+  RevoluteJoint::add_tangent(const double,
+                             const FieldVector                      &u,
+                             const double                            c,
+                             dealii::TrilinosWrappers::SparseMatrix &A) const
+  {
+    add_tangent(u, c, A);
+  }
+
+  bool
+  RevoluteJoint::has_constant_tangent() const
+  {
+    return true;
+  }
+
+  bool
+  RevoluteJoint::bounds_stable_increment() const
+  {
+    return true;
+  }
+
+  std::string
+  RevoluteJoint::explicit_integration_obstacle() const
+  {
+    if (!is_nitsche())
+      return {};
+    return "Joint " + joint_name +
+           " is enforced by Nitsche's method, which is for the implicit schemes (its multiplier "
+           "comes from the face stress, not from a stable penalty); the explicit central "
+           "differences need the Penalty enforcement";
+  }
 } // namespace flexmbd

@@ -12,7 +12,7 @@ namespace flexmbd
   }
 
   void
-  FaceMoment::add_force(const double t, const FieldVector &u, FieldVector &f) const
+  FaceMoment::add_force(const double t, const FieldVector &u, FieldVector &, FieldVector &f) const
   {
     const double       M    = moment * amplitude->value(t);
     const Tensor<1, 3> grad = face->angle_gradient(u);

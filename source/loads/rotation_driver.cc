@@ -51,7 +51,10 @@ namespace flexmbd
   }
 
   void
-  RotationDriver::add_force(const double t, const FieldVector &u, FieldVector &f) const
+  RotationDriver::add_force(const double       t,
+                            const FieldVector &u,
+                            FieldVector &,
+                            FieldVector &f) const
   {
     const double M = moment(t, u);
     for (const auto &[dof, g] : angle_gradient(u))
@@ -91,5 +94,11 @@ namespace flexmbd
   RotationDriver::dofs() const
   {
     return a->dofs(b.get());
+  }
+
+  bool
+  RotationDriver::bounds_stable_increment() const
+  {
+    return true;
   }
 } // namespace flexmbd

@@ -115,6 +115,65 @@ namespace flexmbd
     energy.joint    = forces_old.joint_energy;
   }
 
+  TangentCoefficients
+  ImplicitIntegrator::tangent_coefficients(const double dt) const
+  {
+    if (static_analysis)
+      return {0.0, 0.0, 1.0};
+    const double beta = beta_nm, gamma = gamma_nm, alpha = alpha_hht;
+    return {1.0 / (beta * dt * dt), (1.0 + alpha) * gamma / (beta * dt), 1.0 + alpha};
+  }
+
+  bool
+  ImplicitIntegrator::keeps_tangent(const TangentCoefficients &coefficients) const
+  {
+    // The kept tangent serves while the increment is the same. An increment cut to end on
+    // an output time differs from the nominal one in its last bits only; that does not
+    // make another tangent (the residual, which decides convergence, uses the exact one).
+    const auto same_coefficient = [](const double a, const double b) {
+      return std::abs(a - b) <= 1e-10 * std::max(std::abs(a), std::abs(b));
+    };
+    return same_coefficient(coefficients.mass, last_coefficients.mass) &&
+           same_coefficient(coefficients.damping, last_coefficients.damping) &&
+           same_coefficient(coefficients.stiffness, last_coefficients.stiffness);
+  }
+
+  void
+  ImplicitIntegrator::accept(State              &state,
+                             const double        t_new,
+                             const FieldVector  &u,
+                             const FieldVector  &v,
+                             const FieldVector  &a,
+                             const SystemForces &forces)
+  {
+    // Energy account over the increment, trapezoidal rule (theory Eq. 20).
+    FieldVector du(u);
+    du -= state.u;
+    FieldVector reactions_new;
+    reactions(a, forces, reactions_new);
+    FieldVector work_force(forces.external);
+    work_force += forces_old.external;
+    work_force += reactions_new;
+    work_force += reactions_old;
+    energy.external_work += 0.5 * (work_force * du);
+    FieldVector damping_force(forces.damping);
+    damping_force += forces_old.damping;
+    energy.damping_dissipation += 0.5 * (damping_force * du);
+    energy.internal = forces.strain_energy;
+    energy.joint    = forces.joint_energy;
+    energy.kinetic  = static_analysis ? 0.0 : kinetic_energy(v);
+
+    state.time = t_new;
+    state.u    = u;
+    if (!static_analysis)
+      {
+        state.v = v;
+        state.a = a;
+      }
+    forces_old    = forces;
+    reactions_old = reactions_new;
+  }
+
   ImplicitIntegrator::StepResult
   ImplicitIntegrator::step(State &state, const double dt, const double error_tolerance)
   {
@@ -157,11 +216,7 @@ namespace flexmbd
     };
     kinematics();
 
-    TangentCoefficients coefficients;
-    if (static_analysis)
-      coefficients = {0.0, 0.0, 1.0};
-    else
-      coefficients = {1.0 / (beta * dt * dt), (1.0 + alpha) * gamma / (beta * dt), 1.0 + alpha};
+    const TangentCoefficients coefficients = tangent_coefficients(dt);
 
     SystemForces forces;
     forces.reinit(state.u);
@@ -226,16 +281,7 @@ namespace flexmbd
     NewtonSolver::Result newton_result;
     try
       {
-        // The kept tangent serves while the increment is the same. An increment cut to end on
-        // an output time differs from the nominal one in its last bits only; that does not
-        // make another tangent (the residual, which decides convergence, uses the exact one).
-        const auto same_coefficient = [](const double a, const double b) {
-          return std::abs(a - b) <= 1e-10 * std::max(std::abs(a), std::abs(b));
-        };
-        const bool same = same_coefficient(coefficients.mass, last_coefficients.mass) &&
-                          same_coefficient(coefficients.damping, last_coefficients.damping) &&
-                          same_coefficient(coefficients.stiffness, last_coefficients.stiffness);
-        newton_result = newton.solve(problem, state.u, same);
+        newton_result = newton.solve(problem, state.u, keeps_tangent(coefficients));
       }
     catch (const SolverError &e)
       {
@@ -263,32 +309,7 @@ namespace flexmbd
       return result;
     result.accepted = true;
 
-    // Energy account over the increment, trapezoidal rule (theory Eq. 20).
-    FieldVector du(u);
-    du -= state.u;
-    FieldVector reactions_new;
-    reactions(a, forces, reactions_new);
-    FieldVector work_force(forces.external);
-    work_force += forces_old.external;
-    work_force += reactions_new;
-    work_force += reactions_old;
-    energy.external_work += 0.5 * (work_force * du);
-    FieldVector damping_force(forces.damping);
-    damping_force += forces_old.damping;
-    energy.damping_dissipation += 0.5 * (damping_force * du);
-    energy.internal = forces.strain_energy;
-    energy.joint    = forces.joint_energy;
-    energy.kinetic  = static_analysis ? 0.0 : kinetic_energy(v);
-
-    state.time = t_new;
-    state.u    = u;
-    if (!static_analysis)
-      {
-        state.v = v;
-        state.a = a;
-      }
-    forces_old    = forces;
-    reactions_old = reactions_new;
+    accept(state, t_new, u, v, a, forces);
     return result;
   }
 

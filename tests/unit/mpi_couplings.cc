@@ -433,9 +433,9 @@ namespace
         const auto  &a     = attachments[first];
         const double kappa = 100 * 70000 * a.first->area() / a.first->element_size();
         const auto   b     = second.empty() ? decltype(a){} : attachments[second];
-        model.add_joint(std::make_shared<RevoluteJoint>(
+        model.add_coupling(std::make_shared<RevoluteJoint>(
             first, RevoluteJoint::Type::revolute, a.first, b.first, kappa));
-        serial.add_joint(std::make_shared<RevoluteJoint>(
+        serial.add_coupling(std::make_shared<RevoluteJoint>(
             first, RevoluteJoint::Type::revolute, a.second, b.second, kappa));
       }
 
@@ -579,9 +579,9 @@ namespace
     check_below("-(plate sides with cells on both ranks) < 0", -double(split), -1.0);
     for (auto &[a, s] : sides)
       {
-        model.add_joint(
+        model.add_coupling(
             std::make_shared<RevoluteJoint>("J", RevoluteJoint::Type::revolute, a, nullptr, 1.0));
-        serial.add_joint(
+        serial.add_coupling(
             std::make_shared<RevoluteJoint>("J", RevoluteJoint::Type::revolute, s, nullptr, 1.0));
       }
     const LinearField field;

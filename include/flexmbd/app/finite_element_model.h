@@ -125,6 +125,9 @@ namespace flexmbd
     {
       return fe_drivers;
     }
+    /** Whether any joint is enforced by Nitsche's method (after add_couplings()). */
+    bool
+    has_nitsche_joints() const;
     /** Create the output folder and write the effective parameters (parameters.prm) into it,
      *  at the start of every analysis' run; returns the folder. */
     const std::string &

@@ -78,6 +78,14 @@ namespace flexmbd
     template <int degree>
     double
     apply_degree(const FieldVector &u, const FieldVector &v, double quadratic_bulk_viscosity) const;
+    /** Copy @p u and @p v into the sweep's vectors, exchange their ghosts, zero the forces. */
+    void
+    load_sweep_state(const FieldVector &u, const FieldVector &v) const;
+    /** Sum the threads' forces and @p batch_energy, send the ghosts' contributions to their
+     *  owners; the strain energy over the ranks, or a SolverError on every rank if an element
+     *  @p inverted on any. */
+    double
+    finish_sweep(const std::vector<double> &batch_energy, bool inverted) const;
     /** @p to gets @p from's owned values (sized first if it has another size). */
     void
     copy_out(const FieldVector &from, FieldVector &to) const;

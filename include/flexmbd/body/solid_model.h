@@ -12,12 +12,17 @@
 #include <deal.II/lac/vector.h>
 
 #include <flexmbd/base/field_vector.h>
+#include <flexmbd/body/cell_assembly.h>
+#include <flexmbd/body/constrained_tangent.h>
+#include <flexmbd/body/dead_loads.h>
+#include <flexmbd/body/dof_layout.h>
 #include <flexmbd/body/internal_force_operator.h>
-#include <flexmbd/joints/revolute_joint.h>
+#include <flexmbd/body/solid_mass.h>
+#include <flexmbd/body/stable_increment_estimate.h>
+#include <flexmbd/joints/attachment.h>
+#include <flexmbd/joints/coupling.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
 #include <flexmbd/loads/amplitude.h>
-#include <flexmbd/loads/face_moment.h>
-#include <flexmbd/loads/rotation_driver.h>
 #include <flexmbd/materials/material.h>
 #include <flexmbd/solvers/linear_solver.h>
 #include <flexmbd/solvers/serial_matrix.h>
@@ -49,6 +54,11 @@ namespace flexmbd
    * own cells into Trilinos matrices and FieldVectors whose rows it owns; the couplings
    * (joints, face loads, drivers) are evaluated alike on every rank from ghost copies of
    * their faces' DoFs and add their share to the owned entries.
+   *
+   * A facade over its parts: DofLayout (DoFs, sparsity, prescribed motions), SolidMass,
+   * DeadLoads, CellAssembly (the assembled forces and tangent), ConstrainedTangent (the
+   * prescribed rows and columns, the factorization), StableIncrementEstimate, the couplings
+   * (Coupling: joints and face loads) and the matrix-free InternalForceOperator.
    */
   class SolidModel : public SecondOrderSystem
   {
@@ -73,6 +83,13 @@ namespace flexmbd
                const Damping                  &damping,
                const LinearSolver::Parameters &linear_solver);
 
+    /** An InputError unless the elements' polynomial degree @p degree is 1 or 2. */
+    static void
+    check_degree(unsigned int degree);
+    /** An InputError unless @p linear_solver runs on the ranks of @p communicator. */
+    static void
+    check_linear_solver(const LinearSolver::Parameters &linear_solver, MPI_Comm communicator);
+
     /**
      * Prescribe components of u on a face: u_c(X, t) = A(t) g_c(X, t) for every c with
      * @p components[c]; @p value has 3 components (a FunctionParser of x, y, z, t).
@@ -96,7 +113,7 @@ namespace flexmbd
                    std::shared_ptr<const Amplitude> amplitude);
 
     /** Distribute DoFs, build the sparsity, mass and load vectors. Call once, after the adds
-     *  above and before those below (joints and face loads need the DoFs). */
+     *  above and before those below (couplings need the DoFs). */
     void
     setup();
 
@@ -107,13 +124,11 @@ namespace flexmbd
                     const Tensor<1, 3> &axis,
                     const Tensor<1, 3> &inplane_direction = Tensor<1, 3>()) const;
 
-    /** A joint or a face moment (after setup(); the sparsity grows to hold their couplings). */
+    /** A coupling: a joint, a face moment, a driver (after setup(); the sparsity grows to
+     *  hold its block, the fields to hold its DoFs as ghosts). The couplings are evaluated in
+     *  the order they were added. */
     void
-    add_joint(std::shared_ptr<const RevoluteJoint> joint);
-    void
-    add_face_moment(std::shared_ptr<const FaceMoment> moment);
-    void
-    add_rotation_driver(std::shared_ptr<const RotationDriver> driver);
+    add_coupling(std::shared_ptr<const Coupling> coupling);
 
     /** Interpolate a rigid velocity v_0 + omega x (X - X_0) into @p v. */
     void
@@ -177,13 +192,13 @@ namespace flexmbd
              const FieldVector         &u,
              const FieldVector         &v,
              SystemForces              &forces,
-             const TangentCoefficients *tangent) override;
+             const TangentCoefficients *coefficients) override;
     void
     solve_tangent(FieldVector &x, const FieldVector &b) override;
     const FieldVector &
     lumped_mass() const override
     {
-      return lumped;
+      return mass_model.lumped();
     }
     void
     evaluate_explicit(double             t,
@@ -203,7 +218,7 @@ namespace flexmbd
     unsigned int
     n_ghost_dofs() const
     {
-      return partitioner->n_ghost_indices();
+      return layout.partitioner()->n_ghost_indices();
     }
     /** @p u with its ghost entries (the DoFs of this rank's cells and of every coupling)
      *  filled in: what the samplers and couplings read. Collective. */
@@ -218,7 +233,7 @@ namespace flexmbd
     const dealii::DoFHandler<3> &
     dof_handler() const
     {
-      return dofs;
+      return layout.dof_handler();
     }
     const dealii::Mapping<3> &
     reference_mapping() const
@@ -251,7 +266,7 @@ namespace flexmbd
     const dealii::TrilinosWrappers::SparseMatrix &
     mass() const
     {
-      return mass_matrix;
+      return mass_model.consistent();
     }
     /** A deal.II copy of the mass matrix, for the serial reductions (one rank only; made on
      *  the first call). */
@@ -263,124 +278,62 @@ namespace flexmbd
     /** true for every DoF that does not belong to @p body (the bodies are disconnected). */
     std::vector<bool>
     dofs_outside(material_id body) const;
-    /** Whether any joint is enforced by Nitsche's method. */
-    bool
-    has_nitsche_joints() const;
     /** The tangent of the last evaluate() that assembled one, over all DoFs. */
     const dealii::TrilinosWrappers::SparseMatrix &
     last_tangent() const
     {
-      return tangent_matrix;
+      return system_tangent.matrix();
     }
     const LinearSolver &
     linear_solver() const
     {
-      return solver;
+      return system_tangent.linear_solver();
     }
     /** Seconds spent assembling and factorizing/solving, since setup. */
     double assembly_seconds = 0.0;
     double solver_seconds   = 0.0;
 
   private:
-    struct PrescribedMotion
-    {
-      std::vector<unsigned int>            dofs; ///< owned by this rank
-      std::vector<unsigned int>            components;
-      std::vector<dealii::Point<3>>        points;
-      std::shared_ptr<dealii::Function<3>> value;
-      std::shared_ptr<const Amplitude>     amplitude;
-      boundary_id                          face;
-      std::array<bool, 3>                  mask;
-    };
-    struct DeadLoad
-    {
-      FieldVector                      unit_vector; ///< the load at A = 1
-      std::shared_ptr<const Amplitude> amplitude;
-    };
-    struct PendingLoad
-    {
-      bool                             is_traction;
-      unsigned int                     id;
-      Tensor<1, 3>                     vector;
-      std::shared_ptr<const Amplitude> amplitude;
-    };
-
-    void
-    assemble_mass();
-    /** Add the dead loads, joints, face moments and drivers at (t, u); with
-     *  @p tangent_factor != 0 their tangents too, times that factor. */
     /** forces.damping += alpha_R M v (nothing without alpha_R or a velocity). */
     void
     add_mass_damping(const FieldVector &v, SystemForces &forces) const;
-    /** @p u must have its ghosts (ghosted()). */
+    /** Add the dead loads and the couplings' forces at (t, u) (@p u with its ghosts); with
+     *  @p tangent_factor != 0 the couplings' tangents too, times that factor. */
     void
     add_loads_and_couplings(double             t,
                             const FieldVector &u,
                             SystemForces      &forces,
                             double             tangent_factor);
-    /** Largest eigenvalue of M_L^-1 A over the free DoFs (A symmetric), by 40 Lanczos
-     *  steps. */
-    double
-    largest_eigenvalue(const std::function<void(FieldVector &, const FieldVector &)> &A) const;
+    /** The sparsity of the cells and couplings: the mass and tangent matrices sized for it,
+     *  the mass assembled, the ghosted scratch on the current partitioner. */
     void
-    assemble_loads();
+    build_matrices();
+    /** The ghosted copy of @p v_owned for the cells (an empty one stays empty). */
+    const FieldVector &
+    ghosted_velocity(const FieldVector &v_owned) const;
 
-    const dealii::Triangulation<3>         &triangulation;
-    std::vector<Body>                       body_list;
-    std::map<material_id, const Material *> materials;
-    Formulation                             formulation;
-    std::unique_ptr<KinematicsKernel>       kinematics;
-    Damping                                 damping;
-    dealii::FESystem<3>                     fe;
-    dealii::MappingQ1<3>                    mapping;
-    dealii::QGauss<3>                       quadrature;
-    dealii::QGauss<2>                       face_quadrature;
-    dealii::DoFHandler<3>                   dofs;
-    MPI_Comm                                mpi_communicator;
-    dealii::IndexSet                        owned_dofs, relevant_dofs; ///< relevant: of own cells
-    /** Owned DoFs with the ghosts every field needs: relevant DoFs and coupling DoFs. */
-    std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;
-    /** Per local index (owned, then ghosts) of the partitioner: prescribed? */
-    std::vector<bool>                      prescribed;
-    std::vector<unsigned int>              prescribed_owned;   ///< local indices, owned ones
-    dealii::TrilinosWrappers::SparseMatrix mass_matrix;        ///< consistent mass
-    dealii::TrilinosWrappers::SparseMatrix tangent_matrix;     ///< c_M M + c_C C + c_K K
-    dealii::TrilinosWrappers::SparseMatrix constrained_matrix; ///< the same, prescribed rows/
-                                                               ///< columns by the identity
-    mutable FieldVector                   ghost_u, ghost_v;    ///< ghosted copies (scratch)
-    mutable std::unique_ptr<SerialMatrix> mass_copy;           ///< serial_mass()
-    LinearSolver                          solver;
-    bool                                  tangent_assembled  = false;
-    bool                                  tangent_factorized = false;
-    TangentCoefficients                   factorized_coefficients;
-    std::vector<PrescribedMotion>         motions;
-    std::vector<PendingLoad>              pending_loads;
-    std::vector<DeadLoad>                 loads;
-    std::vector<std::shared_ptr<const RevoluteJoint>>  joints;
-    std::vector<std::shared_ptr<const FaceMoment>>     face_moments;
-    std::vector<std::shared_ptr<const RotationDriver>> drivers;
-    std::vector<std::vector<unsigned int>>             coupled_dofs; ///< extra sparsity blocks
-    FieldVector current_displacement; ///< for the Eulerian mapping (UL)
-    FieldVector lumped;               ///< HRZ lumped mass (theory Eq. 25), mass scaling in
-    std::vector<dealii::Vector<double>>    cell_lumped;            ///< per (local) cell, unscaled
-    std::vector<double>                    cell_frequency_squared; ///< omega_e^2, unscaled
-    std::vector<double>                    cell_mass_scale;        ///< mass-scaling factors
-    std::unique_ptr<InternalForceOperator> explicit_forces;
+    const dealii::Triangulation<3>              &triangulation;
+    std::vector<Body>                            body_list;
+    std::map<material_id, const Material *>      materials;
+    Formulation                                  formulation;
+    std::unique_ptr<KinematicsKernel>            kinematics;
+    Damping                                      damping;
+    dealii::FESystem<3>                          fe;
+    dealii::MappingQ1<3>                         mapping;
+    dealii::QGauss<3>                            quadrature;
+    dealii::QGauss<2>                            face_quadrature;
+    MPI_Comm                                     mpi_communicator;
+    DofLayout                                    layout;
+    SolidMass                                    mass_model;
+    DeadLoads                                    dead_loads;
+    CellAssembly                                 cells;
+    ConstrainedTangent                           system_tangent;
+    StableIncrementEstimate                      stable_increment;
+    std::vector<std::shared_ptr<const Coupling>> couplings;
+    mutable FieldVector                          ghost_u, ghost_v; ///< ghosted copies (scratch)
+    std::unique_ptr<InternalForceOperator>       explicit_forces;
     /** The implicit schemes' residual-only evaluations (no bulk viscosity), when enabled. */
     std::unique_ptr<InternalForceOperator> residual_forces;
     FieldVector                            no_bulk_viscosity, zero_velocity; ///< scratch
-    /** Rebuild the lumped vector from the cells' lumped masses and scale factors. */
-    void
-    assemble_lumped_mass();
-
-    void
-    build_sparsity();
-    /** The partitioner with the current couplings' DoFs as ghosts, and the prescribed flags
-     *  over its ghosts. */
-    void
-    build_partitioner();
-    /** Add a dense block over @p coupled to the sparsity (joints, face loads). */
-    void
-    add_coupling(const std::vector<unsigned int> &coupled);
   };
 } // namespace flexmbd

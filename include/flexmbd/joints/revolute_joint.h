@@ -4,6 +4,7 @@
 
 #include <flexmbd/base/field_vector.h>
 #include <flexmbd/joints/attachment.h>
+#include <flexmbd/joints/coupling.h>
 #include <flexmbd/joints/face_stress_resultant.h>
 
 #include <map>
@@ -25,7 +26,7 @@ namespace flexmbd
    * functionals are linear, so Pi is quadratic: a constant symmetric Hessian over the DoFs
    * of both faces, exact under any large rotation.
    */
-  class RevoluteJoint
+  class RevoluteJoint : public Coupling
   {
   public:
     enum class Type
@@ -65,7 +66,34 @@ namespace flexmbd
     }
     /** The DoFs the joint couples (for the sparsity pattern). */
     std::vector<unsigned int>
-    dofs() const;
+    dofs() const override;
+
+    // Coupling: its force is internal (a stored potential), its tangent constant, and its
+    // penalty bounds the explicit increment.
+    /** internal += dPi/du (independent of @p t). */
+    void
+    add_force(double             t,
+              const FieldVector &u,
+              FieldVector       &internal,
+              FieldVector       &external) const override;
+    /** energy(u). */
+    double
+    stored_energy(const FieldVector &u) const override;
+    /** add_tangent(u, c, A) (independent of @p t). */
+    void
+    add_tangent(double                                  t,
+                const FieldVector                      &u,
+                double                                  c,
+                dealii::TrilinosWrappers::SparseMatrix &A) const override;
+    /** true: the penalty Hessian is constant, and Nitsche's is with a linear face stress. */
+    bool
+    has_constant_tangent() const override;
+    /** true: the penalty is a stiffness between the faces. */
+    bool
+    bounds_stable_increment() const override;
+    /** Nitsche's method: its multiplier comes from the face stress, not a stable penalty. */
+    std::string
+    explicit_integration_obstacle() const override;
 
     /** |g_t|: the translational violation (length). */
     double

@@ -4,6 +4,7 @@
 
 #include <flexmbd/base/field_vector.h>
 #include <flexmbd/joints/attachment.h>
+#include <flexmbd/joints/coupling.h>
 #include <flexmbd/loads/amplitude.h>
 
 #include <memory>
@@ -18,24 +19,28 @@ namespace flexmbd
    * and the load stiffness is -M d2theta/du2 (Eq. 23). It follows the face as it turns; its
    * work W = int M dtheta is part of W_ext.
    */
-  class FaceMoment
+  class FaceMoment : public Coupling
   {
   public:
     FaceMoment(std::shared_ptr<const Attachment> face,
                double                            moment,
                std::shared_ptr<const Amplitude>  amplitude);
 
-    /** f += M A(t) dtheta/du. */
-    void
-    add_force(double t, const FieldVector &u, FieldVector &f) const;
     /** A += c d(-f)/du = -c M A(t) d2theta/du2. */
     void
     add_tangent(double                                  t,
                 const FieldVector                      &u,
                 double                                  c,
-                dealii::TrilinosWrappers::SparseMatrix &A) const;
+                dealii::TrilinosWrappers::SparseMatrix &A) const override;
     std::vector<unsigned int>
-    dofs() const;
+    dofs() const override;
+
+    /** external += M A(t) dtheta/du (a load: it stores no energy). */
+    void
+    add_force(double             t,
+              const FieldVector &u,
+              FieldVector       &internal,
+              FieldVector       &external) const override;
 
   private:
     std::shared_ptr<const Attachment> face;

@@ -4,6 +4,7 @@
 
 #include <flexmbd/base/field_vector.h>
 #include <flexmbd/joints/attachment.h>
+#include <flexmbd/joints/coupling.h>
 #include <flexmbd/loads/amplitude.h>
 
 #include <memory>
@@ -22,7 +23,7 @@ namespace flexmbd
    * M_r is the driving (reaction) moment on body a. It is applied as a u- and t-dependent
    * load, f = M_r dtheta/du, so its work int M_r dtheta is part of W_ext.
    */
-  class RotationDriver
+  class RotationDriver : public Coupling
   {
   public:
     /** @p b null: relative to the ground. */
@@ -36,16 +37,24 @@ namespace flexmbd
     /** The driving moment M_r on body a at (t, u) (force length). */
     double
     moment(double t, const FieldVector &u) const;
-    void
-    add_force(double t, const FieldVector &u, FieldVector &f) const;
     /** A += c d(-f)/du. */
     void
     add_tangent(double                                  t,
                 const FieldVector                      &u,
                 double                                  c,
-                dealii::TrilinosWrappers::SparseMatrix &A) const;
+                dealii::TrilinosWrappers::SparseMatrix &A) const override;
     std::vector<unsigned int>
-    dofs() const;
+    dofs() const override;
+
+    /** external += M_r dtheta_rel/du (a load: it stores no energy). */
+    void
+    add_force(double             t,
+              const FieldVector &u,
+              FieldVector       &internal,
+              FieldVector       &external) const override;
+    /** true: its rotational penalty is a stiffness. */
+    bool
+    bounds_stable_increment() const override;
     const std::string &
     name() const
     {

@@ -102,6 +102,21 @@ namespace flexmbd
     describe() const;
 
   private:
+    /** The tangent's coefficients (c_M, c_C, c_K) of an increment @p dt (static: K only). */
+    TangentCoefficients
+    tangent_coefficients(double dt) const;
+    /** Whether the factorized tangent serves for @p coefficients (the same to round-off). */
+    bool
+    keeps_tangent(const TangentCoefficients &coefficients) const;
+    /** Take the converged (u, v, a) at @p t_new as the state, with the energy account over
+     *  the increment (trapezoidal rule, theory Eq. 20) and the forces for the next one. */
+    void
+    accept(State              &state,
+           double              t_new,
+           const FieldVector  &u,
+           const FieldVector  &v,
+           const FieldVector  &a,
+           const SystemForces &forces);
     double
     kinetic_energy(const FieldVector &v) const;
 

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <flexmbd/base/field_vector.h>
+#include <flexmbd/body/dof_layout.h>
+#include <flexmbd/solvers/linear_solver.h>
+#include <flexmbd/time_integration/second_order_system.h>
+
+namespace flexmbd
+{
+  /**
+   * The tangent c_M M + c_C C + c_K K of the implicit schemes and the linear solves with it.
+   * The matrix that is factorized is a copy with the prescribed rows and columns replaced by
+   * the identity (scaled like the diagonal), so that the free DoFs see a symmetric system; a
+   * solve lifts the prescribed part of the correction to the right-hand side. It keeps which
+   * coefficients the factorization belongs to, factorizes on the first solve after an
+   * assembly, and tells when a constant tangent can be kept.
+   */
+  class ConstrainedTangent
+  {
+  public:
+    /** The linear solver of @p parameters. */
+    explicit ConstrainedTangent(const LinearSolver::Parameters &parameters);
+
+    /** Size both matrices for @p sparsity, over the owned DoFs of @p layout; forgets any
+     *  assembled tangent. */
+    void
+    reinit(const DofLayout &layout, const dealii::DynamicSparsityPattern &sparsity);
+
+    /** The tangent that the cells, couplings and mass are added to, over all DoFs. */
+    dealii::TrilinosWrappers::SparseMatrix &
+    matrix()
+    {
+      return tangent_matrix;
+    }
+    const dealii::TrilinosWrappers::SparseMatrix &
+    matrix() const
+    {
+      return tangent_matrix;
+    }
+
+    /** Whether a tangent was assembled with exactly the @p coefficients. */
+    bool
+    holds(const TangentCoefficients &coefficients) const;
+
+    /** After matrix() has been assembled with @p coefficients: form the constrained copy (the
+     *  prescribed rows and columns of @p layout by the identity, each rank its own rows);
+     *  the factorization is made on the next solve. Collective. */
+    void
+    constrain(const DofLayout &layout, const TangentCoefficients &coefficients);
+
+    /** Solve K x = b for the free DoFs with x's prescribed entries given (kept): the
+     *  prescribed correction is lifted, b_free - K_free,prescribed x_prescribed. */
+    void
+    solve(const DofLayout &layout, FieldVector &x, const FieldVector &b);
+
+    /** Whether a tangent has been assembled since reinit(). */
+    bool
+    is_assembled() const
+    {
+      return assembled;
+    }
+    LinearSolver &
+    linear_solver()
+    {
+      return solver;
+    }
+    const LinearSolver &
+    linear_solver() const
+    {
+      return solver;
+    }
+
+  private:
+    dealii::TrilinosWrappers::SparseMatrix tangent_matrix;     ///< c_M M + c_C C + c_K K
+    dealii::TrilinosWrappers::SparseMatrix constrained_matrix; ///< prescribed by the identity
+    LinearSolver                           solver;
+    bool                                   assembled  = false;
+    bool                                   factorized = false;
+    TangentCoefficients                    coefficients_assembled;
+  };
+} // namespace flexmbd
