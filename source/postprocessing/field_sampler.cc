@@ -27,18 +27,17 @@ namespace flexmbd
       }
     // Evaluated on one rank: the lowest whose own cell holds the point (a point on the
     // boundary between two ranks' cells is found by both).
-    const MPI_Comm     comm      = model.communicator();
-    const unsigned int rank      = Utilities::MPI::this_mpi_process(comm);
-    const bool         mine      = found.first != model.dof_handler().end() &&
-                        found.first->is_locally_owned();
+    const MPI_Comm     comm = model.communicator();
+    const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
+    const bool mine = found.first != model.dof_handler().end() && found.first->is_locally_owned();
     const unsigned int n_ranks   = Utilities::MPI::n_mpi_processes(comm);
     const unsigned int evaluator = Utilities::MPI::min(mine ? rank : n_ranks, comm);
     std::ostringstream p;
     p << X;
     check_input(evaluator < n_ranks, what + ": point (" + p.str() + ") is not inside any body");
-    body_id  = Utilities::MPI::broadcast(comm, mine ? found.first->material_id() : 0, evaluator);
-    owner    = evaluator;
-    is_here  = evaluator == rank;
+    body_id     = Utilities::MPI::broadcast(comm, mine ? found.first->material_id() : 0, evaluator);
+    owner       = evaluator;
+    is_here     = evaluator == rank;
     distributed = n_ranks > 1;
     if (!is_here)
       return;

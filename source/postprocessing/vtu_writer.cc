@@ -78,12 +78,12 @@ namespace flexmbd
       : model(model)
       , directory(output_directory)
       , base(base_name)
-      , rank(is_root_process(model.communicator()) ? 0 :
-                                                      Utilities::MPI::this_mpi_process(
-                                                          model.communicator()))
-      , n_ranks(is_distributed(model.communicator()) ?
-                    Utilities::MPI::n_mpi_processes(model.communicator()) :
-                    1)
+      , rank(is_root_process(model.communicator())
+                 ? 0
+                 : Utilities::MPI::this_mpi_process(model.communicator()))
+      , n_ranks(is_distributed(model.communicator())
+                    ? Utilities::MPI::n_mpi_processes(model.communicator())
+                    : 1)
   {
     if (rank == 0)
       std::filesystem::create_directories(directory + "/" + base);
@@ -131,7 +131,7 @@ namespace flexmbd
 
     // Each file is written whole and renamed into place, and a frame enters the PVD record
     // only once its files are complete: solution.pvd never lists a partial file.
-    const std::size_t index = record.size();
+    const std::size_t index       = record.size();
     const auto        write_whole = [](const std::string &file, const auto &write) {
       {
         std::ofstream out(file + ".tmp");

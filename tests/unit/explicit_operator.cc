@@ -61,7 +61,7 @@ main(int argc, char **argv)
           tria, {{"BLOCK", 1, material}}, degree, Formulation::total_lagrangian, {}, {});
       model.setup();
       const FieldVector &m      = model.lumped_mass();
-      double                x_mass = 0.0;
+      double             x_mass = 0.0;
       for (unsigned int i = 0; i < m.size(); ++i)
         x_mass += m[i];
       test::check_close(
@@ -149,10 +149,10 @@ main(int argc, char **argv)
     SolidModel model(tria, {{"BAR", 1, material}}, 2, Formulation::total_lagrangian, {}, {});
     model.setup();
     model.setup_explicit({0.0, 0.0});
-    const FieldVector     u(model.n_dofs());
+    const FieldVector        u(model.n_dofs());
     const FrequencyEstimate  estimate = model.estimate_frequencies(0.0, u, true);
     const auto              &K        = model.last_tangent();
-    const FieldVector    &m        = model.lumped_mass();
+    const FieldVector       &m        = model.lumped_mass();
     const unsigned int       n        = model.n_dofs();
     LAPACKFullMatrix<double> A(n, n);
     for (unsigned int i = 0; i < n; ++i)

@@ -64,7 +64,7 @@ main(int argc, char **argv)
           SolidModel model(tria, {{"BLOCK", 1, material}}, degree, formulation, {}, {});
           model.setup();
           const unsigned int n = model.n_dofs();
-          FieldVector     u(n), v(n), w(n);
+          FieldVector        u(n), v(n), w(n);
           VectorTools::interpolate(model.dof_handler(), test::LargeMotion(), u);
           std::mt19937                           random(7);
           std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -77,8 +77,8 @@ main(int argc, char **argv)
           FieldVector Kw(n);
           model.last_tangent().vmult(Kw, w);
 
-          const double   h = 1e-5 * u.linfty_norm();
-          FieldVector u_plus(u), u_minus(u);
+          const double h = 1e-5 * u.linfty_norm();
+          FieldVector  u_plus(u), u_minus(u);
           u_plus.add(h, w);
           u_minus.add(-h, w);
           model.evaluate(0.0, u_plus, v, f_plus, nullptr);

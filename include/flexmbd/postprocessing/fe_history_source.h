@@ -58,7 +58,7 @@ namespace flexmbd
     Tensor<1, 3>
     probe_value(const Probe &p, const FieldVector &field) const;
 
-    const SolidModel &model;
+    const SolidModel                                  &model;
     std::vector<Probe>                                 probes;
     std::vector<StressStation>                         stations;
     std::vector<std::shared_ptr<const RevoluteJoint>>  joints;

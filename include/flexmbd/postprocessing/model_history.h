@@ -32,7 +32,8 @@ namespace flexmbd
    * The standard history.csv of every time-dependent analysis, FE or multibody: time, the
    * energies, per probe u and v, a chord deflection per probe with a chord, the displacement
    * in its rotating frame per probe with a frame, per station von Mises, per joint angle
-   * (unwrapped), gap, tilt, reaction force and tilt moment, per driver its moment. Each column is registered once here, from a HistorySource.
+   * (unwrapped), gap, tilt, reaction force and tilt moment, per driver its moment. Each column is
+   * registered once here, from a HistorySource.
    */
   class ModelHistory
   {
