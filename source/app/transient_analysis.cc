@@ -137,6 +137,13 @@ namespace flexmbd
                 file + ": Time integration: automatic increments need 0 < Minimum increment <= "
                        "Time step size <= Maximum increment");
     parse_explicit();
+    if (explicit_scheme)
+      for (const auto &joint : model.components().joints)
+        check_input(!joint.nitsche,
+                    file + ": Joint " + joint.name +
+                        "/Enforcement: Nitsche's method is for the implicit schemes (its "
+                        "multiplier comes from the face stress, not from a stable penalty); the "
+                        "explicit central differences need Penalty");
     model.add_couplings();
     state = model.initial_state();
     build_outputs();

@@ -4,6 +4,7 @@
 
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/joints/attachment.h>
+#include <flexmbd/joints/owned_faces.h>
 
 #include <array>
 #include <cmath>
@@ -40,21 +41,18 @@ namespace flexmbd
     Tensor<1, 3>                 first_moment, normal_sum;
     double                       cell_volume = 0;
     std::set<types::material_id> bodies;
-    for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == face)
-            {
-              fe_face.reinit(cell, f);
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
-                {
-                  face_area += fe_face.JxW(q);
-                  first_moment += fe_face.JxW(q) * fe_face.quadrature_point(q);
-                  normal_sum += fe_face.JxW(q) * fe_face.normal_vector(q);
-                }
-              cell_volume += cell->measure();
-              bodies.insert(cell->material_id());
-            }
+    for (const auto &[cell, f] : owned_faces_on(dofs, face))
+      {
+        fe_face.reinit(cell, f);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            face_area += fe_face.JxW(q);
+            first_moment += fe_face.JxW(q) * fe_face.quadrature_point(q);
+            normal_sum += fe_face.JxW(q) * fe_face.normal_vector(q);
+          }
+        cell_volume += cell->measure();
+        bodies.insert(cell->material_id());
+      }
     {
       std::array<double, 8> sums = {face_area,
                                     first_moment[0],
@@ -101,33 +99,30 @@ namespace flexmbd
     // Pass 2: second moments and the DoF weights.
     const double                   w = 1.0 / face_area;
     std::map<unsigned int, Weight> by_dof;
-    for (const auto &cell : dofs.active_cell_iterators())
-      for (const unsigned int f : cell->face_indices())
-        if (cell->is_locally_owned() && cell->face(f)->at_boundary() &&
-            cell->face(f)->boundary_id() == face)
+    for (const auto &[cell, f] : owned_faces_on(dofs, face))
+      {
+        fe_face.reinit(cell, f);
+        cell->get_dof_indices(indices);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
           {
-            fe_face.reinit(cell, f);
-            cell->get_dof_indices(indices);
-            for (unsigned int q = 0; q < quadrature.size(); ++q)
+            const Tensor<1, 3> r    = fe_face.quadrature_point(q) - centroid;
+            const double       zeta = r * e, eta = r * e_h, wJxW = w * fe_face.JxW(q);
+            I_zeta += wJxW * zeta * zeta;
+            I_eta += wJxW * eta * eta;
+            for (unsigned int i = 0; i < indices.size(); ++i)
               {
-                const Tensor<1, 3> r    = fe_face.quadrature_point(q) - centroid;
-                const double       zeta = r * e, eta = r * e_h, wJxW = w * fe_face.JxW(q);
-                I_zeta += wJxW * zeta * zeta;
-                I_eta += wJxW * eta * eta;
-                for (unsigned int i = 0; i < indices.size(); ++i)
-                  {
-                    const double N = fe_face.shape_value(i, q);
-                    if (N == 0.0)
-                      continue;
-                    Weight &wt   = by_dof[indices[i]];
-                    wt.dof       = indices[i];
-                    wt.component = fe.system_to_component_index(i).first;
-                    wt.translation += wJxW * N;
-                    wt.axial += wJxW * zeta * N;
-                    wt.inplane += wJxW * eta * N;
-                  }
+                const double N = fe_face.shape_value(i, q);
+                if (N == 0.0)
+                  continue;
+                Weight &wt   = by_dof[indices[i]];
+                wt.dof       = indices[i];
+                wt.component = fe.system_to_component_index(i).first;
+                wt.translation += wJxW * N;
+                wt.axial += wJxW * zeta * N;
+                wt.inplane += wJxW * eta * N;
               }
           }
+      }
     if (Utilities::MPI::n_mpi_processes(comm) > 1)
       {
         I_zeta = Utilities::MPI::sum(I_zeta, comm);
@@ -240,5 +235,20 @@ namespace flexmbd
             ((y * y - x * x) / r4) * (outer_product(e_h, e_perp) + outer_product(e_perp, e_h));
       }
     return (x * e_perp - y * e_h) / r2;
+  }
+
+  void
+  Attachment::add_angle_hessian(const FieldVector                      &u,
+                                const double                            factor,
+                                dealii::TrilinosWrappers::SparseMatrix &A) const
+  {
+    Tensor<2, 3> hessian;
+    angle_gradient(u, &hessian);
+    for (const auto &wi : dof_weights)
+      if (A.in_local_range(wi.dof))
+        for (const auto &wj : dof_weights)
+          A.add(wi.dof,
+                wj.dof,
+                factor * hessian[wi.component][wj.component] * wi.inplane * wj.inplane);
   }
 } // namespace flexmbd

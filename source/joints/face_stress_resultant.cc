@@ -3,6 +3,7 @@
 
 #include <flexmbd/base/root_process.h>
 #include <flexmbd/joints/face_stress_resultant.h>
+#include <flexmbd/joints/owned_faces.h>
 
 #include <array>
 #include <set>
@@ -36,58 +37,55 @@ namespace flexmbd
                         update_gradients | update_quadrature_points | update_JxW_values);
     std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
     const Tensor<1, 3>                   e = axis / axis.norm();
-    for (const auto &cell : dofs.active_cell_iterators())
-      for (const unsigned int f : cell->face_indices())
-        if (cell->is_locally_owned() && cell->face(f)->at_boundary() &&
-            cell->face(f)->boundary_id() == face)
+    for (const auto &[cell, f] : owned_faces_on(dofs, face))
+      {
+        // The force resultant from the stress averaged through the cell layer on the face,
+        // int_G P N dA ~ (1/h) int_cell P N dV (h = cell volume / face area): at the face
+        // itself the small shear stresses of a bent bar are poor. The first moment is taken
+        // at the face, where the bending stresses that make it are accurate.
+        fe_face.reinit(cell, f);
+        cell->get_dof_indices(indices);
+        for (unsigned int q = 0; q < face_quadrature.size(); ++q)
           {
-            // The force resultant from the stress averaged through the cell layer on the face,
-            // int_G P N dA ~ (1/h) int_cell P N dV (h = cell volume / face area): at the face
-            // itself the small shear stresses of a bent bar are poor. The first moment is taken
-            // at the face, where the bending stresses that make it are accurate.
-            fe_face.reinit(cell, f);
-            cell->get_dof_indices(indices);
-            for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+            Point p;
+            p.material  = &material(cell->material_id());
+            p.normal    = fe_face.normal_vector(q) * fe_face.JxW(q);
+            p.zeta      = (fe_face.quadrature_point(q) - reference_point) * e;
+            p.for_force = false;
+            for (unsigned int i = 0; i < indices.size(); ++i)
               {
-                Point p;
-                p.material  = &material(cell->material_id());
-                p.normal    = fe_face.normal_vector(q) * fe_face.JxW(q);
-                p.zeta      = (fe_face.quadrature_point(q) - reference_point) * e;
-                p.for_force = false;
-                for (unsigned int i = 0; i < indices.size(); ++i)
-                  {
-                    p.dofs.push_back(indices[i]);
-                    p.components.push_back(fe.system_to_component_index(i).first);
-                    p.gradients.push_back(fe_face.shape_grad(i, q));
-                  }
-                points.push_back(std::move(p));
+                p.dofs.push_back(indices[i]);
+                p.components.push_back(fe.system_to_component_index(i).first);
+                p.gradients.push_back(fe_face.shape_grad(i, q));
               }
-            double       face_area = 0;
-            Tensor<1, 3> n;
-            for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-              {
-                face_area += fe_face.JxW(q);
-                n += fe_face.JxW(q) * fe_face.normal_vector(q);
-              }
-            n /= n.norm();
-            const double h = cell->measure() / face_area;
-            fe_cell.reinit(cell);
-            cell->get_dof_indices(indices);
-            for (unsigned int q = 0; q < cell_quadrature.size(); ++q)
-              {
-                Point p;
-                p.material = &material(cell->material_id());
-                p.normal   = n * (fe_cell.JxW(q) / h);
-                p.zeta     = 0.0; // force only
-                for (unsigned int i = 0; i < indices.size(); ++i)
-                  {
-                    p.dofs.push_back(indices[i]);
-                    p.components.push_back(fe.system_to_component_index(i).first);
-                    p.gradients.push_back(fe_cell.shape_grad(i, q));
-                  }
-                points.push_back(std::move(p));
-              }
+            points.push_back(std::move(p));
           }
+        double       face_area = 0;
+        Tensor<1, 3> n;
+        for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+          {
+            face_area += fe_face.JxW(q);
+            n += fe_face.JxW(q) * fe_face.normal_vector(q);
+          }
+        n /= n.norm();
+        const double h = cell->measure() / face_area;
+        fe_cell.reinit(cell);
+        cell->get_dof_indices(indices);
+        for (unsigned int q = 0; q < cell_quadrature.size(); ++q)
+          {
+            Point p;
+            p.material = &material(cell->material_id());
+            p.normal   = n * (fe_cell.JxW(q) / h);
+            p.zeta     = 0.0; // force only
+            for (unsigned int i = 0; i < indices.size(); ++i)
+              {
+                p.dofs.push_back(indices[i]);
+                p.components.push_back(fe.system_to_component_index(i).first);
+                p.gradients.push_back(fe_cell.shape_grad(i, q));
+              }
+            points.push_back(std::move(p));
+          }
+      }
     std::set<unsigned int> all;
     for (const auto &p : points)
       all.insert(p.dofs.begin(), p.dofs.end());

@@ -30,14 +30,7 @@ namespace flexmbd
     const double M = moment * amplitude->value(t);
     if (M == 0.0)
       return;
-    Tensor<2, 3> hessian;
-    face->angle_gradient(u, &hessian);
-    for (const auto &wi : face->weights())
-      if (A.in_local_range(wi.dof))
-        for (const auto &wj : face->weights())
-          A.add(wi.dof,
-                wj.dof,
-                -c * M * hessian[wi.component][wj.component] * wi.inplane * wj.inplane);
+    face->add_angle_hessian(u, -c * M, A);
   }
 
   std::vector<unsigned int>

@@ -78,15 +78,7 @@ namespace flexmbd
       {
         if (!face)
           continue;
-        Tensor<2, 3> hessian;
-        face->angle_gradient(u, &hessian);
-        for (const auto &wi : face->weights())
-          if (A.in_local_range(wi.dof))
-            for (const auto &wj : face->weights())
-              A.add(wi.dof,
-                    wj.dof,
-                    c * kappa_theta * e * sign * hessian[wi.component][wj.component] * wi.inplane *
-                        wj.inplane);
+        face->add_angle_hessian(u, c * kappa_theta * e * sign, A);
       }
   }
 

@@ -113,7 +113,7 @@ cases += [
                                               '--set', 'Time integration/End time=2e-4'], 3,
      ['three_bar_wave.prm', 'energy balance is lost', 'unstable']),
     ('explicit with a Nitsche joint', wave, coarse + ['--set', 'Joint B/Enforcement=Nitsche'], 2,
-     ['three_bar_wave.prm', 'Joint B', 'Nitsche', 'Penalty']),
+     ['three_bar_wave.prm', 'Joint B/Enforcement', 'Nitsche', 'Penalty']),
     # Craig-Bampton reduction.
     ('reduction with more modes than DoFs', reduction, ['--set', 'Reduction/Number of normal modes=100000'], 2,
      ['bar_reduction.prm', 'Reduction/Number of normal modes', '100000']),
@@ -338,7 +338,7 @@ cases += [
 # Errors that only the solve finds (Newton, dt_crit, the eigen solver of a reduction, an
 # unstable increment); every other case must be caught by --dry-run as well.
 NEEDS_SOLVE = {'diverging Newton', 'explicit fixed increment above dt_crit', 'explicit at 1.5 dt_crit',
-               'explicit with a Nitsche joint', 'reduction with more modes than DoFs',
+               'reduction with more modes than DoFs',
                'multibody: more modes than DoFs', 'checkpoint of another model', 'restart without a checkpoint',
                'restart of a frequency analysis', 'multibody: a redundant driver'}
 

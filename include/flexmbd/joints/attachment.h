@@ -4,6 +4,7 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <flexmbd/base/field_vector.h>
 
@@ -81,6 +82,15 @@ namespace flexmbd
      */
     Tensor<1, 3>
     angle_gradient(const FieldVector &u, Tensor<2, 3> *hessian = nullptr) const;
+    /**
+     * A += factor x (second derivative of angle() by the face's DoFs), on the rows this rank
+     * owns: the part of a moment's tangent (on the angle) that comes from the angle's
+     * curvature.
+     */
+    void
+    add_angle_hessian(const FieldVector                      &u,
+                      double                                  factor,
+                      dealii::TrilinosWrappers::SparseMatrix &A) const;
 
     const std::string &
     name() const
