@@ -141,9 +141,9 @@ namespace flexmbd
       for (const auto &joint : model.components().joints)
         check_input(!joint.nitsche,
                     file + ": Joint " + joint.name +
-                        "/Enforcement: Nitsche's method is for the implicit schemes (its "
-                        "multiplier comes from the face stress, not from a stable penalty); the "
-                        "explicit central differences need Penalty");
+                        "/Enforcement: Nitsche is for the implicit schemes (its multiplier "
+                        "comes from the face stress, not from a stable penalty); with Central "
+                        "difference use Enforcement = Penalty");
     model.add_couplings();
     state = model.initial_state();
     build_outputs();
