@@ -52,12 +52,6 @@ namespace flexmbd
       }
     } // namespace
 
-    bool
-    enabled()
-    {
-      return FLEXMBD_TEST_HOOKS;
-    }
-
     double
     non_finite_at_time()
     {
@@ -66,12 +60,6 @@ namespace flexmbd
         return hook ? std::strtod(hook, nullptr) : std::numeric_limits<double>::infinity();
       }();
       return at;
-    }
-
-    unsigned int
-    signal_at_increment()
-    {
-      return signal_hook().increment;
     }
 
     void

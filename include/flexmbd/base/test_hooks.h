@@ -19,10 +19,6 @@ namespace flexmbd
    */
   namespace test_hooks
   {
-    /** Whether this build has the hooks (FLEXMBD_TEST_HOOKS=ON). */
-    bool
-    enabled();
-
     /**
      * FLEXMBD_TEST_NON_FINITE_AT_TIME = t: the simulated time (s) at or after which the first
      * candidate state is made not finite (`poison_for_test`); +infinity when unset or compiled
@@ -32,17 +28,10 @@ namespace flexmbd
     non_finite_at_time();
 
     /**
-     * FLEXMBD_TEST_SIGNAL_AT_INCREMENT = N, N:INT or N:TWICE: the increment N after which the
-     * process sends itself SIGTERM (N:INT: SIGINT; N:TWICE: the signal twice at once, which ends
-     * the process); 0 when unset or compiled out.
-     */
-    unsigned int
-    signal_at_increment();
-
-    /**
-     * Raises the signal of FLEXMBD_TEST_SIGNAL_AT_INCREMENT (once or twice) if @p increment,
-     * the number of increments accepted so far, is its N: the tests interrupt a run at a known
-     * increment through the real signal path.
+     * FLEXMBD_TEST_SIGNAL_AT_INCREMENT = N, N:INT or N:TWICE: after the N-th accepted increment
+     * (@p increment == N) the process sends itself SIGTERM (N:INT: SIGINT; N:TWICE: the signal
+     * twice at once, which ends the process), so the tests interrupt a run at a known increment
+     * through the real signal path. Nothing when unset or compiled out.
      */
     void
     raise_signal_after_increment(unsigned int increment);
