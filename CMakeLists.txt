@@ -12,7 +12,23 @@ endif()
 # The library: one source per class, mirrored by include/flexmbd/<module>/.
 file(GLOB_RECURSE FLEXMBD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM FLEXMBD_SOURCES ${CMAKE_SOURCE_DIR}/source/app/main.cc)
+# The explicit force sweep's SIMD kernels (source/body/force_sweep_*.cc): one file per x86-64
+# instruction set, each compiled with its own flags and called only where the processor has it
+# (the choice is made at run time, so the binary of a login node runs on any compute node).
+# The baseline (SSE2) file needs no flag; elsewhere than x86-64 only it is built.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set(FLEXMBD_X86_KERNELS 1)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/source/body/force_sweep_avx2.cc PROPERTIES
+                              COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=fast")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/source/body/force_sweep_avx512.cc PROPERTIES
+                              COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=fast")
+else()
+  set(FLEXMBD_X86_KERNELS 0)
+  list(REMOVE_ITEM FLEXMBD_SOURCES ${CMAKE_SOURCE_DIR}/source/body/force_sweep_avx2.cc
+       ${CMAKE_SOURCE_DIR}/source/body/force_sweep_avx512.cc)
+endif()
 add_library(flexmbd_lib STATIC ${FLEXMBD_SOURCES})
+target_compile_definitions(flexmbd_lib PRIVATE FLEXMBD_X86_KERNELS=${FLEXMBD_X86_KERNELS})
 target_include_directories(flexmbd_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 # No absolute paths in the library's flags: ccache then hits across clone folders.
 target_compile_definitions(flexmbd_lib PUBLIC FLEXMBD_VERSION="${PROJECT_VERSION}")

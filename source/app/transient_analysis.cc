@@ -101,6 +101,15 @@ namespace flexmbd
                       Patterns::Double(0),
                       "b2 of the bulk-viscosity pressure (Abaqus/Explicit's default 1.2); acts "
                       "in compression only.");
+    prm.declare_entry("Force kernel",
+                      "Automatic",
+                      Patterns::Selection("Automatic|Scalar|SSE2|AVX2|AVX-512"),
+                      "The code of the internal-force sweep. Automatic: the widest SIMD path the "
+                      "processor running the program has (AVX-512, AVX2 or SSE2: 8, 4 or 2 cells "
+                      "at once), chosen at run time; Scalar: deal.II's MatrixFree one cell at a "
+                      "time (the reference). All give the same forces to round-off. "
+                      "Geometrically linear models always run Scalar. run_info.json names the "
+                      "path that ran (explicit_force_kernel).");
     prm.declare_entry("Mass scaling target increment",
                       "0",
                       Patterns::Double(0),
@@ -163,6 +172,15 @@ namespace flexmbd
     explicit_settings.stepper.fixed            = input.get(s + "Increment") == "Fixed";
     explicit_settings.stepper.fixed_increment  = time.time_step_size;
     explicit_settings.stepper.refresh_interval = input.get_integer(s + "Refresh interval");
+    try
+      {
+        explicit_settings.force_kernel = resolve_force_kernel(
+            parse_choice(force_kernel_path_names, input.get(s + "Force kernel")));
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(input.file() + ": " + s + "Force kernel: " + e.what());
+      }
     check_input(explicit_settings.integrator.safety_factor > 0.0,
                 input.file() + ": Explicit/Safety factor must be > 0 (got " +
                     input.get(s + "Safety factor") + ")");
@@ -412,7 +430,7 @@ namespace flexmbd
     SolidModel       &solid = model.solid();
     try
       {
-        solid.setup_explicit(explicit_settings.bulk);
+        solid.setup_explicit(explicit_settings.bulk, explicit_settings.force_kernel);
       }
     catch (const InputError &e)
       {
@@ -433,7 +451,9 @@ namespace flexmbd
     integrator.initialize(state);
     info.set("integrator", integrator.describe());
     info.set("linear_solver", "none");
+    info.set("explicit_force_kernel", force_kernel_description(solid.explicit_force_kernel()));
     out << "  integrator  " << integrator.describe() << '\n';
+    out << "  force kernel " << force_kernel_description(solid.explicit_force_kernel()) << '\n';
     if (integrator.frequencies().couplings >= 0.99 * integrator.frequencies().element)
       out << "  note: the joint penalties set the stable increment (their own omega is the "
              "largest); their penalty factor scales dt_crit as 1/sqrt(gamma) — about 3 keeps "

@@ -186,7 +186,8 @@ namespace flexmbd
       const Formulation                                     formulation,
       const std::map<types::material_id, const Material *> &materials,
       const double                                          stiffness_damping,
-      const BulkViscosity                                   bulk_viscosity)
+      const BulkViscosity                                   bulk_viscosity,
+      const ForceKernelPath                                 kernel_path)
       : degree(degree)
       // The reference-configuration kernel: TL for TL and UL (same forces), linear for linear.
       , kernel(KinematicsKernel::create(formulation == Formulation::geometrically_linear
@@ -232,6 +233,14 @@ namespace flexmbd
             shortest = std::min(shortest, cell->line(l)->diameter());
           p.length[lane] = shortest / degree;
         }
+
+    path = resolve_force_kernel(kernel_path);
+    if (path != ForceKernelPath::scalar &&
+        (linear_kinematics || !VectorizedForceKernel::takes(materials) || degree > 2))
+      path = ForceKernelPath::scalar;
+    if (path != ForceKernelPath::scalar)
+      vectorized = std::make_unique<VectorizedForceKernel>(
+          mapping, dofs, degree, materials, *sweep.u.get_partitioner(), path, beta_R, bulk.linear);
   }
 
   double
@@ -241,8 +250,9 @@ namespace flexmbd
                                FieldVector       &damping,
                                FieldVector       &bulk_viscosity) const
   {
-    const double energy =
-        degree == 1 ? apply_degree<1>(u, v, bulk.quadratic) : apply_degree<2>(u, v, bulk.quadratic);
+    const double energy = vectorized    ? apply_vectorized(u, v, bulk.quadratic)
+                          : degree == 1 ? apply_degree<1>(u, v, bulk.quadratic)
+                                        : apply_degree<2>(u, v, bulk.quadratic);
     copy_out(sweep.elastic, elastic);
     copy_out(sweep.damping, damping);
     copy_out(sweep.bulk_viscosity, bulk_viscosity);
@@ -254,7 +264,7 @@ namespace flexmbd
   {
     if (to.locally_owned_size() != from.locally_owned_size() || to.size() != from.size())
       to.reinit(from.get_partitioner());
-    to.copy_locally_owned_data_from(from);
+    std::copy(from.begin(), from.begin() + from.locally_owned_size(), to.begin());
   }
 
   void
@@ -262,7 +272,9 @@ namespace flexmbd
                                               const FieldVector &v,
                                               FieldVector       &out) const
   {
-    if (degree == 1)
+    if (vectorized)
+      apply_vectorized(u, v, 0.0);
+    else if (degree == 1)
       apply_degree<1>(u, v, 0.0);
     else
       apply_degree<2>(u, v, 0.0);
@@ -275,19 +287,30 @@ namespace flexmbd
   {
     // The sweep reads and writes vectors of MatrixFree's own layout (its ghosts are the DoFs
     // of the owned cells): the caller's owned values are copied in, the ghosts exchanged.
-    FieldVector &u = sweep.u, &v = sweep.v;
-    u.copy_locally_owned_data_from(u_in);
+    // Plain copies and fills: deal.II's threaded vector operations cost more in task
+    // overhead than they save on a few thousand entries per step.
+    FieldVector       &u = sweep.u, &v = sweep.v;
+    const unsigned int n = u.locally_owned_size();
+    std::copy(u_in.begin(), u_in.begin() + n, u.begin());
     if (v_in.size() == u_in.size())
-      v.copy_locally_owned_data_from(v_in);
+      std::copy(v_in.begin(), v_in.begin() + n, v.begin());
     else
-      v = 0.0;
+      std::fill(v.begin(), v.begin() + n, 0.0);
     {
       CommunicationClock::Scope exchange;
       u.update_ghost_values();
       v.update_ghost_values();
     }
-    for (FieldVector *f : {&sweep.elastic, &sweep.damping, &sweep.bulk_viscosity})
-      *f = 0.0;
+    zero_with_ghosts(sweep.elastic);
+    zero_with_ghosts(sweep.damping);
+    zero_with_ghosts(sweep.bulk_viscosity);
+  }
+
+  void
+  InternalForceOperator::zero_with_ghosts(FieldVector &f) const
+  {
+    const unsigned int n = f.locally_owned_size() + f.get_partitioner()->n_ghost_indices();
+    std::fill(f.begin(), f.begin() + n, 0.0);
   }
 
   double
@@ -327,6 +350,61 @@ namespace flexmbd
     return reduced[0];
   }
 
+  void
+  InternalForceOperator::in_parts(const unsigned int n_items, const PartWork &work) const
+  {
+    // Each thread sweeps a contiguous range of cells into its own force vectors, which are
+    // summed afterwards. (MatrixFree's own task parallelism is off in Debian's deal.II 9.4,
+    // built with oneTBB; private vectors need no coloring and cost one sum per step.)
+    const unsigned int       n_parts = thread_forces.size() + 1;
+    Threads::TaskGroup<void> tasks;
+    for (unsigned int k = 1; k < n_parts; ++k)
+      {
+        ThreadForces &f = thread_forces[k - 1];
+        for (FieldVector *w : {&f.elastic, &f.damping, &f.bulk_viscosity})
+          {
+            if (w->size() != sweep.u.size())
+              matrix_free.initialize_dof_vector(*w);
+            zero_with_ghosts(*w);
+          }
+        tasks += Threads::new_task([&, k]() {
+          work({k * n_items / n_parts, (k + 1) * n_items / n_parts},
+               f.elastic,
+               f.damping,
+               f.bulk_viscosity);
+        });
+      }
+    work({0, n_items / n_parts}, sweep.elastic, sweep.damping, sweep.bulk_viscosity);
+    tasks.join_all();
+  }
+
+  double
+  InternalForceOperator::apply_vectorized(const FieldVector &u_in,
+                                          const FieldVector &v_in,
+                                          const double       b2) const
+  {
+    load_sweep_state(u_in, v_in);
+    std::vector<double> batch_energy(vectorized->n_batches(), 0.0);
+    std::atomic<bool>   inverted{false};
+    in_parts(vectorized->n_batches(),
+             [&](const std::pair<unsigned int, unsigned int> &range,
+                 FieldVector                                 &elastic,
+                 FieldVector                                 &damping,
+                 FieldVector                                 &bulk_viscosity) {
+               ForceSweepOutput out{sweep.u.begin(),
+                                    sweep.v.begin(),
+                                    elastic.begin(),
+                                    damping.begin(),
+                                    bulk_viscosity.begin(),
+                                    batch_energy.data(),
+                                    false};
+               vectorized->sweep(range.first, range.second, b2, out);
+               if (out.inverted)
+                 inverted = true;
+             });
+    return finish_sweep(batch_energy, inverted);
+  }
+
   template <int fe_degree>
   double
   InternalForceOperator::apply_degree(const FieldVector &u_in,
@@ -345,15 +423,12 @@ namespace flexmbd
     std::atomic<bool>   inverted{false};
     const PointRates    rates{beta_R, bulk.linear, b2, with_damping, with_bulk, &inverted};
 
-    // Each thread sweeps a contiguous range of cell batches into its own force vectors, which
-    // are summed afterwards. (MatrixFree's own task parallelism is off in Debian's deal.II 9.4,
-    // built with oneTBB; private vectors need no coloring and cost one sum per step.)
-    const auto worker = [&](const MatrixFree<3, double>                 &data,
-                            const std::pair<unsigned int, unsigned int> &range,
+    const auto worker = [&](const std::pair<unsigned int, unsigned int> &range,
                             FieldVector                                 &f_elastic,
                             FieldVector                                 &damping,
                             FieldVector                                 &bulk_viscosity) {
-      Eval phi_u(data), phi_v(data), phi_d(data), phi_b(data);
+      const MatrixFree<3, double> &data = matrix_free;
+      Eval                         phi_u(data), phi_v(data), phi_d(data), phi_b(data);
       for (unsigned int batch = range.first; batch < range.second; ++batch)
         {
           phi_u.reinit(batch);
@@ -415,29 +490,7 @@ namespace flexmbd
             }
         }
     };
-    const unsigned int       n_batches = matrix_free.n_cell_batches();
-    const unsigned int       n_parts   = thread_forces.size() + 1;
-    Threads::TaskGroup<void> tasks;
-    for (unsigned int k = 1; k < n_parts; ++k)
-      {
-        ThreadForces &f = thread_forces[k - 1];
-        for (FieldVector *w : {&f.elastic, &f.damping, &f.bulk_viscosity})
-          {
-            if (w->size() != u.size())
-              matrix_free.initialize_dof_vector(*w);
-            *w = 0.0;
-          }
-        tasks += Threads::new_task([&, k]() {
-          worker(matrix_free,
-                 {k * n_batches / n_parts, (k + 1) * n_batches / n_parts},
-                 f.elastic,
-                 f.damping,
-                 f.bulk_viscosity);
-        });
-      }
-    worker(
-        matrix_free, {0, n_batches / n_parts}, sweep.elastic, sweep.damping, sweep.bulk_viscosity);
-    tasks.join_all();
+    in_parts(matrix_free.n_cell_batches(), worker);
     return finish_sweep(batch_energy, inverted);
   }
 

@@ -397,7 +397,8 @@ namespace flexmbd
   }
 
   void
-  SolidModel::setup_explicit(const InternalForceOperator::BulkViscosity &bulk_viscosity)
+  SolidModel::setup_explicit(const InternalForceOperator::BulkViscosity &bulk_viscosity,
+                             const ForceKernelPath                       kernel)
   {
     for (const auto &coupling : couplings)
       {
@@ -410,8 +411,16 @@ namespace flexmbd
                                                               formulation,
                                                               materials,
                                                               damping.stiffness_coefficient,
-                                                              bulk_viscosity);
+                                                              bulk_viscosity,
+                                                              kernel);
     stable_increment.compute_element_frequencies(fe, mapping, quadrature, materials);
+  }
+
+  ForceKernelPath
+  SolidModel::explicit_force_kernel() const
+  {
+    Assert(explicit_forces, ExcMessage("setup_explicit() first"));
+    return explicit_forces->kernel_path();
   }
 
   double

@@ -85,6 +85,7 @@ namespace flexmbd
     struct ExplicitSettings
     {
       InternalForceOperator::BulkViscosity bulk;
+      ForceKernelPath                      force_kernel        = ForceKernelPath::automatic;
       double                               mass_scaling_target = 0.0;
       ExplicitIntegrator::Parameters       integrator;
       ExplicitStepper::Parameters          stepper;

@@ -6,9 +6,12 @@
 #include <deal.II/matrix_free/matrix_free.h>
 
 #include <flexmbd/base/field_vector.h>
+#include <flexmbd/body/force_kernel_path.h>
+#include <flexmbd/body/vectorized_force_kernel.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
 #include <flexmbd/materials/material.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <vector>
@@ -25,6 +28,11 @@ namespace flexmbd
    * Everything is evaluated over the reference configuration with the total Lagrangian
    * kernel: ∫ sigma : grad_x N dv equals ∫ P : Grad_X N dV exactly, so an updated Lagrangian
    * model gets the same forces (its implicit path checks this to 1e-12).
+   *
+   * Two kernels do the cell work (ForceKernelPath): deal.II's FEEvaluation one cell at a time
+   * (scalar), or our own over batches of 2, 4 or 8 cells in SIMD lanes (VectorizedForceKernel,
+   * St. Venant-Kirchhoff and neo-Hooke in the nonlinear formulations). Either way the cells
+   * are split into one contiguous range per thread, each into private force vectors.
    */
   class InternalForceOperator
   {
@@ -42,8 +50,17 @@ namespace flexmbd
                           unsigned int                                                  degree,
                           Formulation                                                   formulation,
                           const std::map<dealii::types::material_id, const Material *> &materials,
-                          double        stiffness_damping,
-                          BulkViscosity bulk_viscosity);
+                          double          stiffness_damping,
+                          BulkViscosity   bulk_viscosity,
+                          ForceKernelPath kernel_path = ForceKernelPath::scalar);
+
+    /** The kernel that runs: the path asked for, or scalar where the vectorized kernel does
+     *  not take the model (geometrically linear, another material). */
+    ForceKernelPath
+    kernel_path() const
+    {
+      return path;
+    }
 
     /**
      * One sweep at displacement @p u and velocity @p v (the half-step velocity in the
@@ -78,6 +95,20 @@ namespace flexmbd
     template <int degree>
     double
     apply_degree(const FieldVector &u, const FieldVector &v, double quadratic_bulk_viscosity) const;
+    /** The same sweep by the vectorized kernel. */
+    double
+    apply_vectorized(const FieldVector &u,
+                     const FieldVector &v,
+                     double             quadratic_bulk_viscosity) const;
+    /** The force vectors one thread's part of a sweep adds into. */
+    using PartWork = std::function<void(std::pair<unsigned int, unsigned int> range,
+                                        FieldVector                          &elastic,
+                                        FieldVector                          &damping,
+                                        FieldVector                          &bulk_viscosity)>;
+    /** @p work on @p n_items items (cells or batches) split into one contiguous range per
+     *  thread: the caller's into the sweep's vectors, the others' into their own, zeroed first. */
+    void
+    in_parts(unsigned int n_items, const PartWork &work) const;
     /** Copy @p u and @p v into the sweep's vectors, exchange their ghosts, zero the forces. */
     void
     load_sweep_state(const FieldVector &u, const FieldVector &v) const;
@@ -86,15 +117,20 @@ namespace flexmbd
      *  @p inverted on any. */
     double
     finish_sweep(const std::vector<double> &batch_energy, bool inverted) const;
+    /** Zero @p f's owned and ghost entries. */
+    void
+    zero_with_ghosts(FieldVector &f) const;
     /** @p to gets @p from's owned values (sized first if it has another size). */
     void
     copy_out(const FieldVector &from, FieldVector &to) const;
 
-    dealii::MatrixFree<3, double>     matrix_free;
-    unsigned int                      degree;
-    std::unique_ptr<KinematicsKernel> kernel;
-    double                            beta_R;
-    BulkViscosity                     bulk;
+    dealii::MatrixFree<3, double>          matrix_free;
+    unsigned int                           degree;
+    ForceKernelPath                        path;
+    std::unique_ptr<VectorizedForceKernel> vectorized; ///< for the vectorized paths
+    std::unique_ptr<KinematicsKernel>      kernel;
+    double                                 beta_R;
+    BulkViscosity                          bulk;
     /** Per cell batch, one lane each: material constants and L_e (shortest edge over the
      *  degree: the node spacing). */
     struct LaneParameters

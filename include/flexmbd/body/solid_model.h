@@ -153,11 +153,16 @@ namespace flexmbd
 
     /**
      * Prepare explicit integration (after the joints and loads): the matrix-free force
-     * sweep with @p bulk_viscosity, and each element's own largest frequency for the
-     * element-by-element stable increment.
+     * sweep with @p bulk_viscosity run by @p kernel (automatic: the widest SIMD path this
+     * processor has), and each element's own largest frequency for the element-by-element
+     * stable increment.
      */
     void
-    setup_explicit(const InternalForceOperator::BulkViscosity &bulk_viscosity);
+    setup_explicit(const InternalForceOperator::BulkViscosity &bulk_viscosity,
+                   ForceKernelPath                             kernel = ForceKernelPath::automatic);
+    /** The kernel the explicit sweep runs (after setup_explicit()). */
+    ForceKernelPath
+    explicit_force_kernel() const;
     /**
      * Evaluate the forces of the implicit schemes' iterations that assemble no tangent
      * (modified Newton with a kept tangent) by the matrix-free sweep of the explicit solver:
