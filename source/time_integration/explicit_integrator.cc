@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace flexmbd
 {
@@ -15,6 +16,19 @@ namespace flexmbd
     /** Increments before the energy guard looks: the very first ones carry the start-up
      *  mismatch of the trapezoidal work against energies that are still near zero. */
     constexpr unsigned int guard_warm_up = 10;
+
+    /** Exchange @p a and @p b by their vectors' storage: std::swap of the struct would copy
+     *  every vector (deal.II's distributed vector has no move assignment), 40 us a step. */
+    void
+    swap_forces(SystemForces &a, SystemForces &b)
+    {
+      a.internal.swap(b.internal);
+      a.damping.swap(b.damping);
+      a.external.swap(b.external);
+      a.bulk_viscosity.swap(b.bulk_viscosity);
+      std::swap(a.strain_energy, b.strain_energy);
+      std::swap(a.joint_energy, b.joint_energy);
+    }
   } // namespace
 
   ExplicitIntegrator::ExplicitIntegrator(const Parameters  &p,
@@ -167,18 +181,25 @@ namespace flexmbd
       const double *b0 = f0.bulk_viscosity.begin(), *b1 = f1.bulk_viscosity.begin();
       const double *vh = v_half.begin(), *un = u_new.begin(), *u0 = state.u.begin();
       double       *an = a_new.begin(), *vn = v_new.begin(), *rn = reactions_new.begin();
+      // The sums in locals, not in the array MPI reduces: kept in registers, in the same
+      // order (the same bits).
+      double external = 0.0, damping = 0.0, viscous = 0.0, kinetic = 0.0;
       for (unsigned int i = 0; i < n; ++i)
         {
           const double net_i = e1[i] - i1[i] - d1[i] - b1[i];
           an[i]              = net_i * mi[i];
           vn[i]              = vh[i] + 0.5 * dt * an[i];
           const double du    = un[i] - u0[i];
-          sums[0] += (e0[i] + e1[i]) * du;
-          sums[1] += (d0[i] + d1[i]) * du;
-          sums[2] += (b0[i] + b1[i]) * du;
-          sums[3] += m[i] * vn[i] * vn[i];
+          external += (e0[i] + e1[i]) * du;
+          damping += (d0[i] + d1[i]) * du;
+          viscous += (b0[i] + b1[i]) * du;
+          kinetic += m[i] * vn[i] * vn[i];
           rn[i] = 0.0;
         }
+      sums[0] = external;
+      sums[1] = damping;
+      sums[2] = viscous;
+      sums[3] = kinetic;
       for (const unsigned int i : prescribed)
         {
           // Prescribed accelerations are not resolved: the reaction is -net force.
@@ -236,7 +257,7 @@ namespace flexmbd
     state.u.swap(u_new);
     state.v.swap(v_new);
     state.a.swap(a_new);
-    std::swap(forces_old, forces_new);
+    swap_forces(forces_old, forces_new);
     reactions_old.swap(reactions_new);
   }
 

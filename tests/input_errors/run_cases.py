@@ -131,6 +131,8 @@ cases += [
      ['Safety factor', '-0.9']),
     ('zero safety factor', wave, coarse + ['--set', 'Explicit/Safety factor=0'], 2,
      ['three_bar_wave.prm', 'Explicit/Safety factor must be > 0']),
+    ('misspelled force kernel', wave, coarse + ['--set', 'Explicit/Force kernel=AVX'], 2,
+     ['three_bar_wave.prm', 'Explicit/Force kernel=AVX', 'does not fit']),
     ('spectral radius out of range', three_bar, coarse + ['--set', 'Time integration/Spectral radius=0.3'], 2,
      ['three_bar.prm', 'Time integration/Spectral radius must lie in [0.5, 1]']),
     ('spectral radius out of range, multibody', three_bar, coarse + ['--set', 'Analysis=Multibody',
@@ -139,6 +141,16 @@ cases += [
     ('unstable Newmark parameters', base, ['--set', 'Time integration/Scheme=Newmark', '--set', 'Time integration/Newmark beta=0.1'], 2,
      ['cantilever_dynamic.prm', 'Time integration/', 'Newmark beta', 'unconditional stability']),
 ]
+
+# A force kernel the processor cannot run (where it cannot): exit 2 naming the entry.
+cpu_flags = set()
+for line in open('/proc/cpuinfo'):
+    if line.startswith('flags'):
+        cpu_flags = set(line.split(':', 1)[1].split())
+        break
+if 'avx512f' not in cpu_flags:
+    cases.append(('force kernel the processor lacks', wave, coarse + ['--set', 'Explicit/Force kernel=AVX-512'], 2,
+                  ['three_bar_wave.prm', 'Explicit/Force kernel', 'needs a processor with AVX-512F']))
 
 # Multibody: the driven pendulum as a reduced body; a reduced-model file of it with only its
 # hinge face as interface (reduced here first), a corrupt one and a missing one.
