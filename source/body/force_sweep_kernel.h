@@ -181,7 +181,7 @@ private:
   }
 
   /** cof F = det(F) F^-T. */
-  static void
+  __attribute__((always_inline)) static inline void
   cofactor(const V (&F)[3][3], V (&c)[3][3])
   {
     c[0][0] = F[1][1] * F[2][2] - F[1][2] * F[2][1];
@@ -196,7 +196,7 @@ private:
   }
 
   /** C = A B. */
-  static void
+  __attribute__((always_inline)) static inline void
   multiply(const V (&A)[3][3], const V (&B)[3][3], V (&C)[3][3])
   {
     for (int i = 0; i < 3; ++i)
@@ -205,7 +205,7 @@ private:
   }
 
   /** The symmetric part of F^T Grad v: the rate of Green-Lagrange strain (theory Eq. 15). */
-  static void
+  __attribute__((always_inline)) static inline void
   strain_rate(const V (&F)[3][3], const V (&H_dot)[3][3], V (&E_dot)[3][3])
   {
     V G[3][3];
@@ -219,7 +219,7 @@ private:
 
   /** St. Venant-Kirchhoff: S = lambda tr(E) I + 2 mu E with E = (H + H^T + H^T H)/2 (free of
    *  cancellation at small strain), P = F S; damping P_d = F beta_R C:E_dot. */
-  static void
+  __attribute__((always_inline)) static inline void
   st_venant_kirchhoff(const V (&H)[3][3],
                       const V (&F)[3][3],
                       const V (&H_dot)[3][3],
@@ -333,7 +333,7 @@ private:
   /** Abaqus/Explicit's bulk viscosity (theory Eq. 26): q = rho L_e rate (b1 c_d - b2^2 L_e
    *  min(0, rate)), rate = tr(F_dot F^-1) = cof F : Grad v / J, P_b = q cof F. Returns
    *  whether a lane inverted. */
-  static bool
+  __attribute__((always_inline)) static inline bool
   bulk_viscosity(const V (&F)[3][3],
                  const V (&H_dot)[3][3],
                  const Lanes   &m,
