@@ -325,6 +325,7 @@ namespace flexmbd
   {
     // The model evaluates its couplings in the order they are added: the joints, the face
     // moments, then the drivers (which add_joint builds with their joints).
+    stiffness_copy.reset(); // a kept reference stiffness lacks them
     for (const auto &joint : parts.joints)
       add_joint(joint);
     for (const auto &load : parts.loads)
@@ -558,13 +559,16 @@ namespace flexmbd
     // The tangent at the initial prescribed values (zero stress): the elements, with or
     // without the joints' and drivers' penalty Hessians.
     // A serial copy for the reductions, which run on one rank.
+    if (stiffness_copy && stiffness_copy_with_couplings == with_couplings)
+      return stiffness_copy->matrix();
     FieldVector u;
     solid_model->initialize_vector(u);
     solid_model->set_prescribed_values(0.0, u);
     SystemForces        forces;
     TangentCoefficients stiffness_only{0.0, 0.0, 1.0, with_couplings};
     solid_model->evaluate(0.0, u, FieldVector(), forces, &stiffness_only);
-    stiffness_copy = std::make_unique<SerialMatrix>(solid_model->last_tangent());
+    stiffness_copy                = std::make_unique<SerialMatrix>(solid_model->last_tangent());
+    stiffness_copy_with_couplings = with_couplings;
     return stiffness_copy->matrix();
   }
 

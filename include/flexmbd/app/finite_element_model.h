@@ -47,7 +47,8 @@ namespace flexmbd
     print_summary(std::ostream &out) const;
 
     /** K of the model linearized at t = 0, over all DoFs, with or without the couplings: a
-     *  serial copy, for the reductions (one rank). */
+     *  serial copy, for the reductions (one rank). Formed on the first call and kept for the
+     *  next ones that ask for the same (every reduced body of a multibody model). */
     const dealii::SparseMatrix<double> &
     reference_stiffness(bool with_couplings);
 
@@ -192,8 +193,9 @@ namespace flexmbd
     std::vector<std::pair<std::string, material_id>>        bodies;
     std::unique_ptr<SolidModel>                             solid_model;
     std::unique_ptr<SerialMatrix>                           stiffness_copy;
-    std::vector<std::shared_ptr<const RevoluteJoint>>       fe_joints;
-    std::vector<std::shared_ptr<const RotationDriver>>      fe_drivers;
+    bool stiffness_copy_with_couplings = false; ///< what stiffness_copy holds
+    std::vector<std::shared_ptr<const RevoluteJoint>>  fe_joints;
+    std::vector<std::shared_ptr<const RotationDriver>> fe_drivers;
     /** Faces claimed by joints, with the joint and its axis (a face may serve several joints
      *  only if they agree on the axis). */
     std::map<unsigned int, std::pair<std::string, Tensor<1, 3>>> joint_faces;
