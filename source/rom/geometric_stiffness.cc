@@ -147,7 +147,10 @@ namespace flexmbd
             if (!excluded[d] && rigid.Mr[j][d] != 0.0)
               orthogonality[j].emplace_back(d, rigid.Mr[j][d] / largest);
         }
-      const SaddlePointSolver     solver(K, orthogonality, excluded);
+      // The other bodies' DoFs are left out of the factorization: the cases' responses are
+      // unique (no degenerate pair to turn), and differ by round-off only.
+      const SaddlePointSolver solver(
+          K, orthogonality, excluded, SaddlePointSolver::Pattern::free_dofs);
       const Vector<double>        zero(6);
       std::vector<Vector<double>> u;
       for (auto &f : loads)

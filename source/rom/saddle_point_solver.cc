@@ -10,22 +10,31 @@ namespace flexmbd
 
   SaddlePointSolver::SaddlePointSolver(const SparseMatrix<double>   &A,
                                        const std::vector<SparseRow> &constraints,
-                                       const std::vector<bool>      &excluded)
+                                       const std::vector<bool>      &excluded,
+                                       const Pattern                 structure)
       : n(A.m())
       , n_constraints(constraints.size())
       , excluded(excluded)
   {
     const unsigned int     N = n + n_constraints;
     DynamicSparsityPattern dsp(N, N);
+    const bool             whole = structure == Pattern::whole;
     for (unsigned int i = 0; i < n; ++i)
-      for (auto e = A.begin(i); e != A.end(i); ++e)
-        dsp.add(i, e->column());
+      if (whole || !excluded[i])
+        {
+          for (auto e = A.begin(i); e != A.end(i); ++e)
+            if (whole || !excluded[e->column()])
+              dsp.add(i, e->column());
+        }
+      else
+        dsp.add(i, i);
     for (unsigned int k = 0; k < n_constraints; ++k)
       for (const auto &[dof, w] : constraints[k])
-        {
-          dsp.add(n + k, dof);
-          dsp.add(dof, n + k);
-        }
+        if (whole || !excluded[dof])
+          {
+            dsp.add(n + k, dof);
+            dsp.add(dof, n + k);
+          }
     pattern.copy_from(dsp);
     matrix.reinit(pattern);
     double scale = 0.0;

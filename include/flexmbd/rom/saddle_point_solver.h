@@ -22,9 +22,21 @@ namespace flexmbd
   class SaddlePointSolver
   {
   public:
+    /** The structure that is factorized. */
+    enum class Pattern
+    {
+      /** A's whole pattern, the excluded rows' and columns' zeros too. */
+      whole,
+      /** The entries between DoFs that are not excluded (and the excluded diagonal): the same
+       *  system, and for a body of a multibody model, whose other bodies are excluded, a
+       *  factorization and solves that cost about a third (three bodies). */
+      free_dofs
+    };
+
     SaddlePointSolver(const dealii::SparseMatrix<double> &A,
                       const std::vector<SparseRow>       &constraints,
-                      const std::vector<bool>            &excluded);
+                      const std::vector<bool>            &excluded,
+                      Pattern                             pattern = Pattern::whole);
 
     /** x (size n) and, if given, mu (one per constraint) for right-hand sides f and g. */
     void
