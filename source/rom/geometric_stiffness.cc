@@ -164,7 +164,10 @@ namespace flexmbd
     }
 
     /** K_g,k over @p basis: the stresses sigma_k = C_0 : sym(grad u_k) of the cases against
-     *  the basis fields' gradients, int sigma_k : (grad t_a^T grad t_b) dV over the body. */
+     *  the basis fields' gradients, int sigma_k : (grad t_a^T grad t_b) dV over the body.
+     *  Per cell, one matrix product per case: K_g,k += Z_k G^T, the rows of G the basis'
+     *  gradients at the quadrature points (9 n_q entries), those of Z_k the same times
+     *  JxW sigma_k. */
     std::vector<FullMatrix<double>>
     projected_geometric_stiffness(const SolidModel                  &solid,
                                   const types::material_id           body,
@@ -182,42 +185,40 @@ namespace flexmbd
       const SymmetricTensor<4, 3>            C0  = solid.material(body).linear_elasticity_tensor();
       std::vector<std::vector<Tensor<2, 3>>> grad_t(m, std::vector<Tensor<2, 3>>(n_q));
       std::vector<Tensor<2, 3>>              grad_u(n_q);
-      std::vector<std::vector<SymmetricTensor<2, 3>>> sigma(
-          n_cases, std::vector<SymmetricTensor<2, 3>>(n_q));
-      std::vector<Tensor<2, 3>> Z(m);
+      FullMatrix<double>                     G(m, 9 * n_q), Z(m, 9 * n_q);
       for (const auto &cell : solid.dof_handler().active_cell_iterators())
         {
           if (cell->material_id() != body)
             continue;
           fe_values.reinit(cell);
           for (unsigned int a = 0; a < m; ++a)
-            fe_values[displacement].get_function_gradients(basis[a], grad_t[a]);
+            {
+              fe_values[displacement].get_function_gradients(basis[a], grad_t[a]);
+              for (unsigned int q = 0; q < n_q; ++q)
+                grad_t[a][q].unroll(&G(a, 9 * q), &G(a, 9 * q) + 9);
+            }
           for (unsigned int k = 0; k < n_cases; ++k)
             {
               fe_values[displacement].get_function_gradients(u[k], grad_u);
               for (unsigned int q = 0; q < n_q; ++q)
-                sigma[k][q] = C0 * symmetrize(grad_u[q]);
-            }
-          for (unsigned int q = 0; q < n_q; ++q)
-            {
-              const double JxW = fe_values.JxW(q);
-              for (unsigned int k = 0; k < n_cases; ++k)
                 {
                   // (grad t)_mi = d t_m / d x_i; the entry is sum_m (grad t_a sigma grad
-                  // t_b^T)_mm.
-                  const Tensor<2, 3> s(sigma[k][q]);
+                  // t_b^T)_mm, the sum over m and j of (grad t_a sigma)_mj (grad t_b)_mj.
+                  const Tensor<2, 3> s(fe_values.JxW(q) * (C0 * symmetrize(grad_u[q])));
                   for (unsigned int a = 0; a < m; ++a)
-                    Z[a] = grad_t[a][q] * s;
-                  for (unsigned int a = 0; a < m; ++a)
-                    for (unsigned int b = 0; b <= a; ++b)
-                      K_g[k](a, b) += JxW * scalar_product(Z[a], grad_t[b][q]);
+                    {
+                      const Tensor<2, 3> Za = grad_t[a][q] * s;
+                      Za.unroll(&Z(a, 9 * q), &Z(a, 9 * q) + 9);
+                    }
                 }
+              Z.mTmult(K_g[k], G, true);
             }
         }
+      // Symmetric up to round-off: made exactly so.
       for (auto &Kk : K_g)
         for (unsigned int a = 0; a < m; ++a)
           for (unsigned int b = 0; b < a; ++b)
-            Kk(b, a) = Kk(a, b);
+            Kk(a, b) = Kk(b, a) = 0.5 * (Kk(a, b) + Kk(b, a));
       return K_g;
     }
   } // namespace
