@@ -357,8 +357,11 @@ namespace flexmbd
       model.solid().setup_residual_sweep();
     ImplicitIntegrator integrator(ip, newton.solver, model.solid(), out);
     info.set("integrator", integrator.describe());
-    info.set("linear_solver", LinearSolver::name(model.linear_solver_parameters().solver.type));
+    const LinearSolver &solver = model.solid().linear_solver();
+    info.set("linear_solver", LinearSolver::name(solver.type()));
+    info.set("linear_solver_choice", solver.is_automatic() ? "automatic" : "set");
     out << "  integrator  " << integrator.describe() << '\n';
+    out << "  linear solver  " << solver.describe() << '\n';
     if (integrator.is_static())
       state.v = 0.0;
     integrator.initialize(state);

@@ -21,6 +21,7 @@ namespace flexmbd
     const IndexSet &owned = layout.owned_dofs();
     tangent_matrix.reinit(owned, owned, sparsity, layout.communicator());
     constrained_matrix.reinit(owned, owned, sparsity, layout.communicator());
+    solver.choose(constrained_matrix);
     assembled  = false;
     factorized = false;
   }

@@ -10,7 +10,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <iomanip>
 #include <map>
+#include <sstream>
 
 #include <Amesos.h>
 #include <Amesos_BaseSolver.h>
@@ -27,7 +30,8 @@ namespace flexmbd
   namespace
   {
     using Type = LinearSolver::Type;
-    constexpr NamedChoices<Type, 5> type_names{{{Type::klu, "KLU"},
+    constexpr NamedChoices<Type, 6> type_names{{{Type::automatic, "Automatic"},
+                                                {Type::klu, "KLU"},
                                                 {Type::mumps, "MUMPS"},
                                                 {Type::umfpack, "UMFPACK"},
                                                 {Type::cg_amg, "CG+AMG"},
@@ -46,9 +50,42 @@ namespace flexmbd
     return parse_choice(type_names, name);
   }
 
+  LinearSolver::Type
+  LinearSolver::automatic_choice(const double rows)
+  {
+    return rows >= automatic_mumps_rows ? Type::mumps : Type::klu;
+  }
+
   LinearSolver::LinearSolver(const Parameters &parameters)
       : parameters(parameters)
+      , chosen(parameters.type)
   {
+  }
+
+  void
+  LinearSolver::choose(const dealii::TrilinosWrappers::SparseMatrix &A)
+  {
+    if (!is_automatic())
+      return;
+    chosen_rows     = A.m();
+    chosen_nonzeros = A.n_nonzero_elements();
+    chosen_ranks    = dealii::Utilities::MPI::n_mpi_processes(A.get_mpi_communicator());
+    const Type type = automatic_choice(chosen_rows);
+    if (type != chosen)
+      mapped_matrix = nullptr; // set up again for the new solver
+    chosen = type;
+  }
+
+  std::string
+  LinearSolver::describe() const
+  {
+    if (!is_automatic())
+      return name(chosen);
+    std::ostringstream text;
+    text << name(Type::automatic) << ": " << name(chosen) << " (" << std::llround(chosen_rows)
+         << " rows, " << std::setprecision(3) << chosen_nonzeros / 1e6 << " M stored entries, "
+         << chosen_ranks << " MPI rank" << (chosen_ranks == 1 ? "" : "s") << ")";
+    return text.str();
   }
 
   // Out of line: the Trilinos types are complete here only.
@@ -61,7 +98,7 @@ namespace flexmbd
   bool
   LinearSolver::is_iterative() const
   {
-    return parameters.type == Type::cg_amg || parameters.type == Type::gmres_amg;
+    return chosen == Type::cg_amg || chosen == Type::gmres_amg;
   }
 
   void
@@ -91,8 +128,8 @@ namespace flexmbd
       }
     catch (const std::exception &)
       {
-        throw SolverError("Linear solver: the tangent could not be factorized (" +
-                          name(parameters.type) + ": singular?)");
+        throw SolverError("Linear solver: the tangent could not be factorized (" + name(chosen) +
+                          ": singular?)");
       }
   }
 
@@ -120,12 +157,14 @@ namespace flexmbd
   void
   LinearSolver::factorize_matrix(const dealii::TrilinosWrappers::SparseMatrix &A)
   {
+    if (chosen == Type::automatic)
+      choose(A);
     matrix = &A;
     ++factorization_count;
     if (mapped_matrix != &A.trilinos_matrix() ||
         mapped_entries != static_cast<long long>(A.n_nonzero_elements()))
       set_up_pattern(A);
-    if (parameters.type == Type::umfpack)
+    if (chosen == Type::umfpack)
       {
         check_input(A.local_size() == A.m(),
                     "UMFPACK runs on one MPI rank; with several use MUMPS, KLU or CG+AMG");
@@ -145,9 +184,8 @@ namespace flexmbd
     if (!direct)
       {
         Amesos factory;
-        direct.reset(
-            factory.Create(parameters.type == Type::klu ? "Amesos_Klu" : "Amesos_Mumps", *problem));
-        AssertThrow(direct, dealii::ExcMessage("Amesos lacks " + name(parameters.type)));
+        direct.reset(factory.Create(chosen == Type::klu ? "Amesos_Klu" : "Amesos_Mumps", *problem));
+        AssertThrow(direct, dealii::ExcMessage("Amesos lacks " + name(chosen)));
         // MUMPS's analysis would otherwise permute columns by the values (ICNTL(6) = 7, a
         // maximum transversal). Without it the analysis is structural, like KLU's, and is
         // kept for the pattern; the mass term keeps the tangent's diagonal strong, and the
@@ -161,13 +199,13 @@ namespace flexmbd
     if (!symbolic_done)
       {
         if (direct->SymbolicFactorization() != 0)
-          throw SolverError("Linear solver: the analysis of the tangent failed (" +
-                            name(parameters.type) + ")");
+          throw SolverError("Linear solver: the analysis of the tangent failed (" + name(chosen) +
+                            ")");
         symbolic_done = true;
       }
     if (direct->NumericFactorization() != 0)
-      throw SolverError("Linear solver: the tangent could not be factorized (" +
-                        name(parameters.type) + ": singular?)");
+      throw SolverError("Linear solver: the tangent could not be factorized (" + name(chosen) +
+                        ": singular?)");
     if (auto *mumps = dynamic_cast<Amesos_Mumps *>(direct.get()))
       {
         // INFOG(29): entries in the factors; negative: millions.
@@ -254,7 +292,7 @@ namespace flexmbd
   {
     iterations         = 0;
     const auto n_owned = b.locally_owned_size();
-    if (parameters.type == Type::umfpack)
+    if (chosen == Type::umfpack)
       {
         dealii::Vector<double> serial(b.begin(), b.begin() + n_owned);
         umfpack.solve(serial);
@@ -268,7 +306,7 @@ namespace flexmbd
         std::copy(b.begin(), b.begin() + n_owned, trilinos_b->Values());
         if (direct->Solve() != 0)
           throw SolverError("Linear solver: the solve with the factorized tangent failed (" +
-                            name(parameters.type) + ")");
+                            name(chosen) + ")");
         std::copy(trilinos_x->Values(), trilinos_x->Values() + n_owned, x.begin());
       }
   }
@@ -281,7 +319,7 @@ namespace flexmbd
     x = 0.0;
     try
       {
-        if (parameters.type == Type::cg_amg)
+        if (chosen == Type::cg_amg)
           {
             dealii::SolverCG<FieldVector> cg(control);
             cg.solve(*matrix, x, b, *amg);
@@ -296,7 +334,7 @@ namespace flexmbd
       }
     catch (const dealii::SolverControl::NoConvergence &e)
       {
-        throw SolverError("Linear solver: " + name(parameters.type) + " did not converge in " +
+        throw SolverError("Linear solver: " + name(chosen) + " did not converge in " +
                           std::to_string(e.last_step) + " iterations (residual " +
                           std::to_string(e.last_residual) +
                           "); allow more iterations or use a direct solver (KLU)");

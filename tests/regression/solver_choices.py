@@ -7,12 +7,17 @@ preconditioner's iteration count stays bounded across the section refinement:
   history's range (1e-8); the residual-only runs form far fewer tangents than they iterate;
 - CG+AMG with the six rigid-body modes on 1 x 1 and 2 x 2 elements across (5,265 and 14,625
   DoFs), two increments: the mean CG iterations per solve stay below the bounds measured
-  with margin (doc/benchmarks.md has the family up to 4 x 4)."""
+  with margin (doc/benchmarks.md has the family up to 4 x 4);
+- Linear solver/Type = Automatic (the default, and prm/three_bar.prm's): KLU on the default
+  mesh (5,265 rows), MUMPS on 2 x 2 across (14,625 rows, two increments), each printed once in
+  the log ("linear solver  Automatic: KLU (5265 rows, ...") and named in run_info.json
+  (linear_solver, linear_solver_choice "automatic"); a type that is set is named with
+  linear_solver_choice "set"."""
 import json
 import os
 
 import numpy as np
-from _harness import run, prm, check_below, finish
+from _harness import run, prm, check, check_below, finish
 
 short = ['Time integration/End time=0.01', 'Output/VTU interval=0',
          'Newton/Residual tolerance=1e-10', 'Newton/Correction tolerance=1e-10',
@@ -26,8 +31,23 @@ def info(name):
     return json.load(open(path))
 
 
-reference = run(prm('three_bar.prm'), 'solvers_full_newton',
-                short + ['Newton/Tangent update=Every iteration'])
+reference, log = run(prm('three_bar.prm'), 'solvers_full_newton',
+                     short + ['Newton/Tangent update=Every iteration'], with_output=True)
+
+
+def check_choice(label, name, log, solver, choice, rows):
+    i = info(name)
+    check(f'{label}: run_info linear_solver {solver}, linear_solver_choice {choice}',
+          i['linear_solver'] == solver and i['linear_solver_choice'] == choice,
+          f'{i["linear_solver"]}, {i["linear_solver_choice"]}, {i["dofs"]} DoFs')
+    lines = [line.strip() for line in log.splitlines() if line.strip().startswith('linear solver')]
+    expected = (f'linear solver  Automatic: {solver} ({rows} rows,' if choice == 'automatic'
+                else f'linear solver  {solver}')
+    check(f'{label}: the log names it once', len(lines) == 1 and lines[0].startswith(expected),
+          '; '.join(lines))
+
+
+check_choice('default mesh, Automatic', 'solvers_full_newton', log, 'KLU', 'automatic', 5265)
 variants = {
     'KLU, modified Newton, matrix-free residuals': ['Newton/Residual evaluation=Matrix-free'],
     'KLU, modified Newton, assembled residuals': ['Newton/Residual evaluation=Assembled'],
@@ -47,6 +67,16 @@ for k, (label, sets) in enumerate(variants.items()):
         i = info(name)
         check_below(f'{label}: tangents formed / Newton iterations',
                     i['factorizations'] / i['newton_iterations'], 0.5)
+
+_, log = run(prm('three_bar.prm'), 'solvers_automatic_2x2',
+             ['Mesh/Elements across=2', 'Time integration/End time=5e-4', 'Output/VTU interval=0'],
+             with_output=True)
+check_choice('2 x 2 across, Automatic', 'solvers_automatic_2x2', log, 'MUMPS', 'automatic',
+             14625)
+_, log = run(prm('three_bar.prm'), 'solvers_klu_set',
+             ['Time integration/End time=5e-4', 'Output/VTU interval=0', 'Linear solver/Type=KLU'],
+             with_output=True)
+check_choice('KLU set', 'solvers_klu_set', log, 'KLU', 'set', 5265)
 
 # AMG iterations across the section (two increments each).
 bounds = {1: 80, 2: 160}

@@ -25,7 +25,8 @@ namespace flexmbd
     explicit ConstrainedTangent(const LinearSolver::Parameters &parameters);
 
     /** Size both matrices for @p sparsity, over the owned DoFs of @p layout; forgets any
-     *  assembled tangent. */
+     *  assembled tangent. The linear solver is chosen for the matrix here
+     *  (LinearSolver::choose). */
     void
     reinit(const DofLayout &layout, const dealii::DynamicSparsityPattern &sparsity);
 

@@ -25,11 +25,12 @@ namespace dealii::TrilinosWrappers
 namespace flexmbd
 {
   /**
-   * Solves with the system tangent: a sparse direct factorization (Trilinos Amesos KLU,
-   * default, or MUMPS; or UMFPACK through deal.II) or a Krylov method (CG for a symmetric
-   * tangent, GMRES otherwise) preconditioned by Trilinos ML smoothed-aggregation AMG with the
-   * six rigid-body modes as its near-null space. factorize() once per tangent, then solve()
-   * as often as needed with the kept factors.
+   * Solves with the system tangent: a sparse direct factorization (Trilinos Amesos KLU or
+   * MUMPS; or UMFPACK through deal.II) or a Krylov method (CG for a symmetric tangent, GMRES
+   * otherwise) preconditioned by Trilinos ML smoothed-aggregation AMG with the six rigid-body
+   * modes as its near-null space. factorize() once per tangent, then solve() as often as
+   * needed with the kept factors. Type::automatic (the default) picks KLU or MUMPS from the
+   * matrix when its pattern is set up (choose(), automatic_choice()).
    *
    * The matrix is the model's distributed Trilinos matrix (rows owned by the ranks); KLU
    * factorizes it on one rank (Amesos gathers it), MUMPS and the AMG work distributed, UMFPACK
@@ -40,9 +41,11 @@ namespace flexmbd
   class LinearSolver
   {
   public:
-    /** The solver: sparse direct (KLU, MUMPS, UMFPACK) or AMG-preconditioned Krylov. */
+    /** The solver: sparse direct (KLU, MUMPS, UMFPACK) or AMG-preconditioned Krylov, or
+     *  automatic: KLU or MUMPS, whichever automatic_choice() expects to be faster. */
     enum class Type
     {
+      automatic,
       klu,
       mumps,
       umfpack,
@@ -57,9 +60,24 @@ namespace flexmbd
     static Type
     parse_type(const std::string &name);
 
+    /**
+     * The direct solver that Type::automatic takes for a matrix of @p rows rows: MUMPS from
+     * automatic_mumps_rows rows on, KLU below. Measured on the three-bar in Release
+     * (doc/benchmarks.md, "The automatic choice"): at 5265 rows (1 x 1 across) the two tie on
+     * one rank and KLU is 2.6x faster on two (MUMPS's distributed analysis costs more than it
+     * gives); from 14625 rows (2 x 2 across; also 20817 rows of a bar one element thick)
+     * MUMPS is faster on one rank and on two, and 5.5x faster at 47385 rows (4 x 4), KLU's
+     * fill growing with the section. The ranks therefore do not move the threshold (measured
+     * on 1 and 2), nor do the stored entries beyond what the rows say.
+     */
+    static Type
+    automatic_choice(double rows);
+    /** The rows from which automatic_choice() takes MUMPS. */
+    static constexpr double automatic_mumps_rows = 10000;
+
     struct Parameters
     {
-      Type         type                  = Type::klu;
+      Type         type                  = Type::automatic;
       double       relative_tolerance    = 1e-10; ///< Krylov solvers: |r| / |b|
       unsigned int max_iterations        = 5000;  ///< Krylov solvers
       double       aggregation_threshold = 1e-4;  ///< ML's drop tolerance for the aggregation
@@ -72,6 +90,32 @@ namespace flexmbd
     /** Whether this is an iterative (AMG-preconditioned) solver. */
     bool
     is_iterative() const;
+
+    /**
+     * Set the solver up for matrices of @p matrix's size (collective): Type::automatic picks
+     * its solver here (automatic_choice() of the rows), again for each new matrix; the other
+     * types are kept. factorize() calls it if it was not called.
+     */
+    void
+    choose(const dealii::TrilinosWrappers::SparseMatrix &matrix);
+
+    /** The solver that runs: the one chosen for Type::automatic (Type::automatic before
+     *  choose()), else the type asked for. */
+    Type
+    type() const
+    {
+      return chosen;
+    }
+    /** Whether the type was Type::automatic. */
+    bool
+    is_automatic() const
+    {
+      return parameters.type == Type::automatic;
+    }
+    /** What runs, for the log: "KLU", or "Automatic: MUMPS (47385 rows, 3.7 M stored entries,
+     *  1 MPI rank)" with the matrix it was chosen for. */
+    std::string
+    describe() const;
 
     /**
      * The rigid-body modes for the AMG's near-null space: the location of each owned DoF's
@@ -152,7 +196,10 @@ namespace flexmbd
     solve_iteratively(FieldVector &x, const FieldVector &b);
 
     Parameters                                    parameters;
-    const dealii::TrilinosWrappers::SparseMatrix *matrix = nullptr;
+    Type                                          chosen;
+    double                                        chosen_rows = 0, chosen_nonzeros = 0;
+    unsigned int                                  chosen_ranks = 1;
+    const dealii::TrilinosWrappers::SparseMatrix *matrix       = nullptr;
     dealii::SparseDirectUMFPACK                   umfpack;
     std::unique_ptr<SerialMatrix>                 umfpack_copy; ///< UMFPACK's input, one rank
 

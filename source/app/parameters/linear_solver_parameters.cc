@@ -12,8 +12,12 @@ namespace flexmbd
   {
     prm.enter_subsection("Linear solver");
     prm.declare_entry("Type",
-                      "KLU",
-                      Patterns::Selection("KLU|MUMPS|UMFPACK|CG+AMG|GMRES+AMG"),
+                      "Automatic",
+                      Patterns::Selection("Automatic|KLU|MUMPS|UMFPACK|CG+AMG|GMRES+AMG"),
+                      "Automatic: KLU or MUMPS, chosen from the tangent when it is set up: "
+                      "MUMPS from 10000 rows, KLU below (the crossover measured on the "
+                      "three-bar on 1 and 2 MPI ranks, doc/benchmarks.md); the log and "
+                      "run_info.json (linear_solver, linear_solver_choice) name the choice. "
                       "KLU: sparse direct (Trilinos Amesos KLU), factors kept for repeated "
                       "solves, ordering computed once per mesh (fastest on a bar one or two "
                       "elements thick). MUMPS: multifrontal sparse direct (Amesos MUMPS, its own "
