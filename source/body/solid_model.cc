@@ -385,6 +385,9 @@ namespace flexmbd
   void
   SolidModel::setup_residual_sweep()
   {
+    // The vectorized kernel (where the processor has one): its forces are closer to the
+    // assembled ones than deal.II's scalar sweep, whose round-off stalled Newton on the
+    // 1000x stiffer three-bar (doc/benchmarks.md).
     residual_forces =
         std::make_unique<InternalForceOperator>(mapping,
                                                 layout.dof_handler(),
@@ -392,7 +395,8 @@ namespace flexmbd
                                                 formulation,
                                                 materials,
                                                 damping.stiffness_coefficient,
-                                                InternalForceOperator::BulkViscosity{0.0, 0.0});
+                                                InternalForceOperator::BulkViscosity{0.0, 0.0},
+                                                ForceKernelPath::automatic);
     zero_velocity.reinit(layout.partitioner());
   }
 

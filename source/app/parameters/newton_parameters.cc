@@ -40,11 +40,10 @@ namespace flexmbd
                       "How the iterations that form no new tangent (Adaptive) evaluate the "
                       "internal forces. Assembled: the element loop that also forms tangents "
                       "(without the matrix). Matrix-free: the explicit solver's sum-factorized "
-                      "sweep (same quadrature, same forces to round-off, several times cheaper "
-                      "per evaluation; 10 % off the default three-bar's wall time). Not the "
-                      "default: on a three-bar 1000x stiffer than steel-like bars (penalty "
-                      "joints, residuals at the round-off floor) its iterations stall where the "
-                      "assembled ones converge (doc/benchmarks.md).");
+                      "sweep by its vectorized kernel (same quadrature, same forces to "
+                      "round-off; 22 % off the default three-bar's wall time over 0.06 s, the "
+                      "same iterations; also on the 1000x stiffer three-bar, where deal.II's "
+                      "scalar sweep stalled). Not yet the default (doc/benchmarks.md).");
     prm.leave_subsection();
   }
 
