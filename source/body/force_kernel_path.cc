@@ -3,32 +3,28 @@
 
 namespace flexmbd
 {
-  namespace
+  bool
+  force_kernel_available(const ForceKernelPath path)
   {
-    /** What the processor running this program executes (CPUID and the OS's saved register
-     *  state, as libgcc reads them). Without the x86 kernels (another architecture), only the
-     *  baseline. */
-    bool
-    processor_has(const ForceKernelPath path)
-    {
+    // CPUID and the OS's saved register state, as libgcc reads them. Without the x86 kernels
+    // (another architecture), only the baseline.
 #if FLEXMBD_X86_KERNELS
-      __builtin_cpu_init();
-      switch (path)
-        {
-          case ForceKernelPath::avx2:
-          case ForceKernelPath::avx2_8_lanes:
-            return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-          case ForceKernelPath::avx512:
-            return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma");
-          default:
-            return true;
-        }
+    __builtin_cpu_init();
+    switch (path)
+      {
+        case ForceKernelPath::avx2:
+        case ForceKernelPath::avx2_8_lanes:
+          return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+        case ForceKernelPath::avx512:
+          return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma");
+        default:
+          return true;
+      }
 #else
-      return path == ForceKernelPath::scalar || path == ForceKernelPath::sse2 ||
-             path == ForceKernelPath::automatic;
+    return path == ForceKernelPath::scalar || path == ForceKernelPath::sse2 ||
+           path == ForceKernelPath::automatic;
 #endif
-    }
-  } // namespace
+  }
 
   unsigned int
   force_kernel_lanes(const ForceKernelPath path)
@@ -48,26 +44,20 @@ namespace flexmbd
       }
   }
 
-  bool
-  force_kernel_available(const ForceKernelPath path)
-  {
-    return processor_has(path);
-  }
-
   ForceKernelPath
   resolve_force_kernel(const ForceKernelPath requested)
   {
     if (requested == ForceKernelPath::automatic)
       {
         for (const ForceKernelPath p : {ForceKernelPath::avx512, ForceKernelPath::avx2})
-          if (processor_has(p))
+          if (force_kernel_available(p))
             return p;
         return ForceKernelPath::sse2;
       }
-    if (!processor_has(requested))
+    if (!force_kernel_available(requested))
       {
         std::string offered = "Scalar, SSE2";
-        if (processor_has(ForceKernelPath::avx2))
+        if (force_kernel_available(ForceKernelPath::avx2))
           offered += ", AVX2";
         throw InputError("the " + force_kernel_description(requested) +
                          " force kernel needs a processor with " +

@@ -141,7 +141,6 @@ namespace flexmbd
           }
       }
 
-    data.lanes                 = W;
     data.n_1d                  = n;
     data.n_batches             = n_batches;
     data.shape_values          = shape_values.data();

@@ -17,6 +17,7 @@
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 
 #include "check.h"
+#include "field_difference.h"
 #include "large_motion.h"
 
 using namespace dealii;
@@ -54,13 +55,6 @@ namespace
     }
   };
 
-  double
-  relative_difference(const FieldVector &a, const FieldVector &reference)
-  {
-    FieldVector d(a);
-    d -= reference;
-    return d.linfty_norm() / reference.linfty_norm();
-  }
 } // namespace
 
 int
@@ -99,7 +93,7 @@ main(int argc, char **argv)
         model.evaluate(0.0, u, v, assembled, nullptr);
         // The round-off of f_int itself: the assembled path (FEValues, another order of every
         // sum) against the scalar sweep.
-        const double noise = relative_difference(reference.internal, assembled.internal);
+        const double noise = test::relative_difference(reference.internal, assembled.internal);
         std::cout << to_string(formulation) << ", Q" << degree
                   << ": |f_int scalar - assembled| / |f_int| = " << noise << '\n';
         for (const ForceKernelPath path : paths)
@@ -116,16 +110,16 @@ main(int argc, char **argv)
             SystemForces f;
             model.evaluate_explicit(0.0, u, v, f);
             test::check_below("|f_int - scalar| / |f_int| (within 2x the assembled one's)",
-                              relative_difference(f.internal, reference.internal),
+                              test::relative_difference(f.internal, reference.internal),
                               std::max(2.0 * noise, 1e-13));
             test::check_below("|f_int - assembled| / |f_int|",
-                              relative_difference(f.internal, assembled.internal),
+                              test::relative_difference(f.internal, assembled.internal),
                               std::max(2.0 * noise, 1e-13));
             test::check_below("|f_damp - scalar| / |f_damp|",
-                              relative_difference(f.damping, reference.damping),
+                              test::relative_difference(f.damping, reference.damping),
                               1e-13);
             test::check_below("|f_bulk - scalar| / |f_bulk|",
-                              relative_difference(f.bulk_viscosity, reference.bulk_viscosity),
+                              test::relative_difference(f.bulk_viscosity, reference.bulk_viscosity),
                               1e-13);
             test::check_close("strain energy", f.strain_energy, reference.strain_energy, 1e-13);
             ++checked;

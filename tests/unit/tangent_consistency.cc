@@ -17,6 +17,7 @@
 #include <random>
 
 #include "check.h"
+#include "field_difference.h"
 #include "large_motion.h"
 
 using namespace dealii;
@@ -36,13 +37,6 @@ namespace
       cell->set_material_id(1);
   }
 
-  double
-  relative_difference(const FieldVector &a, const FieldVector &b)
-  {
-    FieldVector d(a);
-    d -= b;
-    return d.linfty_norm() / b.linfty_norm();
-  }
 } // namespace
 
 int
@@ -86,8 +80,9 @@ main(int argc, char **argv)
           FieldVector difference(f_plus.internal);
           difference -= f_minus.internal;
           difference /= 2.0 * h;
-          test::check_below(
-              "|K w - central difference| / |K w|", relative_difference(Kw, difference), 1e-6);
+          test::check_below("|K w - central difference| / |K w|",
+                            test::relative_difference(Kw, difference),
+                            1e-6);
           test::check_below(
               "asymmetry of K (relative)",
               [&]() {
@@ -129,10 +124,10 @@ main(int argc, char **argv)
         swept_model.evaluate(0.0, u, v, swept, nullptr);
         std::cout << "  " << to_string(formulation) << ", Q" << degree << '\n';
         test::check_below("  |f_int sweep - assembled| / |f_int|",
-                          relative_difference(swept.internal, assembled.internal),
+                          test::relative_difference(swept.internal, assembled.internal),
                           1e-11);
         test::check_below("  |f_damp sweep - assembled| / |f_damp|",
-                          relative_difference(swept.damping, assembled.damping),
+                          test::relative_difference(swept.damping, assembled.damping),
                           1e-11);
         test::check_close("  strain energy", swept.strain_energy, assembled.strain_energy, 1e-11);
       }

@@ -8,13 +8,12 @@ namespace flexmbd
    * template with the rest of the program (the linker could otherwise pick an AVX-512 copy
    * of one for code that runs on any processor).
    *
-   * Cells come in batches of `lanes`, one cell per lane; every array has the lane index
-   * innermost. A batch's unused lanes repeat its first cell with zero weights (JxW = 0), so
-   * they add exactly nothing.
+   * Cells come in batches of W (the kernel's lane count), one cell per lane; every array has the
+   * lane index innermost. A batch's unused lanes repeat its first cell with zero weights (JxW = 0),
+   * so they add exactly nothing.
    */
   struct ForceSweepData
   {
-    unsigned int lanes;     ///< cells per batch
     unsigned int n_1d;      ///< nodes per direction = Gauss points per direction (degree + 1)
     unsigned int n_batches; ///< in all
     /** [q][i]: the 1D Lagrange basis through the element's nodes at the Gauss points. */
