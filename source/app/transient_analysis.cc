@@ -424,6 +424,29 @@ namespace flexmbd
     scaffold->record_checkpoints(loop);
     out << "  done: " << loop.n_increments() << " increments, " << loop.n_iterations()
         << " Newton iterations, " << loop.n_cutbacks() << " cutbacks\n";
+    if (const TangentRenewal *krylov = integrator.tangent_renewal())
+      record_krylov(*krylov, info);
+  }
+
+  void
+  TransientAnalysis::record_krylov(const TangentRenewal &krylov, RunInfo &info)
+  {
+    const double solves = double(krylov.n_krylov_solves());
+    info.set("krylov_solves", solves);
+    info.set("krylov_iterations", double(krylov.n_krylov_iterations()));
+    info.set("krylov_iterations_per_solve",
+             solves > 0 ? double(krylov.n_krylov_iterations()) / solves : 0.0);
+    info.set("direct_corrections", double(krylov.n_direct_solves() + krylov.n_renewals()));
+    info.set("tangent_renewals", double(krylov.n_renewals()));
+    info.set("forced_renewals", double(krylov.n_forced_renewals()));
+    info.set("renewal_cost_iterations", krylov.cost_ratio());
+    info.set("renewal_cost", krylov.ratio_measured() ? "measured" : "set");
+    info.set("renewal_seconds", krylov.seconds_per_renewal());
+    info.set("krylov_iteration_seconds", krylov.seconds_per_krylov_iteration());
+    out << "  Krylov: " << krylov.n_krylov_solves() << " GMRES corrections, "
+        << krylov.n_krylov_iterations() << " iterations; " << krylov.n_renewals() << " renewals ("
+        << krylov.n_forced_renewals() << " forced), a renewal costing " << krylov.cost_ratio()
+        << " iterations (" << (krylov.ratio_measured() ? "measured" : "set") << ")\n";
   }
 
   void

@@ -150,6 +150,20 @@ namespace flexmbd
     return dsp;
   }
 
+  DynamicSparsityPattern
+  DofLayout::component_sparsity_pattern() const
+  {
+    const unsigned int           n_components = dofs.get_fe().n_components();
+    Table<2, DoFTools::Coupling> same_component(n_components, n_components);
+    for (unsigned int a = 0; a < n_components; ++a)
+      for (unsigned int b = 0; b < n_components; ++b)
+        same_component(a, b) = a == b ? DoFTools::always : DoFTools::none;
+    DynamicSparsityPattern dsp(relevant);
+    DoFTools::make_sparsity_pattern(dofs, same_component, dsp);
+    SparsityTools::distribute_sparsity_pattern(dsp, owned, mpi_communicator, relevant);
+    return dsp;
+  }
+
   void
   DofLayout::set_prescribed_values(const double t, FieldVector &u) const
   {

@@ -25,10 +25,13 @@ namespace flexmbd
   }
 
   void
-  SolidMass::assemble(const DynamicSparsityPattern &sparsity)
+  SolidMass::assemble(const DynamicSparsityPattern &sparsity,
+                      const DynamicSparsityPattern &component_sparsity)
   {
     const DoFHandler<3> &dofs = layout.dof_handler();
     mass_matrix.reinit(layout.owned_dofs(), layout.owned_dofs(), sparsity, layout.communicator());
+    component_mass.reinit(
+        layout.owned_dofs(), layout.owned_dofs(), component_sparsity, layout.communicator());
     serial_copy.reset();
     FEValues<3>        fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
     const unsigned int n_local = fe.n_dofs_per_cell();
@@ -53,6 +56,7 @@ namespace flexmbd
             }
         cell->get_dof_indices(indices);
         mass_matrix.add(indices, cell_mass);
+        component_mass.add(indices, cell_mass);
 
         // HRZ lumping (theory Eq. 25): the diagonal, scaled per component so that each
         // component carries the element's mass. Positive for Q2 (for an affine Q2 cell it
@@ -75,6 +79,7 @@ namespace flexmbd
           }
       }
     mass_matrix.compress(VectorOperation::add);
+    component_mass.compress(VectorOperation::add);
     assemble_lumped();
   }
 

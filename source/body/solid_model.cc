@@ -122,7 +122,7 @@ namespace flexmbd
   SolidModel::build_matrices()
   {
     const DynamicSparsityPattern sparsity = layout.sparsity_pattern();
-    mass_model.assemble(sparsity);
+    mass_model.assemble(sparsity, layout.component_sparsity_pattern());
     system_tangent.reinit(layout, sparsity);
     ghost_u.reinit(layout.partitioner());
     ghost_v.reinit(layout.partitioner());
@@ -269,7 +269,7 @@ namespace flexmbd
   void
   SolidModel::mass_vmult(FieldVector &out, const FieldVector &in) const
   {
-    mass_model.consistent().vmult(out, in);
+    mass_model.vmult(out, in);
   }
 
   void
@@ -345,7 +345,7 @@ namespace flexmbd
     if (damping.mass_coefficient == 0.0 || v.size() != n_dofs())
       return;
     FieldVector Mv(layout.partitioner());
-    mass_model.consistent().vmult(Mv, v);
+    mass_model.vmult(Mv, v);
     forces.damping.add(damping.mass_coefficient, Mv);
   }
 

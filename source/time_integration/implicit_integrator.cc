@@ -19,6 +19,8 @@ namespace flexmbd
       , out(out)
       , static_analysis(p.scheme == Scheme::static_loading)
   {
+    if (!newton_parameters.full_newton && newton_parameters.krylov)
+      krylov_renewal_cost = newton_parameters.krylov_renewal_cost;
     if (p.scheme == Scheme::hht)
       {
         alpha_hht = p.alpha;
@@ -88,6 +90,14 @@ namespace flexmbd
       if (w->size() != system.n_dofs())
         system.initialize_vector(*w);
     forces_old.reinit(state.u);
+    if (krylov_renewal_cost >= 0.0)
+      {
+        renewal =
+            std::make_unique<TangentRenewal>(krylov_renewal_cost, state.u.get_mpi_communicator());
+        for (FieldVector *w : {&trial.u, &trial.v, &trial.a, &trial.mass_term})
+          w->reinit(state.u);
+        trial.forces.reinit(state.u);
+      }
     system.set_prescribed_values(state.time, state.u);
     state.a.reinit(state.u);
     if (static_analysis)
@@ -225,6 +235,31 @@ namespace flexmbd
     old_part.add(-alpha, forces_old.internal, -alpha, forces_old.damping);
     old_part.add(alpha, forces_old.external);
 
+    // The residual from the forces at an iterate with acceleration @p acc.
+    const auto residual_from = [&](const SystemForces &f,
+                                   const FieldVector  &acc,
+                                   FieldVector        &mass_term,
+                                   FieldVector        &residual) {
+      double scale = 0.0;
+      if (static_analysis)
+        {
+          residual = f.internal;
+          residual -= f.external;
+        }
+      else
+        {
+          system.mass_vmult(mass_term, acc);
+          residual = mass_term;
+          residual.add(1.0 + alpha, f.internal, 1.0 + alpha, f.damping);
+          residual.add(-(1.0 + alpha), f.external);
+          residual += old_part;
+          scale = mass_term.l2_norm();
+        }
+      scale = std::max({scale, f.internal.l2_norm(), f.external.l2_norm(), f.damping.l2_norm()});
+      system.zero_prescribed_entries(residual);
+      return scale;
+    };
+
     NewtonSolver::FieldProblem problem;
     problem.residual = [&](FieldVector &residual, const bool assemble_tangent) {
       system.evaluate(t_new, u, v, forces, assemble_tangent ? &coefficients : nullptr);
@@ -234,26 +269,32 @@ namespace flexmbd
           tangent_point     = {t_new, u, v};
           last_coefficients = coefficients;
         }
-      double scale = 0.0;
-      if (static_analysis)
-        {
-          residual = forces.internal;
-          residual -= forces.external;
-        }
-      else
-        {
-          system.mass_vmult(Ma, a);
-          residual = Ma;
-          residual.add(1.0 + alpha, forces.internal, 1.0 + alpha, forces.damping);
-          residual.add(-(1.0 + alpha), forces.external);
-          residual += old_part;
-          scale = Ma.l2_norm();
-        }
-      scale = std::max(
-          {scale, forces.internal.l2_norm(), forces.external.l2_norm(), forces.damping.l2_norm()});
-      system.zero_prescribed_entries(residual);
-      return scale;
+      return residual_from(forces, a, Ma, residual);
     };
+    if (renewal)
+      {
+        // Krylov acceleration: the residual at u + offset, with the velocity and acceleration
+        // that the scheme gives there, in scratch vectors.
+        problem.renewal               = renewal.get();
+        problem.krylov.trial_residual = [&](const FieldVector &offset, FieldVector &residual) {
+          trial.u = u;
+          trial.u += offset;
+          trial.v = v;
+          trial.a = a;
+          if (!static_analysis)
+            {
+              trial.a.add(1.0 / (beta * dt * dt), offset);
+              trial.v.add(gamma / (beta * dt), offset);
+            }
+          system.evaluate(t_new, trial.u, trial.v, trial.forces, nullptr);
+          residual_from(trial.forces, trial.a, trial.mass_term, residual);
+        };
+        problem.krylov.precondition = [&](FieldVector &z, const FieldVector &r) {
+          z = 0.0;
+          system.solve_tangent(z, r);
+        };
+        problem.krylov.iterate_norm = [&]() { return u.l2_norm(); };
+      }
     problem.solve = [&](FieldVector &du, const FieldVector &residual) {
       FieldVector minus_r(residual);
       minus_r *= -1.0;
@@ -264,8 +305,9 @@ namespace flexmbd
       first_correction = false;
       system.solve_tangent(du, minus_r);
     };
-    problem.min_iterations = prescribed_jump.linfty_norm() > 0.0 ? 1 : 0;
-    problem.update         = [&](const FieldVector &du) {
+    problem.min_iterations              = prescribed_jump.linfty_norm() > 0.0 ? 1 : 0;
+    problem.prescribed_first_correction = problem.min_iterations > 0;
+    problem.update                      = [&](const FieldVector &du) {
       u += du;
       kinematics();
     };
@@ -321,6 +363,8 @@ namespace flexmbd
     c.put("implicit/tangent/time", tangent_point.time);
     c.put("implicit/tangent/u", tangent_point.u);
     c.put("implicit/tangent/v", tangent_point.v);
+    if (renewal)
+      renewal->save(c, "implicit/krylov/");
   }
 
   void
@@ -341,6 +385,8 @@ namespace flexmbd
         c.get("implicit/tangent/u", tangent_point.u);
         c.get("implicit/tangent/v", tangent_point.v);
       }
+    if (renewal && c.has("implicit/krylov/ratio"))
+      renewal->load(c, "implicit/krylov/");
     if (last_coefficients.mass >= 0.0 && has_tangent_point)
       {
         // The kept tangent, formed again at the same point: the same matrix, bit for bit.

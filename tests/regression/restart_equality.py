@@ -1,7 +1,8 @@
 """Checkpoint and restart (doc/outputs.md): a run interrupted by SIGTERM or SIGINT at a known
 increment (the FLEXMBD_TEST_SIGNAL_AT_INCREMENT hook raises the real signal) exits with
 143 / 130 and status "interrupted"; `--restart` then continues it, and its history.csv rows,
-solution.pvd and VTU files equal an uninterrupted run's bit for bit. For FE HHT, explicit
+solution.pvd and VTU files equal an uninterrupted run's bit for bit. For FE HHT (also with
+Krylov-accelerated modified Newton), explicit
 central differences, multibody HHT and multibody BDF (IDA's step history restored); also a run continued twice, a completed run continued
 to a later End time, and the refusals (no checkpoint, another model's)."""
 import json
@@ -68,6 +69,12 @@ def equality(label, input_file, sets, hook, code):
 three_bar = prm('three_bar.prm')
 coarse = ['Mesh/Elements along=4', 'Time integration/End time=0.02', 'Output/VTU interval=0.005']
 ref = equality('fe_hht', three_bar, coarse, '37', 143)
+
+# Krylov-accelerated modified Newton: the kept factorization (re-formed where it was) and the
+# renewal rule's state (its cost, the price paid since the last renewal) come back; the cost
+# is given, so that the uninterrupted run renews where the interrupted one did.
+equality('fe_krylov', three_bar, coarse + ['Newton/Tangent update=Krylov', 'Newton/Renewal cost=6'],
+         '37', 143)
 
 # Interrupted twice (the second time during the restarted run), then completed.
 p, out = run(three_bar, 'fe_hht_twice', coarse, hook='20')

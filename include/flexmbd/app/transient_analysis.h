@@ -70,6 +70,9 @@ namespace flexmbd
              TimeStepper       &stepper,
              const Checkpoint  *restart_from,
              const SolverHints &hints);
+    /** Krylov-accelerated Newton's iterations and renewals, into run_info and the log. */
+    void
+    record_krylov(const TangentRenewal &krylov, RunInfo &info);
     void
     run_implicit(RunInfo &info, const Checkpoint *restart_from);
     void

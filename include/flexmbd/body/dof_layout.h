@@ -59,6 +59,11 @@ namespace flexmbd
      *  that own them. Collective. */
     dealii::DynamicSparsityPattern
     sparsity_pattern() const;
+    /** The pattern of the cells' couplings of each displacement component with itself only:
+     *  the consistent mass's, a third of the entries of sparsity_pattern() (its matrix
+     *  products read a third of the memory). Collective. */
+    dealii::DynamicSparsityPattern
+    component_sparsity_pattern() const;
 
     /** Location and component of each owned DoF, in the owned order (the rigid-body modes of
      *  an algebraic multigrid). */

@@ -38,9 +38,19 @@ namespace flexmbd
               const std::map<dealii::types::material_id, const Material *> &materials);
 
     /** Assemble M over @p sparsity (this rank's cells), each cell's lumped mass and M_L
-     *  (with the scale factors kept from before). Collective. */
+     *  (with the scale factors kept from before); also M over @p component_sparsity (each
+     *  component coupled with itself only) for vmult(). Collective. */
     void
-    assemble(const dealii::DynamicSparsityPattern &sparsity);
+    assemble(const dealii::DynamicSparsityPattern &sparsity,
+             const dealii::DynamicSparsityPattern &component_sparsity);
+
+    /** out = M in, by the copy of M without the other components' (zero) entries: a third
+     *  of the memory traffic, the same sums (zero terms left out change no bit). */
+    void
+    vmult(FieldVector &out, const FieldVector &in) const
+    {
+      component_mass.vmult(out, in);
+    }
 
     /**
      * Scale the lumped mass of every cell whose own stable increment 2/omega_e (from
@@ -94,6 +104,7 @@ namespace flexmbd
     const dealii::Quadrature<3>                                  &quadrature;
     const std::map<dealii::types::material_id, const Material *> &materials;
     dealii::TrilinosWrappers::SparseMatrix                        mass_matrix;
+    dealii::TrilinosWrappers::SparseMatrix                        component_mass; ///< for vmult
     FieldVector                                                   lumped_mass;
     std::vector<dealii::Vector<double>>                           lumped_of_cell; ///< unscaled
     std::vector<double>                                           cell_mass_scale;

@@ -3,6 +3,8 @@
 #include <deal.II/lac/vector.h>
 
 #include <flexmbd/base/field_vector.h>
+#include <flexmbd/solvers/krylov_correction.h>
+#include <flexmbd/solvers/tangent_renewal.h>
 
 #include <functional>
 #include <ostream>
@@ -29,6 +31,20 @@ namespace flexmbd
        *  contraction_for_reuse per iteration; refresh it when it does not (modified Newton). */
       bool   full_newton           = true;
       double contraction_for_reuse = 0.25;
+      /** With full_newton false: Krylov-accelerated modified Newton. Each correction after
+       *  the first at a kept factorization is solved by GMRES on the current tangent
+       *  (KrylovCorrection), preconditioned by that factorization; a problem's
+       *  TangentRenewal decides by cost when to renew it. */
+      bool krylov = false;
+      /** GMRES's relative tolerance (the forcing term) is
+       *  krylov_forcing * residual_tolerance / |R|/scale, within [1e-6, 0.1]: tight while the
+       *  residual is far from converged. Where it would be 0.1 (the residual converged, the
+       *  correction still to be checked) the kept factorization's correction is taken as it
+       *  is, without GMRES. */
+      double       krylov_forcing        = 0.5;
+      unsigned int krylov_max_iterations = 20; ///< beyond: renew the factorization here
+      /** A renewal's cost in Krylov iterations for TangentRenewal; 0: measured in the run. */
+      double krylov_renewal_cost = 0.0;
     };
 
     /** What a caller's own convergence test decides after a residual evaluation. */
@@ -67,16 +83,25 @@ namespace flexmbd
       /** Modified Newton: renew a kept tangent when the residual contracts poorly. false: keep
        *  it for the whole solve (the caller renews it between solves). */
       bool renew_kept_tangent = true;
+
+      /** Krylov acceleration (Parameters::krylov): the scratch residual, the kept
+       *  factorization as preconditioner and |u| (KrylovCorrection), and the renewal rule
+       *  that lasts over the solves. Without a renewal the corrections are direct. */
+      typename KrylovCorrection<VectorType>::Problem krylov;
+      TangentRenewal                                *renewal = nullptr;
+      /** The first correction moves prescribed DoFs (solve() puts the jump in): direct. */
+      bool prescribed_first_correction = false;
     };
     using Problem      = ProblemOver<dealii::Vector<double>>;
     using FieldProblem = ProblemOver<FieldVector>;
 
     struct Result
     {
-      bool         converged  = false;
-      unsigned int iterations = 0;
-      unsigned int tangents   = 0;   ///< tangents assembled
-      double       residual   = 0.0; ///< last normalized residual
+      bool         converged         = false;
+      unsigned int iterations        = 0;
+      unsigned int tangents          = 0;   ///< tangents assembled
+      unsigned int krylov_iterations = 0;   ///< GMRES iterations of the Krylov corrections
+      double       residual          = 0.0; ///< last normalized residual
     };
 
     NewtonSolver(const Parameters &parameters, std::ostream &out);

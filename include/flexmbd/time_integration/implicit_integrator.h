@@ -4,6 +4,7 @@
 #include <flexmbd/time_integration/integration_state.h>
 #include <flexmbd/time_integration/second_order_system.h>
 
+#include <memory>
 #include <ostream>
 #include <string>
 
@@ -104,6 +105,12 @@ namespace flexmbd
     {
       return static_analysis;
     }
+    /** Krylov-accelerated modified Newton's renewals and iterations (nullptr without). */
+    const TangentRenewal *
+    tangent_renewal() const
+    {
+      return renewal.get();
+    }
     /** One line with the scheme and its derived constants. */
     std::string
     describe() const;
@@ -150,5 +157,15 @@ namespace flexmbd
       double      time = 0.0;
       FieldVector u, v;
     } tangent_point;
+
+    /** Krylov-accelerated modified Newton (NewtonSolver::Parameters::krylov): the renewal
+     *  rule over the run, and the scratch state of the matrix-free tangent products. */
+    double                          krylov_renewal_cost = -1.0; ///< < 0: not accelerated
+    std::unique_ptr<TangentRenewal> renewal;
+    struct TrialPoint
+    {
+      FieldVector  u, v, a, mass_term;
+      SystemForces forces;
+    } trial;
   };
 } // namespace flexmbd
