@@ -49,10 +49,12 @@ Needs gmsh (scripts/setup.sh) and CalculiX's ccx, which is not part of the norma
 `FLEXMBD_BENCHMARK_PACKAGES=1 ./scripts/setup.sh` installs it (Debian 12 package calculix-ccx).
 
 usage: /usr/bin/python3 benchmarks/calculix_three_bar.py build/flexmbd [output_root] [--end-time T]
-           [--ccx-threads N]
+           [--ccx-threads N] [--set "Sub/Entry=value"]...
   output_root: default output/benchmarks (writes calculix_three_bar/ and flexmbd_three_bar/)
   --end-time T: simulated time (s), default 0.25; e.g. 0.02 for a quick check (200 increments)
-  --ccx-threads N: CalculiX's threads, default 2 (flexmbd always runs with 2)"""
+  --ccx-threads N: CalculiX's threads, default 2 (flexmbd always runs with 2)
+  --set ENTRY: an entry for flexmbd's run (repeatable), e.g.
+               --set "Newton/Tangent update=Krylov" (doc/benchmarks.md has the settings used)"""
 import json
 import os
 import re
@@ -312,11 +314,13 @@ def run_calculix(work, end_time, threads):
             'time': t, 'crank': crank_angle(ux, uy)}
 
 
-def run_flexmbd(executable, out, end_time):
+def run_flexmbd(executable, out, end_time, extra_sets=()):
     cmd = [executable, 'run', PRM, '--set', f'Output directory={out}',
            '--set', f'Mesh/Elements along={N_ALONG}', '--set', f'Mesh/Elements across={N_ACROSS}',
            '--set', f'Time integration/Time step size={DT:g}',
            '--set', f'Time integration/End time={end_time:g}', '--set', 'Output/VTU interval=0']
+    for entry in extra_sets:
+        cmd += ['--set', entry]
     env = dict(os.environ, DEAL_II_NUM_THREADS=str(THREADS), OPENBLAS_NUM_THREADS='1')
     start = time.perf_counter()
     p = subprocess.run(cmd, env=env, capture_output=True, text=True)
@@ -363,6 +367,12 @@ def print_table(ccx, fmb, end_time):
 def main(argv):
     args = list(argv[1:])
     options = {'--end-time': 0.25, '--ccx-threads': THREADS}
+    # --set ENTRY (repeatable): passed on to flexmbd (e.g. "Newton/Tangent update=Krylov").
+    extra_sets = []
+    while '--set' in args:
+        k = args.index('--set')
+        extra_sets.append(args[k + 1])
+        del args[k:k + 2]
     for name in options:
         if name in args:
             k = args.index(name)
@@ -379,7 +389,7 @@ def main(argv):
     work = os.path.join(root, 'calculix_three_bar')
     os.makedirs(work, exist_ok=True)
     ccx = run_calculix(work, end_time, options['--ccx-threads'])
-    fmb = run_flexmbd(executable, os.path.join(root, 'flexmbd_three_bar'), end_time)
+    fmb = run_flexmbd(executable, os.path.join(root, 'flexmbd_three_bar'), end_time, extra_sets)
     print_table(ccx, fmb, end_time)
 
 

@@ -441,6 +441,8 @@ namespace flexmbd
     info.set("forced_renewals", double(krylov.n_forced_renewals()));
     info.set("renewal_cost_iterations", krylov.cost_ratio());
     info.set("renewal_cost", krylov.ratio_measured() ? "measured" : "set");
+    info.set("krylov_preconditioner",
+             newton.solver.krylov_corotated ? "Corotated" : "Kept tangent");
     info.set("renewal_seconds", krylov.seconds_per_renewal());
     info.set("krylov_iteration_seconds", krylov.seconds_per_krylov_iteration());
     out << "  Krylov: " << krylov.n_krylov_solves() << " GMRES corrections, "

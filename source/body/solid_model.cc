@@ -334,6 +334,8 @@ namespace flexmbd
         if (c_mass != 0.0)
           system_tangent.matrix().add(c_mass, mass_model.consistent());
         system_tangent.constrain(layout, *coefficients);
+        if (corotated_tangent)
+          corotated_tangent->forget_factorization();
       }
     assembly_seconds += seconds_since(start);
   }
@@ -515,5 +517,30 @@ namespace flexmbd
     const auto start = std::chrono::steady_clock::now();
     system_tangent.solve(layout, x, b);
     solver_seconds += seconds_since(start);
+  }
+
+  bool
+  SolidModel::turn_tangent(const FieldVector &u_tangent, const FieldVector &u)
+  {
+    if (!corotated_tangent)
+      {
+        FieldVector layout_field;
+        initialize_vector(layout_field);
+        corotated_tangent = std::make_unique<CorotatedTangent>(
+            layout.dof_handler(),
+            mapping,
+            couplings,
+            layout_field,
+            [this](FieldVector &x, const FieldVector &b) { solve_tangent(x, b); },
+            [this](FieldVector &w) { layout.zero_prescribed_entries(w); });
+      }
+    corotated_tangent->turn(u_tangent, u);
+    return true;
+  }
+
+  void
+  SolidModel::solve_turned_tangent(FieldVector &z, const FieldVector &r)
+  {
+    corotated_tangent->solve(z, r);
   }
 } // namespace flexmbd

@@ -8,6 +8,12 @@ namespace flexmbd
     return 0.0;
   }
 
+  std::vector<Coupling::PenaltyRow>
+  Coupling::penalty_rows() const
+  {
+    return {};
+  }
+
   bool
   Coupling::has_constant_tangent() const
   {

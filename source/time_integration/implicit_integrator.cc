@@ -20,7 +20,10 @@ namespace flexmbd
       , static_analysis(p.scheme == Scheme::static_loading)
   {
     if (!newton_parameters.full_newton && newton_parameters.krylov)
-      krylov_renewal_cost = newton_parameters.krylov_renewal_cost;
+      {
+        krylov_renewal_cost      = newton_parameters.krylov_renewal_cost;
+        corotated_preconditioner = newton_parameters.krylov_corotated;
+      }
     if (p.scheme == Scheme::hht)
       {
         alpha_hht = p.alpha;
@@ -260,11 +263,17 @@ namespace flexmbd
       return scale;
     };
 
+    // The corotated preconditioner's turn of each body from where the factorization was
+    // formed to the iterate: found at the first preconditioning after either moved.
+    bool turn_current = false, turned = false, tangent_new = false;
+
     NewtonSolver::FieldProblem problem;
     problem.residual = [&](FieldVector &residual, const bool assemble_tangent) {
       system.evaluate(t_new, u, v, forces, assemble_tangent ? &coefficients : nullptr);
       if (assemble_tangent)
         {
+          turn_current = false;
+          tangent_new  = true;
           // Where, and with which coefficients, the factorized tangent was formed.
           tangent_point     = {t_new, u, v};
           last_coefficients = coefficients;
@@ -290,8 +299,18 @@ namespace flexmbd
           residual_from(trial.forces, trial.a, trial.mass_term, residual);
         };
         problem.krylov.precondition = [&](FieldVector &z, const FieldVector &r) {
-          z = 0.0;
-          system.solve_tangent(z, r);
+          if (corotated_preconditioner && !turn_current)
+            {
+              turned       = system.turn_tangent(tangent_point.u, u);
+              turn_current = true;
+            }
+          if (turned)
+            system.solve_turned_tangent(z, r);
+          else
+            {
+              z = 0.0;
+              system.solve_tangent(z, r);
+            }
         };
         problem.krylov.iterate_norm = [&]() { return u.l2_norm(); };
       }
@@ -304,12 +323,21 @@ namespace flexmbd
         du = 0.0;
       first_correction = false;
       system.solve_tangent(du, minus_r);
+      if (corotated_preconditioner && renewal && tangent_new)
+        {
+          // The turned tangent's solves with the new factorization are part of the renewal
+          // (and of its measured cost), not of the GMRES iterations that follow.
+          turned       = system.turn_tangent(tangent_point.u, u);
+          turn_current = true;
+          tangent_new  = false;
+        }
     };
     problem.min_iterations              = prescribed_jump.linfty_norm() > 0.0 ? 1 : 0;
     problem.prescribed_first_correction = problem.min_iterations > 0;
     problem.update                      = [&](const FieldVector &du) {
       u += du;
       kinematics();
+      turn_current = false;
     };
     problem.increment_norm = [&]() {
       FieldVector du(u);

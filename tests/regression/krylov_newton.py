@@ -8,9 +8,19 @@ against full Newton on the same inputs, and what run_info.json reports of it:
    than the Adaptive run's factorizations, and fewer Newton iterations; every GMRES solve within
    its iteration limit (no forced renewal), 1 to 20 iterations per solve on average; the
    renewal cost measured (a positive number of iterations, with its seconds);
+ - the corotated preconditioner (Krylov preconditioner = Corotated, the default; theory
+   Sec. 4.4) against the kept tangent alone, on the three-bar with 8 Q2 per bar (1377 DoFs)
+   over the full 0.25 s (the bars turn by up to 330 deg), both with Renewal cost = 40 (about
+   what is measured here) so that neither depends on timings: at most 0.85 times the GMRES
+   iterations and 0.8 times the renewals (measured: 0.67 and 0.64), and the same answer
+   (3e-6 of each quantity, as above);
  - static load stepping (prm/elastica_static.prm, 10 load steps of the elastica) and Newmark
-   (prm/cantilever_free_vibration.prm, to 0.01 s), each with MUMPS: the tip displacement of
-   every step within 1e-6 of its largest value of the full Newton run's;
+   (prm/cantilever_free_vibration.prm, to 0.01 s), each with MUMPS and Renewal cost = 40: the
+   tip displacement of every step within 1e-6 of its largest value of the full Newton run's
+   for Newmark, 1e-5 for the static elastica (an inexact Newton step stops just below the
+   residual tolerance, where full Newton's quadratic last step overshoots it by far: on the
+   static elastica without inertia that is 3e-6 of the tip displacement; with Renewal cost =
+   20 it is 6e-9, with the Adaptive update 2e-8);
  - on 2 MPI ranks (the three-bar, 4 elements per bar, MUMPS, Renewal cost = 6 so that the
    decisions do not depend on timings): the increments, Newton iterations, GMRES iterations
    and renewals of 1 rank, and the history within 1e-9 (as above)."""
@@ -88,18 +98,39 @@ check('three-bar: the factorizations are the renewals and the initial one',
       i_krylov['factorizations'] == i_krylov['tangent_renewals'] + 1,
       f"{i_krylov['factorizations']} = {i_krylov['tangent_renewals']} + 1")
 
+# --- the corotated preconditioner against the kept tangent, the renewals fixed by cost
+FIXED = ['Newton/Renewal cost=40']
+whole = ['Mesh/Elements along=8', 'Output/VTU interval=0', 'Newton/Residual evaluation=Matrix-free']
+corotated = run(three_bar, 'krylov_corotated', whole + KRYLOV + FIXED)
+kept = run(three_bar, 'krylov_kept', whole + KRYLOV + FIXED + ['Newton/Krylov preconditioner=Kept tangent'])
+i_corotated, i_kept = run_info('krylov_corotated'), run_info('krylov_kept')
+print(f"  GMRES iterations (renewals): corotated {i_corotated['krylov_iterations']:.0f} "
+      f"({i_corotated['tangent_renewals']:.0f}), kept tangent {i_kept['krylov_iterations']:.0f} "
+      f"({i_kept['tangent_renewals']:.0f})")
+check('three-bar: run_info names the preconditioner',
+      i_corotated['krylov_preconditioner'] == 'Corotated' and
+      i_kept['krylov_preconditioner'] == 'Kept tangent',
+      f"{i_corotated['krylov_preconditioner']}, {i_kept['krylov_preconditioner']}")
+check_below('three-bar: corotated GMRES iterations / the kept tangent\'s',
+            i_corotated['krylov_iterations'] / i_kept['krylov_iterations'], 0.85)
+check_below('three-bar: corotated renewals / the kept tangent\'s',
+            i_corotated['tangent_renewals'] / i_kept['tangent_renewals'], 0.8)
+d_corotated, c_corotated = largest_difference(kept, corotated, in_plane(kept))
+check_below(f'three-bar: corotated vs kept tangent, of its quantity ({c_corotated})', d_corotated, 3e-6)
+
 # --- static load stepping and Newmark, MUMPS
-for label, input_file, sets, column in [
-        ('static (elastica)', 'elastica_static.prm', [], 'TIP_uy'),
-        ('Newmark (cantilever)', 'cantilever_free_vibration.prm', ['Time integration/End time=0.01'], None)]:
+for label, input_file, sets, column, bound in [
+        ('static (elastica)', 'elastica_static.prm', [], 'TIP_uy', 1e-5),
+        ('Newmark (cantilever)', 'cantilever_free_vibration.prm', ['Time integration/End time=0.01'], None,
+         1e-6)]:
     base = ['Linear solver/Type=MUMPS', 'Output/VTU interval=0'] + sets
     name = label.split()[0]
     reference = run(prm(input_file), f'krylov_{name}_full', base + ['Newton/Tangent update=Every iteration'])
-    accelerated = run(prm(input_file), f'krylov_{name}_krylov', base + KRYLOV)
+    accelerated = run(prm(input_file), f'krylov_{name}_krylov', base + KRYLOV + FIXED)
     col = column or [c for c in reference if c.endswith('_uy')][0]
     scale = np.max(np.abs(reference[col]))
     d = np.max(np.abs(np.asarray(accelerated[col]) - np.asarray(reference[col]))) / scale
-    check_below(f'{label}: {col} of Krylov vs full Newton, of its largest value', d, 1e-6)
+    check_below(f'{label}: {col} of Krylov vs full Newton, of its largest value', d, bound)
     info = run_info(f'krylov_{name}_krylov')
     check(f'{label}: Krylov ran (GMRES corrections, MUMPS)',
           info['krylov_solves'] > 0 and info['linear_solver'] == 'MUMPS',

@@ -14,6 +14,7 @@
 #include <flexmbd/base/field_vector.h>
 #include <flexmbd/body/cell_assembly.h>
 #include <flexmbd/body/constrained_tangent.h>
+#include <flexmbd/body/corotated_tangent.h>
 #include <flexmbd/body/dead_loads.h>
 #include <flexmbd/body/dof_layout.h>
 #include <flexmbd/body/internal_force_operator.h>
@@ -212,6 +213,10 @@ namespace flexmbd
                       SystemForces      &forces) override;
     FrequencyEstimate
     estimate_frequencies(double t, const FieldVector &u, bool global) override;
+    bool
+    turn_tangent(const FieldVector &u_tangent, const FieldVector &u) override;
+    void
+    solve_turned_tangent(FieldVector &z, const FieldVector &r) override;
 
     /** The MPI communicator of the mesh (MPI_COMM_SELF for a serial one). */
     MPI_Comm
@@ -340,5 +345,8 @@ namespace flexmbd
     /** The implicit schemes' residual-only evaluations (no bulk viscosity), when enabled. */
     std::unique_ptr<InternalForceOperator> residual_forces;
     FieldVector                            no_bulk_viscosity, zero_velocity; ///< scratch
+    /** The tangent turned with the bodies, made on the first turn_tangent() (the couplings
+     *  are all there then). */
+    std::unique_ptr<CorotatedTangent> corotated_tangent;
   };
 } // namespace flexmbd

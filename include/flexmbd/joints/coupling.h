@@ -25,6 +25,14 @@ namespace flexmbd
   public:
     virtual ~Coupling() = default;
 
+    /** A linear functional g(u) = sum_i c_i u_i of the faces' DoFs held by a penalty: the
+     *  potential kappa/2 g^2, a constant tangent kappa c c^T. */
+    struct PenaltyRow
+    {
+      std::vector<std::pair<unsigned int, double>> entries; ///< (DoF, c_i)
+      double                                       kappa;
+    };
+
     /** The DoFs it couples: a dense block of the tangent's sparsity, and ghosts of the
      *  fields on every rank. */
     virtual std::vector<unsigned int>
@@ -54,6 +62,12 @@ namespace flexmbd
                 const FieldVector                      &u,
                 double                                  c,
                 dealii::TrilinosWrappers::SparseMatrix &A) const = 0;
+
+    /** The penalties whose constant tangents are part of its own (a joint's; a Nitsche joint's
+     *  penalty part): what a preconditioner that turns the bodies' tangents must know of it
+     *  (doc/theory.md Sec. 4.4). Default: none. */
+    virtual std::vector<PenaltyRow>
+    penalty_rows() const;
 
     /** Whether its tangent is the same at every (t, u) when the bodies' stress is linear in
      *  u: a geometrically linear model may then keep its factorized tangent. Default: no

@@ -94,6 +94,12 @@ namespace flexmbd
     /** Nitsche's method: its multiplier comes from the face stress, not a stable penalty. */
     std::string
     explicit_integration_obstacle() const override;
+    /** Its rows: 3 translation, 3 director (+3 in-plane: fixed). */
+    std::vector<PenaltyRow>
+    penalty_rows() const override
+    {
+      return rows;
+    }
 
     /** |g_t|: the translational violation (length). */
     double
@@ -120,11 +126,7 @@ namespace flexmbd
 
   private:
     /** One linear constraint functional g_k(u) = sum coef_i u_i + offset, weighted by kappa_k. */
-    struct Row
-    {
-      std::vector<std::pair<unsigned int, double>> entries;
-      double                                       kappa;
-    };
+    using Row = PenaltyRow;
     double
     value(const Row &row, const FieldVector &u) const;
     /** Nitsche's multiplier estimates for the first six rows and, if asked, their gradients. */

@@ -45,6 +45,11 @@ namespace flexmbd
       unsigned int krylov_max_iterations = 20; ///< beyond: renew the factorization here
       /** A renewal's cost in Krylov iterations for TangentRenewal; 0: measured in the run. */
       double krylov_renewal_cost = 0.0;
+      /** Krylov: the kept factorization preconditions with each body's nodal vectors turned
+       *  by the body's rotation since it was formed (z = Q K_0^-1 Q^T r, doc/theory.md
+       *  Sec. 4.4); false: as it was formed (z = K_0^-1 r). Read by the problem's owner (the
+       *  integrator), which applies the preconditioner. */
+      bool krylov_corotated = true;
     };
 
     /** What a caller's own convergence test decides after a residual evaluation. */

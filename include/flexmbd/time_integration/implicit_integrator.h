@@ -162,6 +162,8 @@ namespace flexmbd
      *  rule over the run, and the scratch state of the matrix-free tangent products. */
     double                          krylov_renewal_cost = -1.0; ///< < 0: not accelerated
     std::unique_ptr<TangentRenewal> renewal;
+    /** The preconditioner turns with the bodies (NewtonSolver::Parameters::krylov_corotated). */
+    bool corotated_preconditioner = false;
     struct TrialPoint
     {
       FieldVector  u, v, a, mass_term;

@@ -128,6 +128,26 @@ namespace flexmbd
       return {};
     }
 
+    /**
+     * Prepare solve_turned_tangent() at iterate @p u for the last factorized tangent, formed
+     * at @p u_tangent: the tangent turned with the bodies from there to here (doc/theory.md,
+     * Sec. 4.4). Collective. Returns false where the system cannot turn its tangent (the
+     * default); solve_turned_tangent() is then solve_tangent().
+     */
+    virtual bool
+    turn_tangent(const FieldVector & /*u_tangent*/, const FieldVector & /*u*/)
+    {
+      return false;
+    }
+
+    /** z = (the turned tangent)^-1 r, zero at prescribed DoFs (after turn_tangent()). */
+    virtual void
+    solve_turned_tangent(FieldVector &z, const FieldVector &r)
+    {
+      z = 0.0;
+      solve_tangent(z, r);
+    }
+
     /** True when the tangent depends on the coefficients only (a linear model). */
     virtual bool
     has_constant_tangent() const

@@ -60,6 +60,14 @@ namespace flexmbd
                       "GMRES iterations. Measured: timed in the run's first increments and then "
                       "kept (the same on every rank and over a restart); a positive number: "
                       "that, for runs whose renewals must not depend on the machine.");
+    prm.declare_entry("Krylov preconditioner",
+                      "Corotated",
+                      Patterns::Selection("Corotated|Kept tangent"),
+                      "Krylov: how the kept factorization K_0 preconditions GMRES. Corotated: "
+                      "each body's nodal vectors turned by the rotation the body has made since "
+                      "K_0 was formed (the best rigid fit of its nodes), z = Q K_0^-1 Q^T r, so "
+                      "that a body that has only turned finds its own tangent again "
+                      "(doc/theory.md Sec. 4.4). Kept tangent: z = K_0^-1 r.");
     prm.declare_entry("Residual evaluation",
                       "Assembled",
                       Patterns::Selection("Assembled|Matrix-free"),
@@ -105,6 +113,7 @@ namespace flexmbd
         solver.krylov_renewal_cost = ratio;
       }
     solver.contraction_for_reuse = input.get_double(s + "Contraction factor");
+    solver.krylov_corotated      = input.get(s + "Krylov preconditioner") == "Corotated";
     matrix_free_residual         = input.get(s + "Residual evaluation") == "Matrix-free";
   }
 } // namespace flexmbd
