@@ -124,6 +124,21 @@ namespace flexmbd
     energy.kinetic  = static_analysis ? 0.0 : kinetic_energy(state.v);
     energy.internal = forces_old.strain_energy;
     energy.joint    = forces_old.joint_energy;
+    remember_accepted();
+  }
+
+  void
+  ImplicitIntegrator::remember_accepted()
+  {
+    accepted_tangent_point = tangent_point;
+    accepted_coefficients  = last_coefficients;
+    if (renewal)
+      {
+        if (!accepted_renewal)
+          accepted_renewal = std::make_unique<TangentRenewal>(*renewal);
+        else
+          *accepted_renewal = *renewal;
+      }
   }
 
   TangentCoefficients
@@ -183,6 +198,7 @@ namespace flexmbd
       }
     forces_old    = forces;
     reactions_old = reactions_new;
+    remember_accepted();
   }
 
   ImplicitIntegrator::StepResult
@@ -385,14 +401,14 @@ namespace flexmbd
   ImplicitIntegrator::save(Checkpoint &c, const State &state) const
   {
     state_checkpoint::save_increment(c, "implicit/", state, forces_old, energy, reactions_old);
-    c.put("implicit/tangent/coefficients",
-          std::vector<double>{
-              last_coefficients.mass, last_coefficients.damping, last_coefficients.stiffness});
-    c.put("implicit/tangent/time", tangent_point.time);
-    c.put("implicit/tangent/u", tangent_point.u);
-    c.put("implicit/tangent/v", tangent_point.v);
-    if (renewal)
-      renewal->save(c, "implicit/krylov/");
+    // As of the last accepted increment (remember_accepted()).
+    const TangentCoefficients &k = accepted_coefficients;
+    c.put("implicit/tangent/coefficients", std::vector<double>{k.mass, k.damping, k.stiffness});
+    c.put("implicit/tangent/time", accepted_tangent_point.time);
+    c.put("implicit/tangent/u", accepted_tangent_point.u);
+    c.put("implicit/tangent/v", accepted_tangent_point.v);
+    if (accepted_renewal)
+      accepted_renewal->save(c, "implicit/krylov/");
   }
 
   void
@@ -423,5 +439,6 @@ namespace flexmbd
         system.evaluate(
             tangent_point.time, tangent_point.u, tangent_point.v, scratch, &last_coefficients);
       }
+    remember_accepted();
   }
 } // namespace flexmbd

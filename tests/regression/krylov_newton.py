@@ -70,7 +70,8 @@ three_bar = prm('three_bar.prm')
 short = ['Time integration/End time=0.02', 'Output/VTU interval=0', 'Newton/Residual evaluation=Matrix-free']
 full = run(three_bar, 'krylov_full', short + ['Newton/Tangent update=Every iteration'])
 adaptive = run(three_bar, 'krylov_adaptive', short + ['Newton/Tangent update=Adaptive'])
-krylov = run(three_bar, 'krylov_krylov', short + KRYLOV)
+# The file fixes Renewal cost = 40; this run measures it.
+krylov = run(three_bar, 'krylov_krylov', short + KRYLOV + ['Newton/Renewal cost=Measured'])
 columns = in_plane(full)
 d_adaptive, c_adaptive = largest_difference(full, adaptive, columns)
 d_krylov, c_krylov = largest_difference(full, krylov, columns)

@@ -162,6 +162,15 @@ namespace flexmbd
      *  rule over the run, and the scratch state of the matrix-free tangent products. */
     double                          krylov_renewal_cost = -1.0; ///< < 0: not accelerated
     std::unique_ptr<TangentRenewal> renewal;
+    /** The kept tangent's point and coefficients and the renewal rule as of the last accepted
+     *  increment: what a checkpoint holds, so that a run stopped in an increment that failed
+     *  (a non-finite state) continues from it as if that increment had not been tried. */
+    TangentPoint                    accepted_tangent_point;
+    TangentCoefficients             accepted_coefficients{-1.0, -1.0, -1.0};
+    std::unique_ptr<TangentRenewal> accepted_renewal;
+    /** Take the snapshot above of the current state. */
+    void
+    remember_accepted();
     /** The preconditioner turns with the bodies (NewtonSolver::Parameters::krylov_corotated). */
     bool corotated_preconditioner = false;
     struct TrialPoint
