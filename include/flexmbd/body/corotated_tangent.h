@@ -68,13 +68,6 @@ namespace flexmbd
     void
     solve(FieldVector &z, const FieldVector &r);
 
-    /** Columns of V (three per body side of each penalty between two bodies). */
-    unsigned int
-    n_columns() const
-    {
-      return V.size();
-    }
-
   private:
     /** V^T w: the columns' sparse entries against the owned entries, summed over ranks. */
     std::vector<double>
