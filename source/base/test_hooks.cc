@@ -1,9 +1,11 @@
 #include <flexmbd/base/test_hooks.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <thread>
 
 // FLEXMBD_TEST_HOOKS is defined (0 or 1) for this file only, by the CMake option of that name:
 // no other translation unit sees it, so switching it recompiles this file alone.
@@ -63,8 +65,14 @@ namespace flexmbd
     }
 
     void
-    raise_signal_after_increment(const unsigned int increment)
+    after_accepted_increment(const unsigned int increment)
     {
+      static const double pause = []() {
+        const char *hook = variable("FLEXMBD_TEST_PAUSE_PER_INCREMENT");
+        return hook ? std::strtod(hook, nullptr) : 0.0;
+      }();
+      if (pause > 0.0)
+        std::this_thread::sleep_for(std::chrono::duration<double>(pause));
       const SignalHook &hook = signal_hook();
       if (hook.increment == 0 || hook.increment != increment)
         return;

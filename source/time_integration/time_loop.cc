@@ -134,7 +134,7 @@ namespace flexmbd
             timed_output();
             report_progress(dt, report, time_control.is_finished());
           }
-        test_hooks::raise_signal_after_increment(increments);
+        test_hooks::after_accepted_increment(increments);
         if (p.checkpoint_interval > 0.0 &&
             seconds_since(start) - last_checkpoint_wall >= p.checkpoint_interval)
           write_checkpoint(time_control, stepper);

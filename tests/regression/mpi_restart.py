@@ -9,7 +9,8 @@ refuses:
  - the same for explicit central differences (prm/three_bar_wave.prm, 2e-4 s, the stable
    increment refreshed every 50 increments) interrupted by SIGINT after increment 120 (130);
  - a real SIGTERM sent to the launcher (mpiexec forwards it to the ranks) while the HHT run is
-   under way: status "interrupted" with the message, and the restart again equals the
+   under way (each increment paced by FLEXMBD_TEST_PAUSE_PER_INCREMENT, so that it still steps
+   when the signal arrives): status "interrupted" with the message, and the restart again equals the
    uninterrupted run. The exit code is the launcher's: Open MPI's mpiexec, itself signalled,
    exits 1 whatever its ranks return (the hook's signal, which the ranks get directly, gives
    their 143 through MPI_Abort); only a non-zero code is asserted;
@@ -41,6 +42,7 @@ def command(input_file, out, sets, ranks, restart):
         cmd.append('--restart')
     env = dict(os.environ, OPENBLAS_NUM_THREADS='1')
     env.pop('FLEXMBD_TEST_SIGNAL_AT_INCREMENT', None)
+    env.pop('FLEXMBD_TEST_PAUSE_PER_INCREMENT', None)
     if ranks > 1:
         cmd = mpi_prefix(ranks) + cmd
         env.update(MPI_ENVIRONMENT)
@@ -116,13 +118,16 @@ equality('explicit', prm('three_bar_wave.prm'),
          ['Mesh/Elements along=4', 'Time integration/End time=2e-4', 'Explicit/Refresh interval=50',
           'Output/VTU interval=5e-5'], '120:INT', 130)
 
-# A real SIGTERM to the launcher, once the run has written some history (a longer run, so that
-# the signal comes while it steps).
+# A real SIGTERM to the launcher, once the run has written some history. mpiexec passes it to
+# the ranks about a second later, and the 400 increments may take less than that on a fast day:
+# each increment of the signalled run waits 20 ms (the FLEXMBD_TEST_PAUSE_PER_INCREMENT hook,
+# which changes no result), so the signal comes while it steps on a machine of any speed.
 longer = ['Mesh/Elements along=4', 'Time integration/End time=0.1', 'Output/VTU interval=0.025']
 full, ref_long = run(three_bar, 'hht_long_full', longer)
 check('hht to 0.1 s: uninterrupted 2-rank run', full.returncode == 0, full.stderr[-400:])
 out = os.path.join(root, 'hht_long_signal')
 cmd, env = command(three_bar, out, longer, 2, False)
+env['FLEXMBD_TEST_PAUSE_PER_INCREMENT'] = '0.02'
 t0 = time.time()
 proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
 history = os.path.join(out, 'history.csv')

@@ -14,7 +14,7 @@ namespace flexmbd
    * is read once, at the first call.
    *
    * A production code path calls a hook in one line: `poison_for_test` (state_guard.h) after
-   * each candidate state, `raise_signal_after_increment` after each accepted increment of the
+   * each candidate state, `after_accepted_increment` after each accepted increment of the
    * `TimeLoop`.
    */
   namespace test_hooks
@@ -31,9 +31,16 @@ namespace flexmbd
      * FLEXMBD_TEST_SIGNAL_AT_INCREMENT = N, N:INT or N:TWICE: after the N-th accepted increment
      * (@p increment == N) the process sends itself SIGTERM (N:INT: SIGINT; N:TWICE: the signal
      * twice at once, which ends the process), so the tests interrupt a run at a known increment
-     * through the real signal path. Nothing when unset or compiled out.
+     * through the real signal path.
+     *
+     * FLEXMBD_TEST_PAUSE_PER_INCREMENT = s: after every accepted increment the process sleeps s
+     * seconds. A test that signals the MPI launcher from outside needs the run to be still
+     * stepping when the signal reaches the ranks (Open MPI's mpiexec passes it on about a second
+     * later), whatever the machine's speed; the pause changes no result.
+     *
+     * Both do nothing when unset or compiled out.
      */
     void
-    raise_signal_after_increment(unsigned int increment);
+    after_accepted_increment(unsigned int increment);
   } // namespace test_hooks
 } // namespace flexmbd
