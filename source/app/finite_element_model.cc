@@ -246,7 +246,14 @@ namespace flexmbd
           {
             throw InputError(ctx + ": " + e.what());
           }
-        solid_bodies.push_back({b.name, static_cast<material_id>(tag), material});
+        check_input(!b.rigid_in_transient || prm.get("Analysis") == "Transient",
+                    ctx + "/Model: Rigid is for Analysis = Transient (the Multibody analysis "
+                          "takes Multibody model = Rigid)");
+        solid_bodies.push_back({b.name,
+                                static_cast<material_id>(tag),
+                                material,
+                                b.rigid_in_transient,
+                                b.rigid_stiffness_factor});
         bodies.emplace_back(b.name, static_cast<material_id>(tag));
       }
     for (const auto &[group, tag] : names->names(3))
@@ -287,6 +294,11 @@ namespace flexmbd
       {
         const std::string  ctx  = file + ": Boundary condition " + bc.name;
         const unsigned int face = names->tag(bc.face, 2, ctx + "/Face");
+        check_input(rigid_body_with_face(face).empty(),
+                    ctx + "/Face: " + bc.face + " is a face of the rigid body " +
+                        rigid_body_with_face(face) +
+                        " (Model = Rigid), whose nodes follow its rigid motion: hold it by a "
+                        "joint (to the ground) instead");
         solid_model->add_prescribed_motion(face,
                                            bc.components,
                                            vector_expression(bc.values, true, ctx + "/Values"),
@@ -318,6 +330,20 @@ namespace flexmbd
           }
       }
     solid_model->setup();
+  }
+
+  std::string
+  FiniteElementModel::rigid_body_with_face(const unsigned int face) const
+  {
+    // Each rank looks at its own cells; the rigid bodies' ids are the same on all.
+    int found = -1;
+    for (const auto &cell : mesh->active_cell_iterators())
+      if (cell->is_locally_owned() && solid_model->is_rigid(cell->material_id()))
+        for (const auto &f : cell->face_iterators())
+          if (f->at_boundary() && f->boundary_id() == face)
+            found = cell->material_id();
+    found = Utilities::MPI::max(found, mesh->get_communicator());
+    return found < 0 ? std::string() : body_name(static_cast<material_id>(found));
   }
 
   void
@@ -385,6 +411,14 @@ namespace flexmbd
     try
       {
         std::shared_ptr<const FaceStressResultant> resultant_a, resultant_b;
+        if (j.nitsche)
+          for (const Attachment *face : {a.get(), b.get()})
+            if (face != nullptr && solid_model->is_rigid(face->body()))
+              throw InputError(ctx +
+                               "/Enforcement: Nitsche's multiplier is the face stress of a "
+                               "deformable body, and body " +
+                               body_name(face->body()) +
+                               " is rigid (Model = Rigid): use Enforcement = Penalty");
         if (j.nitsche)
           {
             const auto material_of = [this](const material_id id) -> const Material & {
@@ -489,8 +523,11 @@ namespace flexmbd
       }
     for (const auto &b : solid_model->bodies())
       out << "  body " << std::setw(6) << std::left << b.name << std::right << " mass "
-          << std::setprecision(10) << solid_model->mass_of(b.id) << " (" << b.material->name()
-          << ", E = " << b.material->youngs_modulus() << ")\n";
+          << std::setprecision(10) << solid_model->mass_of(b.id) << " ("
+          << (b.rigid ? "rigid: its nodes follow four, " : "") << b.material->name()
+          << ", E = " << b.material->youngs_modulus()
+          << (b.rigid ? " x " + std::to_string(b.rigid_stiffness_factor) + " in its cells" : "")
+          << ")\n";
     if (joints_are_constraints)
       for (const auto &j : parts.joints)
         out << "  joint " << std::setw(5) << std::left << j.name << std::right

@@ -123,7 +123,12 @@ namespace flexmbd
           {
             // The centre first, so that a Point outside the bodies is reported as such (the
             // section's samples would fail at a corner of it).
-            FieldSampler(solid, dealii::Point<3>(s.point), "Station " + s.name + "/Point");
+            const FieldSampler centre(
+                solid, dealii::Point<3>(s.point), "Station " + s.name + "/Point");
+            check_input(!solid.is_rigid(centre.body()),
+                        "Station " + s.name +
+                            "/Point: it lies in a rigid body (Model = Rigid), which has no "
+                            "stress to report");
             stations.emplace_back(solid,
                                   s.name,
                                   dealii::Point<3>(s.point),

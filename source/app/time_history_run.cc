@@ -44,7 +44,10 @@ namespace flexmbd
     if (checkpoint)
       history->resume(dir + "/history.csv", *checkpoint, restart::history_note(*checkpoint));
     else
-      history->open(dir + "/history.csv", provenance);
+      {
+        history->open(dir + "/history.csv", provenance);
+        Checkpoint::discard_all(dir);
+      }
     frames = FrameSchedule(vtu_interval);
     if (vtu_interval > 0.0)
       {

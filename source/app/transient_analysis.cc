@@ -146,6 +146,20 @@ namespace flexmbd
                 file + ": Time integration: automatic increments need 0 < Minimum increment <= "
                        "Time step size <= Maximum increment");
     parse_explicit();
+    for (const auto &body : model.components().bodies)
+      if (body.rigid_in_transient)
+        {
+          check_input(!explicit_scheme,
+                      file + ": Body " + body.name +
+                          "/Model: Rigid is for the implicit schemes (its nodes follow four "
+                          "masters, whose mass is not diagonal); with Central difference use "
+                          "Model = Finite elements");
+          check_input(!newton.solver.krylov || !newton.solver.krylov_corotated,
+                      file +
+                          ": Newton/Krylov preconditioner: Corotated turns the deformable "
+                          "bodies' nodes only; with a rigid body (Body " +
+                          body.name + "/Model = Rigid) use Kept tangent");
+        }
     if (explicit_scheme)
       for (const auto &joint : model.components().joints)
         check_input(!joint.nitsche,

@@ -281,6 +281,20 @@ namespace flexmbd
     return file;
   }
 
+  void
+  Checkpoint::discard_all(const std::string &directory)
+  {
+    const auto discard = [&]() {
+      std::error_code ec;
+      for (const auto &file : checkpoint_files(std::filesystem::path(directory) / "checkpoints"))
+        std::filesystem::remove(file, ec);
+    };
+    if (!is_distributed(MPI_COMM_WORLD))
+      discard();
+    else
+      run_on_rank_zero(MPI_COMM_WORLD, discard);
+  }
+
   std::string
   Checkpoint::newest(const std::string &directory)
   {

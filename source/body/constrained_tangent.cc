@@ -35,10 +35,28 @@ namespace flexmbd
   }
 
   void
+  ConstrainedTangent::set_rigid_bodies(const RigidBodyKinematics *rigid)
+  {
+    rigid_bodies = rigid;
+  }
+
+  void
   ConstrainedTangent::constrain(const DofLayout &layout, const TangentCoefficients &coefficients)
   {
     // Each rank edits its own rows, in place in Trilinos' storage.
-    constrained_matrix.copy_from(tangent_matrix);
+    if (rigid_bodies)
+      rigid_bodies->condense(tangent_matrix, constrained_matrix);
+    else
+      constrained_matrix.copy_from(tangent_matrix);
+    // A column of T^T K T may be any DoF of a rigid body, not only the rank's own and ghosts.
+    const auto &partitioner = *layout.partitioner();
+    const auto  held        = [&](const types::global_dof_index j) {
+      if (rigid_bodies && rigid_bodies->is_follower(j))
+        return true;
+      if (!partitioner.in_local_range(j) && !partitioner.is_ghost_entry(j))
+        return false; // a rigid body's DoF elsewhere, never prescribed (SolidModel::setup)
+      return layout.is_prescribed(j);
+    };
     double diagonal_scale = 0.0;
     for (const auto i : layout.owned_dofs())
       diagonal_scale = std::max(diagonal_scale, std::abs(tangent_matrix.diag_element(i)));
@@ -52,11 +70,11 @@ namespace flexmbd
         double    *values;
         int       *indices;
         epetra.ExtractMyRowView(row, length, values, indices);
-        const bool row_prescribed = layout.is_prescribed(i);
+        const bool row_prescribed = held(i);
         for (int k = 0; k < length; ++k)
           {
             const auto j = static_cast<types::global_dof_index>(columns.GID(indices[k]));
-            if (row_prescribed || layout.is_prescribed(j))
+            if (row_prescribed || held(j))
               values[k] = (j == i) ? diagonal_scale : 0.0;
           }
       }
@@ -85,9 +103,13 @@ namespace flexmbd
         tangent_matrix.vmult(coupling, x_prescribed);
         lifted -= coupling;
       }
+    if (rigid_bodies)
+      rigid_bodies->condense(lifted);
     layout.zero_prescribed_entries(lifted);
     solver.solve(x, lifted);
     for (const unsigned int k : layout.prescribed_owned())
       x.local_element(k) = x_prescribed.local_element(k);
+    if (rigid_bodies)
+      rigid_bodies->expand(x);
   }
 } // namespace flexmbd

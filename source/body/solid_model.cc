@@ -63,7 +63,16 @@ namespace flexmbd
   {
     check_degree(degree);
     for (const auto &b : body_list)
-      materials[b.id] = b.material.get();
+      if (b.rigid)
+        {
+          check_input(b.rigid_stiffness_factor >= 1.0,
+                      "Body " + b.name + "/Rigid stiffness factor: at least 1 (got " +
+                          std::to_string(b.rigid_stiffness_factor) + ")");
+          stiffened_materials.push_back(b.material->stiffened(b.rigid_stiffness_factor));
+          materials[b.id] = stiffened_materials.back().get();
+        }
+      else
+        materials[b.id] = b.material.get();
     for (const auto &cell : triangulation.active_cell_iterators())
       check_input(!cell->is_locally_owned() || materials.count(cell->material_id()) > 0,
                   "the mesh has cells of volume tag " + std::to_string(cell->material_id()) +
@@ -74,7 +83,19 @@ namespace flexmbd
   const Material &
   SolidModel::material(const material_id id) const
   {
+    for (const auto &b : body_list)
+      if (b.id == id)
+        return *b.material;
     return *materials.at(id);
+  }
+
+  bool
+  SolidModel::is_rigid(const material_id id) const
+  {
+    for (const auto &b : body_list)
+      if (b.id == id)
+        return b.rigid;
+    return false;
   }
 
   void
@@ -106,6 +127,7 @@ namespace flexmbd
   SolidModel::setup()
   {
     layout.distribute();
+    set_up_rigid_bodies();
     LinearSolver &solver = system_tangent.linear_solver();
     if (solver.is_iterative())
       {
@@ -116,6 +138,31 @@ namespace flexmbd
       }
     build_matrices();
     dead_loads.assemble(layout, fe, mapping, quadrature, face_quadrature);
+  }
+
+  void
+  SolidModel::set_up_rigid_bodies()
+  {
+    std::vector<RigidBodyKinematics::Body> rigid;
+    for (const auto &b : body_list)
+      if (b.rigid)
+        rigid.push_back({b.id, b.name});
+    if (rigid.empty())
+      return;
+    rigid_bodies = std::make_unique<RigidBodyKinematics>(
+        layout.dof_handler(), mapping, layout.owned_dofs(), rigid, mpi_communicator);
+    // A prescribed motion would fight the masters for the body's nodes.
+    std::vector<types::global_dof_index> owned_prescribed;
+    for (const unsigned int k : layout.prescribed_owned())
+      owned_prescribed.push_back(layout.partitioner()->local_to_global(k));
+    int clash = 0;
+    for (const auto i : owned_prescribed)
+      if (rigid_bodies->rigid_dofs().is_element(i))
+        clash = 1;
+    check_input(Utilities::MPI::max(clash, mpi_communicator) == 0,
+                "a boundary condition prescribes the motion of a rigid body's nodes; hold a "
+                "rigid body by a joint (to the ground) instead");
+    system_tangent.set_rigid_bodies(rigid_bodies.get());
   }
 
   void
@@ -269,7 +316,35 @@ namespace flexmbd
   void
   SolidModel::mass_vmult(FieldVector &out, const FieldVector &in) const
   {
-    mass_model.vmult(out, in);
+    if (!rigid_bodies)
+      {
+        mass_model.vmult(out, in);
+        return;
+      }
+    // T^T M T: the rigid bodies' mass condensed on their masters.
+    mass_model.vmult(out, expanded(in, expanded_mass_argument));
+    rigid_bodies->condense(out);
+  }
+
+  const FieldVector &
+  SolidModel::expanded(const FieldVector &field, FieldVector &scratch) const
+  {
+    if (!rigid_bodies || field.size() != n_dofs())
+      return field;
+    if (scratch.size() != field.size())
+      scratch.reinit(field, true);
+    scratch.copy_locally_owned_data_from(field);
+    rigid_bodies->expand(scratch);
+    return scratch;
+  }
+
+  void
+  SolidModel::condense_forces(SystemForces &forces) const
+  {
+    if (!rigid_bodies)
+      return;
+    for (FieldVector *f : {&forces.internal, &forces.damping, &forces.external})
+      rigid_bodies->condense(*f);
   }
 
   void
@@ -286,16 +361,20 @@ namespace flexmbd
       for (FieldVector *f : {&forces.internal, &forces.damping, &forces.external})
         *f = 0.0;
     forces.strain_energy = 0.0;
-    // The cells and couplings read ghost entries: ghosted copies of u and v.
-    const FieldVector &u = ghosted(u_owned);
-    const FieldVector &v = ghosted_velocity(v_owned);
+    // The cells and couplings read ghost entries: ghosted copies of u and v, of the rigid
+    // bodies' nodes following their masters (u = T u_hat).
+    const FieldVector &u_full = expanded(u_owned, expanded_u);
+    const FieldVector &v_full = expanded(v_owned, expanded_v);
+    const FieldVector &u      = ghosted(u_full);
+    const FieldVector &v      = ghosted_velocity(v_full);
     if (coefficients == nullptr && residual_forces)
       {
         const FieldVector &velocity = v.size() == n_dofs() ? v : zero_velocity;
         forces.strain_energy =
             residual_forces->apply(u, velocity, forces.internal, forces.damping, no_bulk_viscosity);
-        add_mass_damping(v_owned, forces);
+        add_mass_damping(v_full, forces);
         add_loads_and_couplings(t, u, forces, 0.0);
+        condense_forces(forces);
         assembly_seconds += seconds_since(start);
         return;
       }
@@ -319,9 +398,10 @@ namespace flexmbd
         assemble_matrix && (weights.material != 0.0 || weights.geometric != 0.0);
     cells.assemble(u, v, weights, forces, with_matrix ? &system_tangent.matrix() : nullptr);
 
-    add_mass_damping(v_owned, forces);
+    add_mass_damping(v_full, forces);
     add_loads_and_couplings(
         t, u, forces, assemble_matrix && coefficients->couplings ? weights.geometric : 0.0);
+    condense_forces(forces);
 
     if (assemble_matrix)
       {
@@ -406,6 +486,12 @@ namespace flexmbd
   SolidModel::setup_explicit(const InternalForceOperator::BulkViscosity &bulk_viscosity,
                              const ForceKernelPath                       kernel)
   {
+    for (const auto &b : body_list)
+      check_input(!b.rigid,
+                  "Body " + b.name +
+                      "/Model: a rigid body is for the implicit schemes (its nodes follow four "
+                      "masters, whose mass is not diagonal); with Central difference use "
+                      "Model = Finite elements");
     for (const auto &coupling : couplings)
       {
         const std::string obstacle = coupling->explicit_integration_obstacle();
@@ -522,6 +608,8 @@ namespace flexmbd
   bool
   SolidModel::turn_tangent(const FieldVector &u_tangent, const FieldVector &u)
   {
+    if (rigid_bodies)
+      return false; // it turns the deformable bodies' nodes only (the kept tangent instead)
     if (!corotated_tangent)
       {
         FieldVector layout_field;

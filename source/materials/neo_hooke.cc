@@ -47,4 +47,10 @@ namespace flexmbd
       *W = 0.5 * lame_mu * dealii::trace(two_E) - lame_mu * log_J +
            0.5 * lame_lambda * log_J * log_J;
   }
+
+  std::shared_ptr<const Material>
+  NeoHooke::stiffened(const double factor) const
+  {
+    return std::make_shared<NeoHooke>(factor * E, nu, rho);
+  }
 } // namespace flexmbd

@@ -26,4 +26,10 @@ namespace flexmbd
     if (W != nullptr)
       *W = 0.5 * lame_lambda * tr * tr + lame_mu * (E_gl * E_gl);
   }
+
+  std::shared_ptr<const Material>
+  StVenantKirchhoff::stiffened(const double factor) const
+  {
+    return std::make_shared<StVenantKirchhoff>(factor * E, nu, rho);
+  }
 } // namespace flexmbd

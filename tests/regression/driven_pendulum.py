@@ -8,17 +8,7 @@ import math
 import numpy as np
 from _harness import run, prm, check_close, check_below, finish
 
-rho, a, L, M0, tau = 7.8e-9, 10.0, 400.0, 2e4, 0.01
-m = rho * a * a * L
-I_A = m * (L**2 / 3 + a**2 / 12)
-
-
-def theta_exact(t):
-    x = min(t / tau, 1.0)
-    th = tau**2 * (0.5 * x**5 - 0.5 * x**6 + x**7 / 7)  # double integral of the smooth step
-    if t > tau:
-        th = tau**2 / 7 + 0.5 * tau * (t - tau) + 0.5 * (t - tau)**2
-    return M0 / I_A * th
+from _pendulum import I_A, L, omega_end, theta_exact  # noqa: E402
 
 
 # Nitsche's variant first (same closed form), then the penalty run used below.
@@ -38,7 +28,7 @@ check_close('joint angle output HINGE_angle at the end (rad)', h['HINGE_angle'][
 check_below('hinge gap / L', h['HINGE_gap'].max() / L, 1e-6)
 check_below('|E_total| / W_ext at the end', abs(h['E_total'][-1]) / h['W_ext'][-1], 2e-3)
 check_close('W_ext vs the rigid kinetic energy I_A omega^2 / 2',
-            h['W_ext'][-1], 0.5 * I_A * (M0 / I_A * (0.5 * tau + (t[-1] - tau)))**2, 2e-3)
+            h['W_ext'][-1], 0.5 * I_A * omega_end(t[-1])**2, 2e-3)
 
 # Newton with the joint and the follower moment stays quadratic: on the flexible bar with
 # large increments (0.1 rad per increment), the order estimated from three successive

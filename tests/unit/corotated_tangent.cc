@@ -13,17 +13,12 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <flexmbd/body/solid_model.h>
-#include <flexmbd/joints/revolute_joint.h>
-#include <flexmbd/materials/st_venant_kirchhoff.h>
-#include <flexmbd/mesh/physical_names.h>
-
 #include <cmath>
 #include <map>
 
 #include "check.h"
 #include "rotation_about.h"
-#include "three_bar_mesh.h"
+#include "three_bar_model.h"
 
 using namespace dealii;
 using namespace flexmbd;
@@ -32,29 +27,10 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  Triangulation<3>                 tria;
-  const std::string                msh = test::read_three_bar_mesh(tria, 8, 1);
-  const PhysicalNames              names(msh);
-  const double                     E        = 70000.0;
-  auto                             material = std::make_shared<StVenantKirchhoff>(E, 0.29, 7.8e-9);
-  std::vector<SolidModel::Body>    bodies;
-  for (const std::string name : {"P", "Q", "L"})
-    bodies.push_back({name, static_cast<material_id>(names.tag(name, 3, "test")), material});
-  SolidModel model(tria, bodies, 2, Formulation::total_lagrangian, {}, {});
-  model.setup();
-
-  const Tensor<1, 3> z({0.0, 0.0, 1.0});
-  const auto         face = [&](const std::string &name) {
-    return model.make_attachment(name, names.tag(name, 2, "test"), z);
-  };
-  const auto kappa = [&](const Attachment &a) { return 100.0 * E * a.area() / a.element_size(); };
-  const auto PA = face("P_A"), PB = face("P_B"), QB = face("Q_B"), QC = face("Q_C"),
-             LC = face("L_C"), LD = face("L_D");
-  using Joint = RevoluteJoint;
-  model.add_coupling(std::make_shared<Joint>("A", Joint::Type::revolute, PA, nullptr, kappa(*PA)));
-  model.add_coupling(std::make_shared<Joint>("B", Joint::Type::revolute, PB, QB, kappa(*PB)));
-  model.add_coupling(std::make_shared<Joint>("C", Joint::Type::revolute, QC, LC, kappa(*QC)));
-  model.add_coupling(std::make_shared<Joint>("D", Joint::Type::revolute, LD, nullptr, kappa(*LD)));
+  test::ThreeBarModel              three_bar(false);
+  SolidModel                      &model  = *three_bar.model;
+  const auto                      &bodies = three_bar.bodies;
+  const Tensor<1, 3>               z({0.0, 0.0, 1.0});
   std::cout << model.n_dofs() << " DoFs\n";
 
   // Each bar turned rigidly about its first joint.

@@ -65,6 +65,15 @@ namespace flexmbd
     std::string
     write(const std::string &directory, unsigned long sequence) const;
 
+    /**
+     * Remove the checkpoint files of @p directory/checkpoints: a run that starts afresh
+     * (without --restart) replaces the history they belong to, and an older run's files, with
+     * higher sequence numbers, would otherwise be taken as the newest (and keep the new run's
+     * own from being kept). Collective over MPI_COMM_WORLD: rank 0 removes.
+     */
+    static void
+    discard_all(const std::string &directory);
+
     /** The newest checkpoint file in @p directory/checkpoints ("" when there is none). */
     static std::string
     newest(const std::string &directory);

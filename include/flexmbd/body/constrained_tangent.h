@@ -5,6 +5,7 @@
 
 #include <flexmbd/base/field_vector.h>
 #include <flexmbd/body/dof_layout.h>
+#include <flexmbd/body/rigid_body_kinematics.h>
 #include <flexmbd/solvers/linear_solver.h>
 #include <flexmbd/time_integration/second_order_system.h>
 
@@ -46,14 +47,21 @@ namespace flexmbd
     bool
     holds(const TangentCoefficients &coefficients) const;
 
+    /** The rigid bodies whose nodes follow their masters (null: none): the factorized
+     *  tangent is then T^T K T, and the followers are held like prescribed DoFs (with no
+     *  prescribed correction: a solve expands its result, x <- T x). */
+    void
+    set_rigid_bodies(const RigidBodyKinematics *rigid);
     /** After matrix() has been assembled with @p coefficients: form the constrained copy (the
-     *  prescribed rows and columns of @p layout by the identity, each rank its own rows);
-     *  the factorization is made on the next solve. Collective. */
+     *  prescribed rows and columns of @p layout by the identity, each rank its own rows;
+     *  with rigid bodies, of T^T K T, their followers' too); the factorization is made on
+     *  the next solve. Collective. */
     void
     constrain(const DofLayout &layout, const TangentCoefficients &coefficients);
 
     /** Solve K x = b for the free DoFs with x's prescribed entries given (kept): the
-     *  prescribed correction is lifted, b_free - K_free,prescribed x_prescribed. */
+     *  prescribed correction is lifted, b_free - K_free,prescribed x_prescribed (with rigid
+     *  bodies: T^T K T x = T^T b, then x <- T x). */
     void
     solve(const DofLayout &layout, FieldVector &x, const FieldVector &b);
 
@@ -81,5 +89,6 @@ namespace flexmbd
     bool                                   assembled  = false;
     bool                                   factorized = false;
     TangentCoefficients                    coefficients_assembled;
+    const RigidBodyKinematics             *rigid_bodies = nullptr;
   };
 } // namespace flexmbd

@@ -18,6 +18,7 @@
 #include <flexmbd/body/dead_loads.h>
 #include <flexmbd/body/dof_layout.h>
 #include <flexmbd/body/internal_force_operator.h>
+#include <flexmbd/body/rigid_body_kinematics.h>
 #include <flexmbd/body/solid_mass.h>
 #include <flexmbd/body/stable_increment_estimate.h>
 #include <flexmbd/joints/attachment.h>
@@ -69,6 +70,11 @@ namespace flexmbd
       std::string                     name;
       material_id                     id;
       std::shared_ptr<const Material> material;
+      /** Rigid (Body NAME/Model = Rigid): its nodes follow four of them (natural coordinates,
+       *  RigidBodyKinematics), its cells' material stiffened by @p rigid_stiffness_factor so
+       *  that their homogeneous strain stays negligible. Implicit schemes only. */
+      bool   rigid                  = false;
+      double rigid_stiffness_factor = 1000.0;
     };
 
     struct Damping
@@ -255,8 +261,18 @@ namespace flexmbd
     {
       return *kinematics;
     }
+    /** The material of body @p id as given (a rigid body's cells use it stiffened). */
     const Material &
     material(material_id id) const;
+    /** Whether body @p id is rigid. */
+    bool
+    is_rigid(material_id id) const;
+    /** The rigid bodies' kinematics (null: none), after setup(). */
+    const RigidBodyKinematics *
+    rigid_body_kinematics() const
+    {
+      return rigid_bodies.get();
+    }
     const std::vector<Body> &
     bodies() const
     {
@@ -304,6 +320,17 @@ namespace flexmbd
     double solver_seconds   = 0.0;
 
   private:
+    /** The rigid bodies' kinematics, after the DoFs are numbered. */
+    void
+    set_up_rigid_bodies();
+    /** @p field with the rigid bodies' followers filled in (T u_hat, in @p scratch), or
+     *  @p field itself without rigid bodies (or for an empty field). */
+    const FieldVector &
+    expanded(const FieldVector &field, FieldVector &scratch) const;
+    /** The forces moved from the rigid bodies' followers to their masters (T^T f). */
+    void
+    condense_forces(SystemForces &forces) const;
+
     /** forces.damping += alpha_R M v (nothing without alpha_R or a velocity). */
     void
     add_mass_damping(const FieldVector &v, SystemForces &forces) const;
@@ -348,5 +375,10 @@ namespace flexmbd
     /** The tangent turned with the bodies, made on the first turn_tangent() (the couplings
      *  are all there then). */
     std::unique_ptr<CorotatedTangent> corotated_tangent;
+    /** The rigid bodies' nodes (null without rigid bodies) and the stiffened materials of
+     *  their cells. */
+    std::unique_ptr<RigidBodyKinematics>         rigid_bodies;
+    std::vector<std::shared_ptr<const Material>> stiffened_materials;
+    mutable FieldVector expanded_u, expanded_v, expanded_mass_argument; ///< T u_hat (scratch)
   };
 } // namespace flexmbd

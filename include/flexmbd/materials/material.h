@@ -3,6 +3,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
+#include <memory>
 #include <string>
 
 namespace flexmbd
@@ -22,6 +23,11 @@ namespace flexmbd
   public:
     Material(const std::string &name, double youngs_modulus, double poissons_ratio, double density);
     virtual ~Material() = default;
+
+    /** The same law with Young's modulus times @p factor (the same Poisson's ratio and
+     *  density): what holds a rigid body's nodes to a rigid motion (SolidModel). */
+    virtual std::shared_ptr<const Material>
+    stiffened(double factor) const = 0;
 
     /**
      * Evaluate at the displacement gradient @p H = F - I (given instead of F so that small

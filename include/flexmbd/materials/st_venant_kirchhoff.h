@@ -14,6 +14,9 @@ namespace flexmbd
   public:
     StVenantKirchhoff(double youngs_modulus, double poissons_ratio, double density);
 
+    std::shared_ptr<const Material>
+    stiffened(double factor) const override;
+
     void
     evaluate(const Tensor<2, 3>    &H,
              SymmetricTensor<2, 3> &S,
