@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <Epetra_CrsMatrix.h>
 #include <Epetra_Map.h>
+#include <Epetra_Vector.h>
 
 namespace flexmbd
 {
@@ -41,21 +43,24 @@ namespace flexmbd
   }
 
   void
-  ConstrainedTangent::constrain(const DofLayout &layout, const TangentCoefficients &coefficients)
+  ConstrainedTangent::constrain(const DofLayout                               &layout,
+                                const TangentCoefficients                     &coefficients,
+                                const std::vector<RigidBodyKinematics::Block> &rigid_blocks,
+                                const Epetra_CrsMatrix                        *rigid_couplings)
   {
     // Each rank edits its own rows, in place in Trilinos' storage.
-    if (rigid_bodies)
-      rigid_bodies->condense(tangent_matrix, constrained_matrix);
-    else
-      constrained_matrix.copy_from(tangent_matrix);
-    // A column of T^T K T may be any DoF of a rigid body, not only the rank's own and ghosts.
+    constrained_matrix.copy_from(tangent_matrix);
     const auto &partitioner = *layout.partitioner();
-    const auto  held        = [&](const types::global_dof_index j) {
-      if (rigid_bodies && rigid_bodies->is_follower(j))
-        return true;
-      if (!partitioner.in_local_range(j) && !partitioner.is_ghost_entry(j))
-        return false; // a rigid body's DoF elsewhere, never prescribed (SolidModel::setup)
-      return layout.is_prescribed(j);
+    // A column may be a rigid body's DoF of another rank, never prescribed (SolidModel).
+    const auto prescribed = [&](const types::global_dof_index j) {
+      return (partitioner.in_local_range(j) || partitioner.is_ghost_entry(j)) &&
+             layout.is_prescribed(j);
+    };
+    const auto follower = [&](const types::global_dof_index j) {
+      return rigid_bodies && rigid_bodies->is_follower(j);
+    };
+    const auto rigid = [&](const types::global_dof_index j) {
+      return rigid_bodies && rigid_bodies->rigid_dofs().is_element(j);
     };
     double diagonal_scale = 0.0;
     for (const auto i : layout.owned_dofs())
@@ -70,18 +75,65 @@ namespace flexmbd
         double    *values;
         int       *indices;
         epetra.ExtractMyRowView(row, length, values, indices);
-        const bool row_prescribed = held(i);
+        // Prescribed DoFs and a rigid body's followers: the identity. A rigid body's masters:
+        // nothing here, their rows and columns are the blocks added below.
+        const bool row_held  = prescribed(i) || follower(i);
+        const bool row_rigid = rigid(i);
         for (int k = 0; k < length; ++k)
           {
             const auto j = static_cast<types::global_dof_index>(columns.GID(indices[k]));
-            if (row_prescribed || held(j))
-              values[k] = (j == i) ? diagonal_scale : 0.0;
+            if (row_held || row_rigid || prescribed(j) || rigid(j))
+              values[k] = (j == i && row_held) ? diagonal_scale : 0.0;
           }
       }
+    rigid_coupling_part = rigid_couplings;
+    if (rigid_bodies)
+      add_rigid_bodies(rigid_blocks, rigid_couplings, prescribed, follower);
     // Factorized on the first solve: the last Newton evaluation of a step needs none.
     factorized             = false;
     assembled              = true;
     coefficients_assembled = coefficients;
+  }
+
+  void
+  ConstrainedTangent::add_rigid_bodies(
+      const std::vector<RigidBodyKinematics::Block>      &blocks,
+      const Epetra_CrsMatrix                             *couplings,
+      const std::function<bool(types::global_dof_index)> &prescribed,
+      const std::function<bool(types::global_dof_index)> &follower)
+  {
+    // Their mass and stiffness on the masters, and the couplings on their faces condensed
+    // (T^T H T), each rank its own rows; the rows and columns held by the identity keep it.
+    const auto kept = [&](const types::global_dof_index i) {
+      return !prescribed(i) && !follower(i);
+    };
+    for (const auto &block : blocks)
+      for (unsigned int r = 0; r < 12; ++r)
+        if (constrained_matrix.in_local_range(block.dofs[r]))
+          for (unsigned int c = 0; c < 12; ++c)
+            constrained_matrix.add(block.dofs[r], block.dofs[c], block.values(r, c));
+    if (couplings)
+      {
+        const Epetra_CrsMatrix &epetra  = *couplings;
+        const Epetra_Map       &columns = epetra.ColMap();
+        for (int row = 0; row < epetra.NumMyRows(); ++row)
+          {
+            const auto i = static_cast<types::global_dof_index>(epetra.GRID(row));
+            if (!kept(i))
+              continue;
+            int     length;
+            double *values;
+            int    *indices;
+            epetra.ExtractMyRowView(row, length, values, indices);
+            for (int k = 0; k < length; ++k)
+              {
+                const auto j = static_cast<types::global_dof_index>(columns.GID(indices[k]));
+                if (kept(j) && values[k] != 0.0)
+                  constrained_matrix.add(i, j, values[k]);
+              }
+          }
+      }
+    constrained_matrix.compress(VectorOperation::add);
   }
 
   void
@@ -102,6 +154,15 @@ namespace flexmbd
         FieldVector coupling(layout.partitioner());
         tangent_matrix.vmult(coupling, x_prescribed);
         lifted -= coupling;
+        if (rigid_coupling_part)
+          {
+            // Views of the owned entries (the product's row and domain maps are the owned
+            // DoFs).
+            Epetra_Vector x_view(View, rigid_coupling_part->DomainMap(), x_prescribed.begin());
+            Epetra_Vector y_view(View, rigid_coupling_part->RangeMap(), coupling.begin());
+            rigid_coupling_part->Multiply(false, x_view, y_view);
+            lifted -= coupling;
+          }
       }
     if (rigid_bodies)
       rigid_bodies->condense(lifted);

@@ -10,6 +10,9 @@
 #include <cmath>
 #include <map>
 
+#include <EpetraExt_MatrixMatrix.h>
+#include <Epetra_CrsMatrix.h>
+
 namespace flexmbd
 {
   using namespace dealii;
@@ -155,17 +158,41 @@ namespace flexmbd
                         "volume");
 
         const std::array<Node, 4> corner = {a, b, c, d};
-        for (const Node &m : corner)
+        Frame                     frame;
+        frame.id = body.id;
+        for (unsigned int k = 0; k < 4; ++k)
           for (unsigned int comp = 0; comp < 3; ++comp)
-            masters.push_back(static_cast<unsigned int>(m.dof[comp]));
+            {
+              masters.push_back(static_cast<unsigned int>(corner[k].dof[comp]));
+              frame.masters[3 * k + comp] = masters.back();
+            }
 
-        // Barycentric coordinates: X = a + D mu, lambda = (1 - sum mu, mu).
+        // Barycentric coordinates: X = a + D mu, lambda = (1 - sum mu, mu); their gradients
+        // are the rows of D^-1 (and minus their sum).
         Tensor<2, 3> D;
         for (unsigned int k = 0; k < 3; ++k)
           for (unsigned int r = 0; r < 3; ++r)
             D[r][k] = corner[k + 1].X[r] - a.X[r];
         const Tensor<2, 3> D_inverse = invert(D);
-        const auto         is_master = [&](const types::global_dof_index i) {
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            frame.gradients[k + 1] = D_inverse[k];
+            frame.gradients[0] -= D_inverse[k];
+          }
+        std::vector<types::global_dof_index> mine;
+        for (const Node &n : list)
+          for (unsigned int comp = 0; comp < 3; ++comp)
+            if (owned.is_element(n.dof[comp]))
+              mine.push_back(n.dof[comp]);
+        frame.dofs = IndexSet(dofs.n_dofs());
+        for (auto part : Utilities::MPI::all_gather(communicator, mine))
+          {
+            std::sort(part.begin(), part.end());
+            frame.dofs.add_indices(part.begin(), part.end());
+          }
+        frame.dofs.compress();
+        body_frames.push_back(frame);
+        const auto is_master = [&](const types::global_dof_index i) {
           for (const Node &m : corner)
             if (std::find(m.dof.begin(), m.dof.end(), i) != m.dof.end())
               return true;
@@ -217,6 +244,31 @@ namespace flexmbd
     all_rigid.compress();
   }
 
+  std::vector<unsigned int>
+  RigidBodyKinematics::bodies_touched(const std::vector<unsigned int> &dofs) const
+  {
+    std::vector<unsigned int> touched;
+    for (unsigned int b = 0; b < body_frames.size(); ++b)
+      if (std::any_of(dofs.begin(), dofs.end(), [&](const unsigned int i) {
+            return body_frames[b].dofs.is_element(i);
+          }))
+        touched.push_back(b);
+    return touched;
+  }
+
+  std::array<double, 12>
+  RigidBodyKinematics::master_values(const unsigned int b, const FieldVector &u) const
+  {
+    std::vector<double> mine(12, 0.0), all(12, 0.0);
+    for (unsigned int k = 0; k < 12; ++k)
+      if (u.in_local_range(body_frames[b].masters[k]))
+        mine[k] = u(body_frames[b].masters[k]);
+    Utilities::MPI::sum(mine, u.get_mpi_communicator(), all);
+    std::array<double, 12> values;
+    std::copy(all.begin(), all.end(), values.begin());
+    return values;
+  }
+
   void
   RigidBodyKinematics::zero_followers(FieldVector &r) const
   {
@@ -244,12 +296,17 @@ namespace flexmbd
     zero_followers(f);
   }
 
-  void
-  RigidBodyKinematics::condense(const TrilinosWrappers::SparseMatrix &K,
-                                TrilinosWrappers::SparseMatrix       &C) const
+  std::unique_ptr<Epetra_CrsMatrix>
+  RigidBodyKinematics::condense(const TrilinosWrappers::SparseMatrix &K) const
   {
-    TrilinosWrappers::SparseMatrix KT;
-    K.mmult(KT, transformation);
-    transformation.Tmmult(C, KT);
+    // EpetraExt's products (deal.II's mmult of 9.4 wrote past its allocation here on two
+    // ranks, for a matrix with empty rows).
+    const Epetra_CrsMatrix &k = K.trilinos_matrix(), &t = transformation.trilinos_matrix();
+    Epetra_CrsMatrix        kt(Copy, k.RowMap(), 0);
+    auto                    c = std::make_unique<Epetra_CrsMatrix>(Copy, t.DomainMap(), 0);
+    AssertThrow(EpetraExt::MatrixMatrix::Multiply(k, false, t, false, kt) == 0 &&
+                    EpetraExt::MatrixMatrix::Multiply(t, true, kt, false, *c) == 0,
+                ExcMessage("EpetraExt: the product T^T K T failed"));
+    return c;
   }
 } // namespace flexmbd

@@ -138,6 +138,8 @@ namespace flexmbd
       }
     build_matrices();
     dead_loads.assemble(layout, fe, mapping, quadrature, face_quadrature);
+    if (rigid_bodies)
+      set_up_rigid_mass_and_stiffness();
   }
 
   void
@@ -163,6 +165,59 @@ namespace flexmbd
                 "a boundary condition prescribes the motion of a rigid body's nodes; hold a "
                 "rigid body by a joint (to the ground) instead");
     system_tangent.set_rigid_bodies(rigid_bodies.get());
+    // Each body's mass and stiffness are dense blocks over its masters.
+    for (const auto &frame : rigid_bodies->frames())
+      layout.add_coupled_block(
+          std::vector<unsigned int>(frame.masters.begin(), frame.masters.end()));
+  }
+
+  void
+  SolidModel::set_up_rigid_mass_and_stiffness()
+  {
+    // The condensed mass T^T M T on the masters, column by column (collective), and the
+    // stiffness of the one strain left, from the body's volume and stiffened material.
+    rigid_mass.clear();
+    rigid_strain.clear();
+    FieldVector unit, column;
+    initialize_vector(unit);
+    initialize_vector(column);
+    for (unsigned int b = 0; b < rigid_bodies->frames().size(); ++b)
+      {
+        const auto        &frame = rigid_bodies->frames()[b];
+        FullMatrix<double> mass(12, 12);
+        for (unsigned int k = 0; k < 12; ++k)
+          {
+            unit = 0.0;
+            if (unit.in_local_range(frame.masters[k]))
+              unit(frame.masters[k]) = 1.0;
+            mass_vmult(column, unit);
+            const auto values = rigid_bodies->master_values(b, column);
+            for (unsigned int l = 0; l < 12; ++l)
+              mass(l, k) = values[l];
+          }
+        rigid_mass.push_back(mass);
+        const Material &stiffened = *materials.at(frame.id);
+        rigid_strain.emplace_back(
+            stiffened, mass_model.mass_of(frame.id) / stiffened.density(), frame.gradients);
+      }
+  }
+
+  std::vector<RigidBodyKinematics::Block>
+  SolidModel::rigid_body_blocks(const FieldVector                  &u,
+                                const double                        c_mass,
+                                const CellAssembly::TangentWeights &weights) const
+  {
+    std::vector<RigidBodyKinematics::Block> blocks;
+    for (unsigned int b = 0; b < rigid_strain.size(); ++b)
+      {
+        RigidBodyKinematics::Block block;
+        block.dofs   = rigid_bodies->frames()[b].masters;
+        block.values = rigid_strain[b].tangent(
+            rigid_bodies->master_values(b, u), weights.material, weights.geometric);
+        block.values.add(c_mass, rigid_mass[b]);
+        blocks.push_back(std::move(block));
+      }
+    return blocks;
   }
 
   void
@@ -171,6 +226,19 @@ namespace flexmbd
     const DynamicSparsityPattern sparsity = layout.sparsity_pattern();
     mass_model.assemble(sparsity, layout.component_sparsity_pattern());
     system_tangent.reinit(layout, sparsity);
+    if (std::find(on_rigid_body.begin(), on_rigid_body.end(), true) != on_rigid_body.end())
+      {
+        // The tangents of the couplings on rigid bodies, apart: they are condensed, T^T H T.
+        DynamicSparsityPattern pattern(layout.owned_dofs());
+        for (unsigned int c = 0; c < couplings.size(); ++c)
+          if (on_rigid_body[c])
+            for (const unsigned int i : couplings[c]->dofs())
+              if (layout.owned_dofs().is_element(i))
+                for (const unsigned int j : couplings[c]->dofs())
+                  pattern.add(i, j);
+        rigid_coupling_tangent.reinit(
+            layout.owned_dofs(), layout.owned_dofs(), pattern, mpi_communicator);
+      }
     ghost_u.reinit(layout.partitioner());
     ghost_v.reinit(layout.partitioner());
   }
@@ -188,10 +256,18 @@ namespace flexmbd
   void
   SolidModel::add_coupling(std::shared_ptr<const Coupling> coupling)
   {
-    // Setup only: each coupling widens the pattern, so matrices are rebuilt (a few ms).
-    layout.add_coupled_block(coupling->dofs());
-    build_matrices();
+    // Setup only: each coupling widens the pattern, so matrices are rebuilt (a few ms). One on
+    // a rigid body's face reaches its masters through T: their DoFs join its block.
+    std::vector<unsigned int> block = coupling->dofs();
+    const bool                rigid = rigid_bodies && !rigid_bodies->bodies_touched(block).empty();
+    if (rigid)
+      for (const unsigned int b : rigid_bodies->bodies_touched(block))
+        for (const unsigned int m : rigid_bodies->frames()[b].masters)
+          block.push_back(m);
+    layout.add_coupled_block(block);
     couplings.push_back(std::move(coupling));
+    on_rigid_body.push_back(rigid);
+    build_matrices();
   }
 
   void
@@ -393,6 +469,8 @@ namespace flexmbd
             coefficients->stiffness + coefficients->damping * damping.stiffness_coefficient;
         weights.geometric       = coefficients->stiffness;
         system_tangent.matrix() = 0.0;
+        if (rigid_coupling_tangent.m() > 0)
+          rigid_coupling_tangent = 0.0;
       }
     const bool with_matrix =
         assemble_matrix && (weights.material != 0.0 || weights.geometric != 0.0);
@@ -413,7 +491,21 @@ namespace flexmbd
         const double c_mass = coefficients->mass + coefficients->damping * damping.mass_coefficient;
         if (c_mass != 0.0)
           system_tangent.matrix().add(c_mass, mass_model.consistent());
-        system_tangent.constrain(layout, *coefficients);
+        if (rigid_bodies)
+          {
+            const bool with_couplings = rigid_coupling_tangent.m() > 0;
+            if (with_couplings)
+              {
+                rigid_coupling_tangent.compress(VectorOperation::add);
+                condensed_coupling_tangent = rigid_bodies->condense(rigid_coupling_tangent);
+              }
+            system_tangent.constrain(layout,
+                                     *coefficients,
+                                     rigid_body_blocks(u_full, c_mass, weights),
+                                     with_couplings ? condensed_coupling_tangent.get() : nullptr);
+          }
+        else
+          system_tangent.constrain(layout, *coefficients);
         if (corotated_tangent)
           corotated_tangent->forget_factorization();
       }
@@ -439,12 +531,16 @@ namespace flexmbd
   {
     dead_loads.add_to(t, forces.external);
     forces.joint_energy = 0.0;
-    for (const auto &coupling : couplings)
+    for (unsigned int c = 0; c < couplings.size(); ++c)
       {
-        coupling->add_force(t, u, forces.internal, forces.external);
-        forces.joint_energy += coupling->stored_energy(u);
+        const Coupling &coupling = *couplings[c];
+        coupling.add_force(t, u, forces.internal, forces.external);
+        forces.joint_energy += coupling.stored_energy(u);
         if (tangent_factor != 0.0)
-          coupling->add_tangent(t, u, tangent_factor, system_tangent.matrix());
+          coupling.add_tangent(t,
+                               u,
+                               tangent_factor,
+                               on_rigid_body[c] ? rigid_coupling_tangent : system_tangent.matrix());
       }
   }
 

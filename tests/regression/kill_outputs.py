@@ -1,5 +1,6 @@
 """Outputs that are never corrupt (doc/outputs.md): the three-bar is killed with SIGKILL at
-several moments of a run; every time, history.csv has only complete rows of numbers,
+several moments of a run (0.4, 1.0 and 1.6 s after its first history row, its increments paced
+by FLEXMBD_TEST_PAUSE_PER_INCREMENT so that it still steps then); every time, history.csv has only complete rows of numbers,
 solution.pvd lists only VTU files that exist and parse whole, run_info.json parses, and
 `--restart` from the newest checkpoint (written every 0.3 wall seconds) completes with rows
 equal bit for bit to an uninterrupted run's."""
@@ -37,13 +38,19 @@ duration = time.time() - start
 expected = data_rows(reference)
 print(f'  the uninterrupted run takes {duration:.2f} s')
 
-# Killed at 40 %, 55 % and 70 % of the run's duration (the set-up takes about a third).
-for delay in [round(f * duration, 2) for f in (0.4, 0.55, 0.7)]:
+# Killed 0.4, 1.0 and 1.6 s after its first history row. Each increment of the killed runs waits
+# 5 ms (the FLEXMBD_TEST_PAUSE_PER_INCREMENT hook, which changes no result), so that they still
+# step then, at any speed of the machine (600 increments: at least 3 s).
+paced = dict(env, FLEXMBD_TEST_PAUSE_PER_INCREMENT='0.005')
+for delay in (0.4, 1.0, 1.6):
     out = os.path.join(root, f'killed_{delay}')
-    p = subprocess.Popen(command(out), env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    p = subprocess.Popen(command(out), env=paced, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    history = os.path.join(out, 'history.csv')
+    while p.poll() is None and not (os.path.exists(history) and len(data_rows(out)) > 1):
+        time.sleep(0.02)
     time.sleep(delay)
     if p.poll() is not None:
-        print(f'  note  the run finished before {delay} s: not killed')
+        check(f'the run still stepped {delay} s after its first row', False)
         continue
     p.kill()
     p.wait()

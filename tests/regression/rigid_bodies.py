@@ -1,4 +1,4 @@
-"""Rigid bodies in the transient FE analysis (Body NAME/Model = Rigid, doc/theory.md Sec. 4.5):
+"""Rigid bodies in the transient FE analysis (Body NAME/Model = Rigid, doc/theory.md Sec. 3.1):
 a rigid body's nodes follow four of them, so its mass and inertia are its mesh's.
 
  - The driven pendulum of prm/pendulum.prm with a rigid bar: its rotation follows the

@@ -1,4 +1,4 @@
-// A rigid body's nodes following four masters (RigidBodyKinematics, doc/theory.md Sec. 4.5),
+// A rigid body's nodes following four masters (RigidBodyKinematics, doc/theory.md Sec. 3.1),
 // on the three-bar mesh (8 Q2 per bar, 1377 DoFs) with the crank P (a 10 x 10 x 400 mm prism
 // from A to B) rigid and Q, L deformable, the hinges of prm/three_bar.prm:
 //  - twelve masters, all DoFs of P; a rigid motion given at the masters (70 degrees about a

@@ -9,6 +9,9 @@
 #include <flexmbd/solvers/linear_solver.h>
 #include <flexmbd/time_integration/second_order_system.h>
 
+#include <functional>
+#include <vector>
+
 namespace flexmbd
 {
   /**
@@ -47,17 +50,22 @@ namespace flexmbd
     bool
     holds(const TangentCoefficients &coefficients) const;
 
-    /** The rigid bodies whose nodes follow their masters (null: none): the factorized
-     *  tangent is then T^T K T, and the followers are held like prescribed DoFs (with no
-     *  prescribed correction: a solve expands its result, x <- T x). */
+    /** The rigid bodies whose nodes follow their masters (null: none): their followers are
+     *  then held like prescribed DoFs (with no prescribed correction: a solve expands its
+     *  result, x <- T x), their masters' rows and columns are those constrain() is given. */
     void
     set_rigid_bodies(const RigidBodyKinematics *rigid);
     /** After matrix() has been assembled with @p coefficients: form the constrained copy (the
      *  prescribed rows and columns of @p layout by the identity, each rank its own rows;
-     *  with rigid bodies, of T^T K T, their followers' too); the factorization is made on
-     *  the next solve. Collective. */
+     *  with rigid bodies their followers' too, and their masters' rows and columns made of
+     *  @p rigid_blocks (their mass and stiffness) and of @p rigid_couplings, the couplings on
+     *  their faces condensed, T^T H T, which matrix() must not hold); the factorization is
+     *  made on the next solve. Collective. */
     void
-    constrain(const DofLayout &layout, const TangentCoefficients &coefficients);
+    constrain(const DofLayout                               &layout,
+              const TangentCoefficients                     &coefficients,
+              const std::vector<RigidBodyKinematics::Block> &rigid_blocks    = {},
+              const Epetra_CrsMatrix                        *rigid_couplings = nullptr);
 
     /** Solve K x = b for the free DoFs with x's prescribed entries given (kept): the
      *  prescribed correction is lifted, b_free - K_free,prescribed x_prescribed (with rigid
@@ -83,6 +91,12 @@ namespace flexmbd
     }
 
   private:
+    void
+    add_rigid_bodies(const std::vector<RigidBodyKinematics::Block>              &blocks,
+                     const Epetra_CrsMatrix                                     *couplings,
+                     const std::function<bool(dealii::types::global_dof_index)> &prescribed,
+                     const std::function<bool(dealii::types::global_dof_index)> &follower);
+
     dealii::TrilinosWrappers::SparseMatrix tangent_matrix;     ///< c_M M + c_C C + c_K K
     dealii::TrilinosWrappers::SparseMatrix constrained_matrix; ///< prescribed by the identity
     LinearSolver                           solver;
@@ -90,5 +104,7 @@ namespace flexmbd
     bool                                   factorized = false;
     TangentCoefficients                    coefficients_assembled;
     const RigidBodyKinematics             *rigid_bodies = nullptr;
+    /** The condensed couplings of the last constrain() (their part of a prescribed lift). */
+    const Epetra_CrsMatrix *rigid_coupling_part = nullptr;
   };
 } // namespace flexmbd

@@ -1,21 +1,28 @@
 #pragma once
 
 #include <deal.II/base/index_set.h>
+#include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <flexmbd/base/field_vector.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <Epetra_CrsMatrix.h>
+
 namespace flexmbd
 {
+  using dealii::Tensor;
+
   /**
    * The rigid bodies of a finite-element model (Body NAME/Model = Rigid; doc/theory.md
-   * Sec. 4.5). A rigid body keeps its mesh and its DoFs, but every node follows the affine
+   * Sec. 3.1). A rigid body keeps its mesh and its DoFs, but every node follows the affine
    * motion of four of its nodes, the masters a, b, c, d (natural coordinates):
    *
    *   u(X) = sum_k lambda_k(X) u_k,    lambda_k the barycentric coordinates of X in abcd,
@@ -62,12 +69,43 @@ namespace flexmbd
                         const std::vector<Body>     &bodies,
                         MPI_Comm                     communicator);
 
+    /** A rigid body's masters and the gradients of its barycentric coordinates. */
+    struct Frame
+    {
+      dealii::types::material_id   id;
+      std::array<unsigned int, 12> masters;   ///< x, y, z of a, b, c, d
+      std::array<Tensor<1, 3>, 4>  gradients; ///< grad lambda_k (1/length)
+      dealii::IndexSet             dofs;      ///< every DoF of the body, over all ranks
+    };
+
+    /** A dense block over twelve masters' DoFs (a rigid body's mass or stiffness). */
+    struct Block
+    {
+      std::array<unsigned int, 12> dofs;
+      dealii::FullMatrix<double>   values;
+    };
+
+    /** The rigid bodies, in the order given. */
+    const std::vector<Frame> &
+    frames() const
+    {
+      return body_frames;
+    }
+
     /** The twelve master DoFs of every rigid body (x, y, z of a, b, c, d), body by body. */
     const std::vector<unsigned int> &
     master_dofs() const
     {
       return masters;
     }
+
+    /** The indices in frames() of the bodies that @p dofs (global indices) touch. */
+    std::vector<unsigned int>
+    bodies_touched(const std::vector<unsigned int> &dofs) const;
+
+    /** The displacements of body @p b's masters in @p u (owned entries). Collective. */
+    std::array<double, 12>
+    master_values(unsigned int b, const FieldVector &u) const;
 
     /** Whether DoF @p i (any global index) follows the masters of a rigid body. */
     bool
@@ -91,11 +129,10 @@ namespace flexmbd
     void
     condense(FieldVector &f) const;
 
-    /** C = T^T K T (its own pattern; the followers' rows and columns are for the caller to
-     *  replace). Collective. */
-    void
-    condense(const dealii::TrilinosWrappers::SparseMatrix &K,
-             dealii::TrilinosWrappers::SparseMatrix       &C) const;
+    /** T^T K T (its own pattern, rows as T's; the followers' rows and columns are for the
+     *  caller to replace). Collective. */
+    std::unique_ptr<Epetra_CrsMatrix>
+    condense(const dealii::TrilinosWrappers::SparseMatrix &K) const;
 
     /** Zero the owned follower entries of @p r. */
     void
@@ -104,6 +141,7 @@ namespace flexmbd
   private:
     dealii::TrilinosWrappers::SparseMatrix transformation; ///< T
     dealii::IndexSet                       followers, all_rigid;
+    std::vector<Frame>                     body_frames;
     std::vector<unsigned int>              masters;
     std::vector<unsigned int>              owned_followers; ///< local indices
     mutable FieldVector                    scratch;

@@ -17,6 +17,7 @@
 #include <flexmbd/body/corotated_tangent.h>
 #include <flexmbd/body/dead_loads.h>
 #include <flexmbd/body/dof_layout.h>
+#include <flexmbd/body/homogeneous_strain.h>
 #include <flexmbd/body/internal_force_operator.h>
 #include <flexmbd/body/rigid_body_kinematics.h>
 #include <flexmbd/body/solid_mass.h>
@@ -323,6 +324,15 @@ namespace flexmbd
     /** The rigid bodies' kinematics, after the DoFs are numbered. */
     void
     set_up_rigid_bodies();
+    /** The rigid bodies' mass and strain stiffness on their masters, after the mass. */
+    void
+    set_up_rigid_mass_and_stiffness();
+    /** Their tangent blocks at @p u: c_mass T^T M T plus the strain's, weighted like the
+     *  cells' tangent. */
+    std::vector<RigidBodyKinematics::Block>
+    rigid_body_blocks(const FieldVector                  &u,
+                      double                              c_mass,
+                      const CellAssembly::TangentWeights &weights) const;
     /** @p field with the rigid bodies' followers filled in (T u_hat, in @p scratch), or
      *  @p field itself without rigid bodies (or for an empty field). */
     const FieldVector &
@@ -379,6 +389,12 @@ namespace flexmbd
      *  their cells. */
     std::unique_ptr<RigidBodyKinematics>         rigid_bodies;
     std::vector<std::shared_ptr<const Material>> stiffened_materials;
+    std::vector<dealii::FullMatrix<double>>      rigid_mass;    ///< T^T M T on each one's masters
+    std::vector<HomogeneousStrain>               rigid_strain;  ///< each one's strain stiffness
+    std::vector<bool>                            on_rigid_body; ///< per coupling: on a rigid face?
+    /** The tangents of the couplings on rigid bodies (over their DoFs), and condensed. */
+    dealii::TrilinosWrappers::SparseMatrix rigid_coupling_tangent;
+    std::unique_ptr<Epetra_CrsMatrix>      condensed_coupling_tangent;
     mutable FieldVector expanded_u, expanded_v, expanded_mass_argument; ///< T u_hat (scratch)
   };
 } // namespace flexmbd

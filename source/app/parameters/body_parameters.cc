@@ -34,7 +34,7 @@ namespace flexmbd
                       "nonlinear FE mesh; Rigid, the same mesh moving rigidly: every node "
                       "follows four of them (natural coordinates), so its mass and inertia "
                       "are its mesh's and its joints, loads and outputs are those of any body "
-                      "(doc/theory.md Sec. 4.5).");
+                      "(doc/theory.md Sec. 3.1).");
     prm.declare_entry("Rigid stiffness factor",
                       "1000",
                       Patterns::Double(1),
