@@ -154,11 +154,6 @@ namespace flexmbd
                           "/Model: Rigid is for the implicit schemes (its nodes follow four "
                           "masters, whose mass is not diagonal); with Central difference use "
                           "Model = Finite elements");
-          check_input(!newton.solver.krylov || !newton.solver.krylov_corotated,
-                      file +
-                          ": Newton/Krylov preconditioner: Corotated turns the deformable "
-                          "bodies' nodes only; with a rigid body (Body " +
-                          body.name + "/Model = Rigid) use Kept tangent");
         }
     if (explicit_scheme)
       for (const auto &joint : model.components().joints)

@@ -42,7 +42,8 @@ namespace flexmbd
                                      const std::vector<std::shared_ptr<const Coupling>> &couplings,
                                      const FieldVector                                  &layout,
                                      Solve                                               solve,
-                                     std::function<void(FieldVector &)> zero_prescribed_)
+                                     std::function<void(FieldVector &)> zero_prescribed_,
+                                     std::function<void(FieldVector &)> to_coordinates)
       : rotations(dofs, mapping)
       , solve_kept(std::move(solve))
       , zero_prescribed(std::move(zero_prescribed_))
@@ -139,7 +140,6 @@ namespace flexmbd
     solved_columns.resize(m);
     column_body.resize(m);
     column_entries.resize(m);
-    const auto first = layout.get_partitioner()->local_range().first;
     for (unsigned int s = 0; s < sides.size(); ++s)
       for (unsigned int c = 0; c < 3; ++c)
         {
@@ -151,13 +151,12 @@ namespace flexmbd
               if (V[p].in_local_range(i))
                 V[p](i) = w;
             }
+          if (to_coordinates)
+            to_coordinates(V[p]); // Q V = V D still: a rigid body's masters turn as its nodes
           zero_prescribed(V[p]);
-          for (const auto &[x, w] : sides[s].weights)
-            {
-              const unsigned int i = node_dofs.at(x)[c];
-              if (V[p].in_local_range(i) && V[p](i) != 0.0)
-                column_entries[p].emplace_back(i - first, V[p](i));
-            }
+          for (unsigned int k = 0; k < V[p].locally_owned_size(); ++k)
+            if (V[p].local_element(k) != 0.0)
+              column_entries[p].emplace_back(k, V[p].local_element(k));
           column_body[p] = sides[s].body;
           solved_columns[p].reinit(layout);
         }

@@ -704,8 +704,6 @@ namespace flexmbd
   bool
   SolidModel::turn_tangent(const FieldVector &u_tangent, const FieldVector &u)
   {
-    if (rigid_bodies)
-      return false; // it turns the deformable bodies' nodes only (the kept tangent instead)
     if (!corotated_tangent)
       {
         FieldVector layout_field;
@@ -716,7 +714,11 @@ namespace flexmbd
             couplings,
             layout_field,
             [this](FieldVector &x, const FieldVector &b) { solve_tangent(x, b); },
-            [this](FieldVector &w) { layout.zero_prescribed_entries(w); });
+            [this](FieldVector &w) { layout.zero_prescribed_entries(w); },
+            [this](FieldVector &w) {
+              if (rigid_bodies)
+                rigid_bodies->condense(w);
+            });
       }
     corotated_tangent->turn(u_tangent, u);
     return true;

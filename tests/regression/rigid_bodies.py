@@ -13,6 +13,8 @@ a rigid body's nodes follow four of them, so its mass and inertia are its mesh's
  - prm/three_bar_rigid_crank.prm's model (P rigid, Q and L FE) at 8 Q2 along against the
    all-FE run whose P is 1000x stiffer: the crank angle within 0.05 degree over the 0.25 s,
    the chord deflections of Q and L within 1 % of their peak.
+ - The corotated preconditioner (the example's) against the kept tangent: the crank angles
+   within 1e-4 degree, fewer GMRES iterations.
  - With Newmark (gamma = 1/2, beta = 1/4) the same hybrid model keeps the energy balance
    |E_total - 0| <= 1e-4 W_ext through 0.25 s.
  - Two MPI ranks give the one-rank history to the Newton tolerance (the GMRES iterations
@@ -21,6 +23,7 @@ a rigid body's nodes follow four of them, so its mass and inertia are its mesh's
  - Interrupted after increment 60 and restarted, the run's history equals the uninterrupted
    run's bit for bit.
  - Inputs a rigid body refuses, each with exit 2 and a message naming the entry."""
+import json
 import os
 import subprocess
 
@@ -74,6 +77,23 @@ for probe in ('Q1', 'L1'):
     c = probe + '_defl'
     check_below(f'P rigid vs P 1000x stiffer FE: max |{c} difference| / peak',
                 abs(hybrid[c] - stiff[c]).max() / abs(stiff[c]).max(), 1e-2)
+
+# The corotated preconditioner (the example's) turns the rigid crank's masters with it: the
+# same history as with the kept tangent, to the Newton tolerance, in fewer GMRES iterations.
+kept = run(prm('three_bar_rigid_crank.prm'), 'rigid_crank_kept',
+           coarse + ['Newton/Krylov preconditioner=Kept tangent'])
+check_below('corotated vs kept tangent: max |crank angle difference| (deg)',
+            abs(crank_angle(hybrid) - crank_angle(kept)).max(), 1e-4)
+
+
+def gmres_iterations(name):
+    info = os.path.join(os.getcwd(), 'regression_output', name, 'run_info.json')
+    return json.load(open(info))['krylov_iterations']
+
+
+corotated_its, kept_its = gmres_iterations('rigid_crank'), gmres_iterations('rigid_crank_kept')
+check(f'corotated: fewer GMRES iterations than the kept tangent ({corotated_its} < {kept_its})',
+      corotated_its < kept_its)
 
 h = run(prm('three_bar_rigid_crank.prm'), 'rigid_crank_newmark',
         coarse + ['Time integration/Scheme=Newmark', 'Time integration/Newmark beta=0.25',
@@ -133,8 +153,6 @@ for label, input_file, sets, words in (
          ['Station P1/Point', 'rigid body']),
         ('a Nitsche joint on it', base, ['Joint A/Enforcement=Nitsche'],
          ['Joint A', 'Enforcement', 'Penalty']),
-        ('the corotated preconditioner', base, ['Newton/Krylov preconditioner=Corotated'],
-         ['Newton/Krylov preconditioner', 'Kept tangent']),
         ('a frequency analysis', base, ['Analysis=Frequency'], ['Body P/Model', 'Transient']),
         ('a clamped rigid body', prm('cantilever_dynamic.prm'), ['Body BAR/Model=Rigid'],
          ['cantilever_dynamic.prm', 'Boundary condition CLAMP/Face', 'rigid body BAR', 'joint']),

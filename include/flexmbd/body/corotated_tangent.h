@@ -45,13 +45,17 @@ namespace flexmbd
      * @param layout    a field of the system's layout
      * @param solve     x = K_0^-1 b with the last factorized tangent (x zero on entry)
      * @param zero_prescribed  zeroes a field's prescribed entries
+     * @param to_coordinates   the columns V in the solved coordinates: a rigid body's face
+     *                  weights condensed on its masters (T^T V, RigidBodyKinematics); null:
+     *                  none
      */
     CorotatedTangent(const dealii::DoFHandler<3>                        &dofs,
                      const dealii::Mapping<3>                           &mapping,
                      const std::vector<std::shared_ptr<const Coupling>> &couplings,
                      const FieldVector                                  &layout,
                      Solve                                               solve,
-                     std::function<void(FieldVector &)>                  zero_prescribed);
+                     std::function<void(FieldVector &)>                  zero_prescribed,
+                     std::function<void(FieldVector &)>                  to_coordinates = nullptr);
 
     /** The tangent was formed again: K_0^-1 V must be solved again. */
     void
