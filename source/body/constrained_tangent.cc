@@ -51,9 +51,10 @@ namespace flexmbd
     // Each rank edits its own rows, in place in Trilinos' storage.
     constrained_matrix.copy_from(tangent_matrix);
     const auto &partitioner = *layout.partitioner();
-    // A column may be a rigid body's DoF of another rank, never prescribed (SolidModel).
+    // With rigid bodies a column may be a rigid body's DoF of another rank, never prescribed
+    // (SolidModel); without them every column is the rank's own or a ghost.
     const auto prescribed = [&](const types::global_dof_index j) {
-      return (partitioner.in_local_range(j) || partitioner.is_ghost_entry(j)) &&
+      return (!rigid_bodies || partitioner.in_local_range(j) || partitioner.is_ghost_entry(j)) &&
              layout.is_prescribed(j);
     };
     const auto follower = [&](const types::global_dof_index j) {

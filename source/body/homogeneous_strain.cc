@@ -24,15 +24,6 @@ namespace flexmbd
     return H;
   }
 
-  double
-  HomogeneousStrain::energy(const std::array<double, 12> &u) const
-  {
-    SymmetricTensor<2, 3> S;
-    double                W = 0.0;
-    material.evaluate(displacement_gradient(u), S, nullptr, &W);
-    return V * W;
-  }
-
   FullMatrix<double>
   HomogeneousStrain::tangent(const std::array<double, 12> &u,
                              const double                  material_weight,

@@ -162,10 +162,7 @@ namespace flexmbd
         frame.id = body.id;
         for (unsigned int k = 0; k < 4; ++k)
           for (unsigned int comp = 0; comp < 3; ++comp)
-            {
-              masters.push_back(static_cast<unsigned int>(corner[k].dof[comp]));
-              frame.masters[3 * k + comp] = masters.back();
-            }
+            frame.masters[3 * k + comp] = static_cast<unsigned int>(corner[k].dof[comp]);
 
         // Barycentric coordinates: X = a + D mu, lambda = (1 - sum mu, mu); their gradients
         // are the rows of D^-1 (and minus their sum).
@@ -237,10 +234,8 @@ namespace flexmbd
     for (const auto &part : Utilities::MPI::all_gather(communicator, local_followers))
       followers.add_indices(part.begin(), part.end());
     followers.compress();
-    all_rigid.add_indices(followers);
-    std::vector<types::global_dof_index> sorted_masters(masters.begin(), masters.end());
-    std::sort(sorted_masters.begin(), sorted_masters.end());
-    all_rigid.add_indices(sorted_masters.begin(), sorted_masters.end());
+    for (const Frame &frame : body_frames)
+      all_rigid.add_indices(frame.dofs);
     all_rigid.compress();
   }
 

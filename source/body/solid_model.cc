@@ -258,12 +258,13 @@ namespace flexmbd
   {
     // Setup only: each coupling widens the pattern, so matrices are rebuilt (a few ms). One on
     // a rigid body's face reaches its masters through T: their DoFs join its block.
-    std::vector<unsigned int> block = coupling->dofs();
-    const bool                rigid = rigid_bodies && !rigid_bodies->bodies_touched(block).empty();
-    if (rigid)
-      for (const unsigned int b : rigid_bodies->bodies_touched(block))
-        for (const unsigned int m : rigid_bodies->frames()[b].masters)
-          block.push_back(m);
+    std::vector<unsigned int>       block = coupling->dofs();
+    const std::vector<unsigned int> touched =
+        rigid_bodies ? rigid_bodies->bodies_touched(block) : std::vector<unsigned int>();
+    const bool rigid = !touched.empty();
+    for (const unsigned int b : touched)
+      for (const unsigned int m : rigid_bodies->frames()[b].masters)
+        block.push_back(m);
     layout.add_coupled_block(block);
     couplings.push_back(std::move(coupling));
     on_rigid_body.push_back(rigid);

@@ -46,8 +46,8 @@ main(int argc, char **argv)
         for (const auto i : indices)
           in_P[i] = true;
       }
-  const std::vector<unsigned int> &masters = rigid.master_dofs();
-  test::check_close("master DoFs", masters.size(), 12, 0.0);
+  test::check_close("rigid bodies", rigid.frames().size(), 1, 0.0);
+  const std::array<unsigned int, 12> &masters = rigid.frames()[0].masters;
   test::check_close(
       "masters of P",
       std::count_if(masters.begin(), masters.end(), [&](unsigned int i) { return in_P[i]; }),

@@ -28,20 +28,16 @@ namespace flexmbd
                       double                             volume,
                       const std::array<Tensor<1, 3>, 4> &gradients);
 
-    /** H = F - I at the masters' displacements @p u (x, y, z of each master). */
-    Tensor<2, 3>
-    displacement_gradient(const std::array<double, 12> &u) const;
-
-    /** V W(H) (force length). */
-    double
-    energy(const std::array<double, 12> &u) const;
-
     /** The 12 x 12 Hessian at @p u, its material part weighted by @p material_weight and its
      *  geometric (initial stress) part by @p geometric_weight. */
     dealii::FullMatrix<double>
     tangent(const std::array<double, 12> &u, double material_weight, double geometric_weight) const;
 
   private:
+    /** H = F - I at the masters' displacements @p u (x, y, z of each master). */
+    Tensor<2, 3>
+    displacement_gradient(const std::array<double, 12> &u) const;
+
     const Material             &material;
     double                      V;
     std::array<Tensor<1, 3>, 4> g;

@@ -92,13 +92,6 @@ namespace flexmbd
       return body_frames;
     }
 
-    /** The twelve master DoFs of every rigid body (x, y, z of a, b, c, d), body by body. */
-    const std::vector<unsigned int> &
-    master_dofs() const
-    {
-      return masters;
-    }
-
     /** The indices in frames() of the bodies that @p dofs (global indices) touch. */
     std::vector<unsigned int>
     bodies_touched(const std::vector<unsigned int> &dofs) const;
@@ -142,7 +135,6 @@ namespace flexmbd
     dealii::TrilinosWrappers::SparseMatrix transformation; ///< T
     dealii::IndexSet                       followers, all_rigid;
     std::vector<Frame>                     body_frames;
-    std::vector<unsigned int>              masters;
     std::vector<unsigned int>              owned_followers; ///< local indices
     mutable FieldVector                    scratch;
   };
