@@ -9,6 +9,7 @@
 #include <flexmbd/materials/st_venant_kirchhoff.h>
 #include <flexmbd/mesh/physical_names.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,22 +26,29 @@ namespace test
     std::vector<flexmbd::SolidModel::Body>  bodies; ///< P, Q, L
     std::unique_ptr<flexmbd::SolidModel>    model;
 
-    /** The mesh and bodies; @p rigid_P: the crank P is Model = Rigid. */
-    explicit ThreeBarModel(const bool rigid_P = false)
+    /** The mesh and bodies; @p rigid_P: the crank P is Model = Rigid; @p substructures:
+     *  called after setup, before the hinges (to make some bodies substructures, marked by
+     *  @p substructure_Q). */
+    explicit ThreeBarModel(const bool                                  rigid_P        = false,
+                           const std::function<void(ThreeBarModel &)> &substructures  = {},
+                           const bool                                  substructure_Q = false)
     {
       names    = std::make_unique<flexmbd::PhysicalNames>(read_three_bar_mesh(tria, 8, 1));
       auto law = std::make_shared<flexmbd::StVenantKirchhoff>(E, 0.29, density);
       for (const std::string name : {"P", "Q", "L"})
         bodies.push_back(
             {name, static_cast<flexmbd::material_id>(names->tag(name, 3, "test")), law});
-      bodies[0].rigid = rigid_P;
-      model           = std::make_unique<flexmbd::SolidModel>(tria,
+      bodies[0].rigid        = rigid_P;
+      bodies[1].substructure = substructure_Q;
+      model                  = std::make_unique<flexmbd::SolidModel>(tria,
                                                     bodies,
                                                     2,
                                                     flexmbd::Formulation::total_lagrangian,
                                                     flexmbd::SolidModel::Damping(),
                                                     flexmbd::LinearSolver::Parameters());
       model->setup();
+      if (substructures)
+        substructures(*this);
       add_hinges();
     }
 

@@ -249,11 +249,15 @@ namespace flexmbd
         check_input(!b.rigid_in_transient || prm.get("Analysis") == "Transient",
                     ctx + "/Model: Rigid is for Analysis = Transient (the Multibody analysis "
                           "takes Multibody model = Rigid)");
+        check_input(!b.substructure_in_transient || prm.get("Analysis") == "Transient",
+                    ctx + "/Model: Substructure is for Analysis = Transient (the Multibody "
+                          "analysis takes Multibody model = Reduced)");
         solid_bodies.push_back({b.name,
                                 static_cast<material_id>(tag),
                                 material,
                                 b.rigid_in_transient,
-                                b.rigid_stiffness_factor});
+                                b.rigid_stiffness_factor,
+                                b.substructure_in_transient});
         bodies.emplace_back(b.name, static_cast<material_id>(tag));
       }
     for (const auto &[group, tag] : names->names(3))

@@ -1,7 +1,7 @@
-#include <flexmbd/app/body_reduction.h>
 #include <flexmbd/app/history_input.h>
 #include <flexmbd/app/multibody_model.h>
 #include <flexmbd/app/reduced_body_modes.h>
+#include <flexmbd/app/reduced_body_source.h>
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/base/text.h>
 #include <flexmbd/base/wall_clock.h>
@@ -162,56 +162,8 @@ namespace flexmbd
                             ")");
           }
         if (!body.reduced_model_file.empty()) // else reduced in the run
-          files[name] = read_reduced_model(body);
+          files[name] = reduced_body_source::read(input.file(), body, model, uses.at(name));
       }
-  }
-
-  std::unique_ptr<ReducedModel>
-  MultibodyModel::read_reduced_model(const BodyParameters &body) const
-  {
-    const std::string &name     = body.name;
-    const std::string  ctx      = input.file() + ": Body " + name;
-    const std::string &rom_file = body.reduced_model_file;
-    const material_id  id       = model.body_id(name);
-    auto               rom      = std::make_unique<ReducedModel>();
-    try
-      {
-        *rom = ReducedModel::load(rom_file);
-      }
-    catch (const InputError &e)
-      {
-        throw InputError(ctx + "/Reduced model file: " + e.what());
-      }
-    const std::string where = ctx + "/Reduced model file: " + rom_file;
-    const auto       &mat   = model.solid().material(id);
-    try
-      {
-        rom->check_matches(name,
-                           model.solid().n_dofs(),
-                           model.solid().degree(),
-                           mat.youngs_modulus(),
-                           mat.poissons_ratio(),
-                           mat.density());
-      }
-    catch (const InputError &e)
-      {
-        throw InputError(where + " " + e.what());
-      }
-    const RigidBodyProperties props(model.triangulation(), id, mat);
-    const Tensor<1, 3>        X0 = props.center_of_mass();
-    for (const auto &f : uses.at(name))
-      {
-        const int i = rom->find_interface(f.face);
-        check_input(i >= 0,
-                    f.context + ": face " + f.face + " is not an interface of the reduced body " +
-                        name + " (" + rom_file + " has " + rom->interface_list() + ")");
-        check_input(
-            (Tensor<1, 3>(rom->reference_points[i]) - f.attachment->reference_point()).norm() <=
-                1e-6 * (1.0 + X0.norm()),
-            where + ": interface " + f.face + " lies elsewhere on this mesh (another geometry)");
-      }
-    check_input(rom->size() > 6, ctx + ": the reduced model has no flexible modes");
-    return rom;
   }
 
   void
@@ -240,20 +192,8 @@ namespace flexmbd
     const std::string &name = body.name;
     if (files.count(name))
       return std::move(files[name]);
-    const auto                               t0 = std::chrono::steady_clock::now();
-    std::vector<std::shared_ptr<Attachment>> attachments;
-    for (const auto &f : uses[name])
-      attachments.push_back(f.attachment);
-    auto rom =
-        std::make_unique<ReducedModel>(BodyReduction(model,
-                                                     name,
-                                                     attachments,
-                                                     body.n_normal_modes,
-                                                     "Body " + name + "/Number of normal modes",
-                                                     reduction)
-                                           .model);
-    check_input(rom->size() > 6,
-                input.file() + ": Body " + name + ": the reduced model has no flexible modes");
+    const auto t0  = std::chrono::steady_clock::now();
+    auto       rom = reduced_body_source::reduce(input.file(), body, model, uses[name], reduction);
     rom->save(dir + "/" + name + ".rom.h5");
     seconds_reducing += seconds_since(t0);
     return rom;

@@ -155,6 +155,13 @@ namespace flexmbd
                           "masters, whose mass is not diagonal); with Central difference use "
                           "Model = Finite elements");
         }
+    for (const auto &body : model.components().bodies)
+      check_input(!body.substructure_in_transient || !explicit_scheme,
+                  file + ": Body " + body.name +
+                      "/Model: Substructure is for the implicit schemes so far (its mass over "
+                      "its coordinates is not diagonal); with Central difference use Model = "
+                      "Finite elements");
+    substructures = std::make_unique<TransientSubstructures>(input, model, out);
     if (explicit_scheme)
       for (const auto &joint : model.components().joints)
         check_input(!joint.nitsche,
@@ -284,6 +291,7 @@ namespace flexmbd
           }
       }
     const SolidModel &solid = model.solid();
+    substructures->save_reduced(dir);
     scaffold->open_outputs(*history,
                            history_input::provenance(input, model.mesh_file(), {}),
                            solid,

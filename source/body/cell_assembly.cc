@@ -274,6 +274,11 @@ namespace flexmbd
       if (loop.with_matrix)
         copy.matrix.reinit(n_local, n_local);
       copy.energy = 0.0;
+      if (skipped.count(cell->material_id()))
+        {
+          copy.indices.clear(); // nothing to add
+          return;
+        }
       if (loop.with_matrix)
         std::fill(scratch.node_matrix.begin(), scratch.node_matrix.end(), 0.0);
       try

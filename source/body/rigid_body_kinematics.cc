@@ -5,12 +5,12 @@
 
 #include <flexmbd/base/input_error.h>
 #include <flexmbd/body/rigid_body_kinematics.h>
+#include <flexmbd/body/transformed_matrix.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include <EpetraExt_MatrixMatrix.h>
 #include <Epetra_CrsMatrix.h>
 
 namespace flexmbd
@@ -294,14 +294,6 @@ namespace flexmbd
   std::unique_ptr<Epetra_CrsMatrix>
   RigidBodyKinematics::condense(const TrilinosWrappers::SparseMatrix &K) const
   {
-    // EpetraExt's products (deal.II's mmult of 9.4 wrote past its allocation here on two
-    // ranks, for a matrix with empty rows).
-    const Epetra_CrsMatrix &k = K.trilinos_matrix(), &t = transformation.trilinos_matrix();
-    Epetra_CrsMatrix        kt(Copy, k.RowMap(), 0);
-    auto                    c = std::make_unique<Epetra_CrsMatrix>(Copy, t.DomainMap(), 0);
-    AssertThrow(EpetraExt::MatrixMatrix::Multiply(k, false, t, false, kt) == 0 &&
-                    EpetraExt::MatrixMatrix::Multiply(t, true, kt, false, *c) == 0,
-                ExcMessage("EpetraExt: the product T^T K T failed"));
-    return c;
+    return transformed_matrix(transformation.trilinos_matrix(), K.trilinos_matrix());
   }
 } // namespace flexmbd

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <set>
 
 namespace flexmbd
 {
@@ -95,6 +96,15 @@ namespace flexmbd
     for (const auto &b : body_list)
       if (b.id == id)
         return b.rigid;
+    return false;
+  }
+
+  bool
+  SolidModel::is_substructure(const material_id id) const
+  {
+    for (const auto &b : body_list)
+      if (b.id == id)
+        return b.substructure;
     return false;
   }
 
@@ -202,16 +212,17 @@ namespace flexmbd
       }
   }
 
-  std::vector<RigidBodyKinematics::Block>
+  std::vector<DenseBlock>
   SolidModel::rigid_body_blocks(const FieldVector                  &u,
                                 const double                        c_mass,
                                 const CellAssembly::TangentWeights &weights) const
   {
-    std::vector<RigidBodyKinematics::Block> blocks;
+    std::vector<DenseBlock> blocks;
     for (unsigned int b = 0; b < rigid_strain.size(); ++b)
       {
-        RigidBodyKinematics::Block block;
-        block.dofs   = rigid_bodies->frames()[b].masters;
+        DenseBlock  block;
+        const auto &masters = rigid_bodies->frames()[b].masters;
+        block.dofs.assign(masters.begin(), masters.end());
         block.values = rigid_strain[b].tangent(
             rigid_bodies->master_values(b, u), weights.material, weights.geometric);
         block.values.add(c_mass, rigid_mass[b]);
@@ -225,22 +236,99 @@ namespace flexmbd
   {
     const DynamicSparsityPattern sparsity = layout.sparsity_pattern();
     mass_model.assemble(sparsity, layout.component_sparsity_pattern());
-    system_tangent.reinit(layout, sparsity);
-    if (std::find(on_rigid_body.begin(), on_rigid_body.end(), true) != on_rigid_body.end())
+    if (substructures)
       {
-        // The tangents of the couplings on rigid bodies, apart: they are condensed, T^T H T.
-        DynamicSparsityPattern pattern(layout.owned_dofs());
-        for (unsigned int c = 0; c < couplings.size(); ++c)
-          if (on_rigid_body[c])
-            for (const unsigned int i : couplings[c]->dofs())
-              if (layout.owned_dofs().is_element(i))
-                for (const unsigned int j : couplings[c]->dofs())
-                  pattern.add(i, j);
-        rigid_coupling_tangent.reinit(
-            layout.owned_dofs(), layout.owned_dofs(), pattern, mpi_communicator);
+        // The factorized copy without the substructures' followers' couplings.
+        DynamicSparsityPattern factorized(
+            sparsity.n_rows(), sparsity.n_cols(), sparsity.row_index_set());
+        const IndexSet &rows = sparsity.row_index_set();
+        for (unsigned int r = 0; r < sparsity.n_rows(); ++r)
+          if (rows.size() == 0 || rows.is_element(r))
+            for (auto it = sparsity.begin(r); it != sparsity.end(r); ++it)
+              {
+                const auto j = it->column();
+                if (j == r || (!substructures->is_follower(r) && !substructures->is_follower(j)))
+                  factorized.add(r, j);
+              }
+        system_tangent.reinit(layout, sparsity, factorized);
       }
+    else
+      system_tangent.reinit(layout, sparsity);
+    // The tangents of the couplings on condensed bodies, apart: they are condensed, T^T H T.
+    reinit_coupling_matrix(on_rigid_body, rigid_coupling_tangent);
+    reinit_coupling_matrix(on_substructure, substructure_coupling_tangent);
     ghost_u.reinit(layout.partitioner());
     ghost_v.reinit(layout.partitioner());
+  }
+
+  void
+  SolidModel::reinit_coupling_matrix(const std::vector<bool>        &flags,
+                                     TrilinosWrappers::SparseMatrix &matrix) const
+  {
+    if (std::find(flags.begin(), flags.end(), true) == flags.end())
+      return;
+    DynamicSparsityPattern pattern(layout.owned_dofs());
+    for (unsigned int c = 0; c < couplings.size(); ++c)
+      if (flags[c])
+        for (const unsigned int i : couplings[c]->dofs())
+          if (layout.owned_dofs().is_element(i))
+            for (const unsigned int j : couplings[c]->dofs())
+              pattern.add(i, j);
+    matrix.reinit(layout.owned_dofs(), layout.owned_dofs(), pattern, mpi_communicator);
+  }
+
+  void
+  SolidModel::set_up_substructures(std::vector<SubstructureKinematics::Body> bodies)
+  {
+    Assert(couplings.empty(), ExcMessage("set_up_substructures() before the couplings"));
+    std::set<material_id> skipped;
+    for (auto &b : bodies)
+      {
+        const auto found = std::find_if(
+            body_list.begin(), body_list.end(), [&](const Body &x) { return x.id == b.id; });
+        Assert(found != body_list.end() && found->substructure,
+               ExcMessage("set_up_substructures() for a body that is not a substructure"));
+        const Material &m  = *found->material;
+        const double    E  = m.youngs_modulus() * found->rigid_stiffness_factor;
+        const double    nu = m.poissons_ratio();
+        b.volume           = mass_model.mass_of(b.id) / m.density();
+        b.mu               = E / (2.0 * (1.0 + nu));
+        b.lambda           = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+        skipped.insert(b.id);
+      }
+    substructures = std::make_unique<SubstructureKinematics>(layout.dof_handler(),
+                                                             mapping,
+                                                             layout.owned_dofs(),
+                                                             bodies,
+                                                             mass_model.consistent(),
+                                                             mpi_communicator);
+    // A prescribed motion would fight the frame and the modes for the body's nodes.
+    int clash = 0;
+    for (const unsigned int k : layout.prescribed_owned())
+      if (substructures->substructure_dofs().is_element(layout.partitioner()->local_to_global(k)))
+        clash = 1;
+    check_input(Utilities::MPI::max(clash, mpi_communicator) == 0,
+                "a boundary condition prescribes the motion of a substructure's nodes; hold a "
+                "substructure by a joint (to the ground) instead");
+    cells.skip_bodies(skipped);
+    residual_forces.reset();
+    system_tangent.set_substructures(substructures.get());
+    for (unsigned int b = 0; b < substructures->n_bodies(); ++b)
+      layout.add_coupled_block(substructures->carriers(b));
+    build_matrices();
+  }
+
+  void
+  SolidModel::mesh_fields(const FieldVector &u_state,
+                          const FieldVector &v_state,
+                          FieldVector       &u,
+                          FieldVector       &v) const
+  {
+    u.copy_locally_owned_data_from(u_state);
+    if (v_state.size() == u_state.size() && v.size() == u.size())
+      v.copy_locally_owned_data_from(v_state);
+    if (substructures)
+      substructures->expand_state(u_state, v_state, u, v);
   }
 
   std::shared_ptr<Attachment>
@@ -261,13 +349,22 @@ namespace flexmbd
     std::vector<unsigned int>       block = coupling->dofs();
     const std::vector<unsigned int> touched =
         rigid_bodies ? rigid_bodies->bodies_touched(block) : std::vector<unsigned int>();
+    const std::vector<unsigned int> touched_substructures =
+        substructures ? substructures->bodies_touched(block) : std::vector<unsigned int>();
     const bool rigid = !touched.empty();
+    check_input(!rigid || touched_substructures.empty(),
+                "a joint or load between a rigid body and a substructure is not available yet "
+                "(make one of them Finite elements)");
     for (const unsigned int b : touched)
       for (const unsigned int m : rigid_bodies->frames()[b].masters)
+        block.push_back(m);
+    for (const unsigned int b : touched_substructures)
+      for (const unsigned int m : substructures->carriers(b))
         block.push_back(m);
     layout.add_coupled_block(block);
     couplings.push_back(std::move(coupling));
     on_rigid_body.push_back(rigid);
+    on_substructure.push_back(!touched_substructures.empty());
     build_matrices();
   }
 
@@ -294,6 +391,8 @@ namespace flexmbd
               v(indices[i]) = vel[c];
             }
       }
+    if (substructures)
+      substructures->rigid_velocity(translation, angular_velocity, center, v);
   }
 
   SolidModel::NodalLayout
@@ -393,35 +492,63 @@ namespace flexmbd
   void
   SolidModel::mass_vmult(FieldVector &out, const FieldVector &in) const
   {
-    if (!rigid_bodies)
+    if (!rigid_bodies && !substructures)
       {
         mass_model.vmult(out, in);
         return;
       }
-    // T^T M T: the rigid bodies' mass condensed on their masters.
-    mass_model.vmult(out, expanded(in, expanded_mass_argument));
-    rigid_bodies->condense(out);
+    // T^T M T: the rigid bodies' mass condensed on their masters. The substructures' mass
+    // M(z) of their coordinates at the last state (their FE mass acts on zeros).
+    if (expanded_mass_argument.size() != in.size())
+      expanded_mass_argument.reinit(in, true);
+    expanded_mass_argument.copy_locally_owned_data_from(in);
+    if (rigid_bodies)
+      rigid_bodies->expand(expanded_mass_argument);
+    if (substructures)
+      for (const auto i : substructures->substructure_dofs())
+        if (expanded_mass_argument.in_local_range(i))
+          expanded_mass_argument(i) = 0.0;
+    mass_model.vmult(out, expanded_mass_argument);
+    if (rigid_bodies)
+      rigid_bodies->condense(out);
+    if (substructures)
+      substructures->add_mass_vmult(out, in);
   }
 
   const FieldVector &
-  SolidModel::expanded(const FieldVector &field, FieldVector &scratch) const
+  SolidModel::expanded(const FieldVector &field, FieldVector &scratch, const bool velocity) const
   {
-    if (!rigid_bodies || field.size() != n_dofs())
+    if ((!rigid_bodies && !substructures) || field.size() != n_dofs())
       return field;
     if (scratch.size() != field.size())
       scratch.reinit(field, true);
     scratch.copy_locally_owned_data_from(field);
-    rigid_bodies->expand(scratch);
+    if (rigid_bodies)
+      rigid_bodies->expand(scratch);
+    if (substructures)
+      {
+        if (velocity)
+          substructures->expand_velocity(scratch);
+        else
+          substructures->expand_displacement(scratch);
+      }
     return scratch;
   }
 
   void
-  SolidModel::condense_forces(SystemForces &forces) const
+  SolidModel::condense_forces(SystemForces &forces, const double geometric_weight) const
   {
-    if (!rigid_bodies)
-      return;
-    for (FieldVector *f : {&forces.internal, &forces.damping, &forces.external})
-      rigid_bodies->condense(*f);
+    if (rigid_bodies)
+      for (FieldVector *f : {&forces.internal, &forces.damping, &forces.external})
+        rigid_bodies->condense(*f);
+    if (substructures)
+      {
+        substructures->condense(forces.internal, geometric_weight);
+        substructures->condense(forces.damping, geometric_weight);
+        substructures->condense(forces.external, -geometric_weight);
+        forces.strain_energy += substructures->add_forces(
+            forces.internal, forces.damping, damping.stiffness_coefficient);
+      }
   }
 
   void
@@ -439,9 +566,15 @@ namespace flexmbd
         *f = 0.0;
     forces.strain_energy = 0.0;
     // The cells and couplings read ghost entries: ghosted copies of u and v, of the rigid
-    // bodies' nodes following their masters (u = T u_hat).
+    // bodies' nodes following their masters (u = T u_hat) and of the substructures' nodes
+    // at the motion of their coordinates.
+    if (substructures)
+      {
+        substructures->set_state(u_owned, v_owned);
+        substructures->clear_moments();
+      }
     const FieldVector &u_full = expanded(u_owned, expanded_u);
-    const FieldVector &v_full = expanded(v_owned, expanded_v);
+    const FieldVector &v_full = expanded(v_owned, expanded_v, true);
     const FieldVector &u      = ghosted(u_full);
     const FieldVector &v      = ghosted_velocity(v_full);
     if (coefficients == nullptr && residual_forces)
@@ -451,7 +584,7 @@ namespace flexmbd
             residual_forces->apply(u, velocity, forces.internal, forces.damping, no_bulk_viscosity);
         add_mass_damping(v_full, forces);
         add_loads_and_couplings(t, u, forces, 0.0);
-        condense_forces(forces);
+        condense_forces(forces, 0.0);
         assembly_seconds += seconds_since(start);
         return;
       }
@@ -472,6 +605,8 @@ namespace flexmbd
         system_tangent.matrix() = 0.0;
         if (rigid_coupling_tangent.m() > 0)
           rigid_coupling_tangent = 0.0;
+        if (substructure_coupling_tangent.m() > 0)
+          substructure_coupling_tangent = 0.0;
       }
     const bool with_matrix =
         assemble_matrix && (weights.material != 0.0 || weights.geometric != 0.0);
@@ -480,7 +615,7 @@ namespace flexmbd
     add_mass_damping(v_full, forces);
     add_loads_and_couplings(
         t, u, forces, assemble_matrix && coefficients->couplings ? weights.geometric : 0.0);
-    condense_forces(forces);
+    condense_forces(forces, assemble_matrix ? weights.geometric : 0.0);
 
     if (assemble_matrix)
       {
@@ -492,18 +627,34 @@ namespace flexmbd
         const double c_mass = coefficients->mass + coefficients->damping * damping.mass_coefficient;
         if (c_mass != 0.0)
           system_tangent.matrix().add(c_mass, mass_model.consistent());
-        if (rigid_bodies)
+        if (rigid_bodies || substructures)
           {
-            const bool with_couplings = rigid_coupling_tangent.m() > 0;
-            if (with_couplings)
+            std::vector<DenseBlock>               blocks;
+            std::vector<const Epetra_CrsMatrix *> condensed;
+            if (rigid_bodies)
               {
-                rigid_coupling_tangent.compress(VectorOperation::add);
-                condensed_coupling_tangent = rigid_bodies->condense(rigid_coupling_tangent);
+                blocks = rigid_body_blocks(u_full, c_mass, weights);
+                if (rigid_coupling_tangent.m() > 0)
+                  {
+                    rigid_coupling_tangent.compress(VectorOperation::add);
+                    condensed_coupling_tangent = rigid_bodies->condense(rigid_coupling_tangent);
+                    condensed.push_back(condensed_coupling_tangent.get());
+                  }
               }
-            system_tangent.constrain(layout,
-                                     *coefficients,
-                                     rigid_body_blocks(u_full, c_mass, weights),
-                                     with_couplings ? condensed_coupling_tangent.get() : nullptr);
+            if (substructures)
+              {
+                for (auto &block :
+                     substructures->blocks(c_mass, coefficients->damping, weights.material))
+                  blocks.push_back(std::move(block));
+                if (substructure_coupling_tangent.m() > 0)
+                  {
+                    substructure_coupling_tangent.compress(VectorOperation::add);
+                    condensed_substructure_couplings =
+                        substructures->condense(substructure_coupling_tangent);
+                    condensed.push_back(condensed_substructure_couplings.get());
+                  }
+              }
+            system_tangent.constrain(layout, *coefficients, blocks, condensed);
           }
         else
           system_tangent.constrain(layout, *coefficients);
@@ -541,7 +692,9 @@ namespace flexmbd
           coupling.add_tangent(t,
                                u,
                                tangent_factor,
-                               on_rigid_body[c] ? rigid_coupling_tangent : system_tangent.matrix());
+                               on_rigid_body[c]     ? rigid_coupling_tangent
+                               : on_substructure[c] ? substructure_coupling_tangent
+                                                    : system_tangent.matrix());
       }
   }
 
@@ -564,6 +717,9 @@ namespace flexmbd
   void
   SolidModel::setup_residual_sweep()
   {
+    // The substructures' cells are not integrated: their forces come from their modes.
+    if (substructures)
+      return;
     // The vectorized kernel (where the processor has one): its forces are closer to the
     // assembled ones than deal.II's scalar sweep, whose round-off stalled Newton on the
     // 1000x stiffer three-bar (doc/benchmarks.md).
@@ -584,11 +740,18 @@ namespace flexmbd
                              const ForceKernelPath                       kernel)
   {
     for (const auto &b : body_list)
-      check_input(!b.rigid,
-                  "Body " + b.name +
-                      "/Model: a rigid body is for the implicit schemes (its nodes follow four "
-                      "masters, whose mass is not diagonal); with Central difference use "
-                      "Model = Finite elements");
+      {
+        check_input(!b.rigid,
+                    "Body " + b.name +
+                        "/Model: a rigid body is for the implicit schemes (its nodes follow "
+                        "four masters, whose mass is not diagonal); with Central difference "
+                        "use Model = Finite elements");
+        check_input(!b.substructure,
+                    "Body " + b.name +
+                        "/Model: a substructure is for the implicit schemes so far (its mass "
+                        "over its coordinates is not diagonal); with Central difference use "
+                        "Model = Finite elements");
+      }
     for (const auto &coupling : couplings)
       {
         const std::string obstacle = coupling->explicit_integration_obstacle();
@@ -705,6 +868,9 @@ namespace flexmbd
   bool
   SolidModel::turn_tangent(const FieldVector &u_tangent, const FieldVector &u)
   {
+    // A substructure turns through its frame coordinates, not through its nodes.
+    if (substructures)
+      return false;
     if (!corotated_tangent)
       {
         FieldVector layout_field;

@@ -25,16 +25,14 @@ namespace flexmbd
   void
   FeHistorySource::begin_row() const
   {
-    for (const auto &[from, to] : {std::make_pair(&state->u, &u), std::make_pair(&state->v, &v)})
-      {
-        if (to->size() != model.n_dofs())
-          model.initialize_vector(*to);
-        if (from->size() == to->size())
-          to->copy_locally_owned_data_from(*from);
-        else
-          *to = 0.0;
-        to->update_ghost_values();
-      }
+    // The fields of the mesh: a substructure's nodes at the motion of its coordinates.
+    for (FieldVector *w : {&u, &v})
+      if (w->size() != model.n_dofs())
+        model.initialize_vector(*w);
+    v = 0.0;
+    model.mesh_fields(state->u, state->v, u, v);
+    u.update_ghost_values();
+    v.update_ghost_values();
   }
 
   double

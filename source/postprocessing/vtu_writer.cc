@@ -95,17 +95,16 @@ namespace flexmbd
   VtuWriter::write(const double time, const FieldVector &u_owned, const FieldVector &v_owned)
   {
     // DataOut reads the DoFs of this rank's cells: ghosted copies.
+    // A substructure's nodes at the motion of its coordinates.
     FieldVector u, v;
     model.initialize_vector(u);
-    u.copy_locally_owned_data_from(u_owned);
-    u.update_ghost_values();
     const bool with_velocity = v_owned.size() == u_owned.size();
     if (with_velocity)
-      {
-        model.initialize_vector(v);
-        v.copy_locally_owned_data_from(v_owned);
-        v.update_ghost_values();
-      }
+      model.initialize_vector(v);
+    model.mesh_fields(u_owned, v_owned, u, v);
+    u.update_ghost_values();
+    if (with_velocity)
+      v.update_ghost_values();
     const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_kind(
         3, DataComponentInterpretation::component_is_part_of_vector);
     StressPostprocessor stresses(model);

@@ -4,6 +4,7 @@
 #include <flexmbd/app/model_input.h>
 #include <flexmbd/app/multibody_fields.h>
 #include <flexmbd/app/parameters/reduction_parameters.h>
+#include <flexmbd/app/reduced_body_source.h>
 #include <flexmbd/joints/attachment.h>
 #include <flexmbd/multibody/multibody_state.h>
 #include <flexmbd/multibody/multibody_system.h>
@@ -86,13 +87,7 @@ namespace flexmbd
     }
 
   private:
-    /** A face the multibody model attaches to, with the entry that first named it. */
-    struct FaceUse
-    {
-      std::string                 face;
-      std::shared_ptr<Attachment> attachment;
-      std::string                 context;
-    };
+    using FaceUse = InterfaceUse;
     struct JointInput
     {
       std::string                      name, face_a, face_b, body_a, body_b;
@@ -119,9 +114,6 @@ namespace flexmbd
     /** Reduced-model files named in the .prm, read and checked against this mesh. */
     void
     read_reduced_models();
-    /** The reduced-model file of one body, read and checked against this mesh. */
-    std::unique_ptr<ReducedModel>
-    read_reduced_model(const BodyParameters &body) const;
     /** Locate the probes and stations on the mesh and check the chords (before the run). */
     void
     check_outputs() const;

@@ -11,6 +11,7 @@
 #include <flexmbd/app/restart.h>
 #include <flexmbd/app/solver_hints.h>
 #include <flexmbd/app/time_history_run.h>
+#include <flexmbd/app/transient_substructures.h>
 #include <flexmbd/body/internal_force_operator.h>
 #include <flexmbd/postprocessing/fe_history_source.h>
 #include <flexmbd/postprocessing/model_history.h>
@@ -78,12 +79,13 @@ namespace flexmbd
     void
     run_explicit(RunInfo &info, const Checkpoint *restart_from);
 
-    const ModelInput         &input;
-    std::ostream             &out;
-    FiniteElementModel        model;
-    TimeIntegrationParameters time;
-    NewtonParameters          newton;
-    const OutputParameters   &output; ///< the FE model's
+    const ModelInput                       &input;
+    std::ostream                           &out;
+    FiniteElementModel                      model;
+    std::unique_ptr<TransientSubstructures> substructures; ///< Model = Substructure bodies
+    TimeIntegrationParameters               time;
+    NewtonParameters                        newton;
+    const OutputParameters                 &output; ///< the FE model's
     /** Subsection Explicit. */
     struct ExplicitSettings
     {

@@ -12,6 +12,7 @@
 #include <flexmbd/time_integration/second_order_system.h>
 
 #include <map>
+#include <set>
 #include <vector>
 
 namespace flexmbd
@@ -60,6 +61,14 @@ namespace flexmbd
              SystemForces                           &forces,
              dealii::TrilinosWrappers::SparseMatrix *matrix);
 
+    /** Leave out the cells of the bodies @p ids from now on (substructures: their forces
+     *  are their modes'). */
+    void
+    skip_bodies(const std::set<dealii::types::material_id> &ids)
+    {
+      skipped = ids;
+    }
+
   private:
     const dealii::DoFHandler<3>                                  &dofs;
     const dealii::FiniteElement<3>                               &fe;
@@ -72,5 +81,6 @@ namespace flexmbd
     std::vector<unsigned int> node_of;   ///< per cell DoF: its node
     std::vector<unsigned int> node_dof;  ///< node a's DoF of component c: node_dof[3 a + c]
     FieldVector               current_displacement; ///< for the Eulerian mapping (UL)
+    std::set<dealii::types::material_id> skipped;   ///< bodies whose cells are left out
   };
 } // namespace flexmbd

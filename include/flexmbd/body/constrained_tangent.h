@@ -4,8 +4,10 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <flexmbd/base/field_vector.h>
+#include <flexmbd/body/dense_block.h>
 #include <flexmbd/body/dof_layout.h>
 #include <flexmbd/body/rigid_body_kinematics.h>
+#include <flexmbd/body/substructure_kinematics.h>
 #include <flexmbd/solvers/linear_solver.h>
 #include <flexmbd/time_integration/second_order_system.h>
 
@@ -33,6 +35,14 @@ namespace flexmbd
      *  (LinearSolver::choose). */
     void
     reinit(const DofLayout &layout, const dealii::DynamicSparsityPattern &sparsity);
+    /** The same, with the factorized copy on @p factorized_sparsity, a part of @p sparsity
+     *  that holds every entry the constrained copy keeps (without the rows and columns of
+     *  the substructures' followers but their diagonal: their cells' couplings would cost
+     *  the factorization as much as a full FE body). */
+    void
+    reinit(const DofLayout                      &layout,
+           const dealii::DynamicSparsityPattern &sparsity,
+           const dealii::DynamicSparsityPattern &factorized_sparsity);
 
     /** The tangent that the cells, couplings and mass are added to, over all DoFs. */
     dealii::TrilinosWrappers::SparseMatrix &
@@ -55,17 +65,23 @@ namespace flexmbd
      *  result, x <- T x), their masters' rows and columns are those constrain() is given. */
     void
     set_rigid_bodies(const RigidBodyKinematics *rigid);
+    /** The substructures (null: none): their followers held like prescribed DoFs, with a
+     *  zero correction (the solve does not expand: their motion is a nonlinear function of
+     *  their carriers, whose rows and columns are those constrain() is given). */
+    void
+    set_substructures(const SubstructureKinematics *substructures);
     /** After matrix() has been assembled with @p coefficients: form the constrained copy (the
      *  prescribed rows and columns of @p layout by the identity, each rank its own rows;
-     *  with rigid bodies their followers' too, and their masters' rows and columns made of
-     *  @p rigid_blocks (their mass and stiffness) and of @p rigid_couplings, the couplings on
-     *  their faces condensed, T^T H T, which matrix() must not hold); the factorization is
-     *  made on the next solve. Collective. */
+     *  with condensed bodies (rigid bodies, substructures) their followers' too, and the rows
+     *  and columns of the DoFs that carry their coordinates made of @p blocks (their mass
+     *  and stiffness) and of @p condensed_couplings, the couplings on their faces condensed,
+     *  T^T H T, which matrix() must not hold); the factorization is made on the next solve.
+     *  Collective. */
     void
-    constrain(const DofLayout                               &layout,
-              const TangentCoefficients                     &coefficients,
-              const std::vector<RigidBodyKinematics::Block> &rigid_blocks    = {},
-              const Epetra_CrsMatrix                        *rigid_couplings = nullptr);
+    constrain(const DofLayout                             &layout,
+              const TangentCoefficients                   &coefficients,
+              const std::vector<DenseBlock>               &blocks              = {},
+              const std::vector<const Epetra_CrsMatrix *> &condensed_couplings = {});
 
     /** Solve K x = b for the free DoFs with x's prescribed entries given (kept): the
      *  prescribed correction is lifted, b_free - K_free,prescribed x_prescribed (with rigid
@@ -92,19 +108,22 @@ namespace flexmbd
 
   private:
     void
-    add_rigid_bodies(const std::vector<RigidBodyKinematics::Block>              &blocks,
-                     const Epetra_CrsMatrix                                     *couplings,
-                     const std::function<bool(dealii::types::global_dof_index)> &prescribed,
-                     const std::function<bool(dealii::types::global_dof_index)> &follower);
+    add_condensed_bodies(const std::vector<DenseBlock>                              &blocks,
+                         const std::vector<const Epetra_CrsMatrix *>                &couplings,
+                         const std::function<bool(dealii::types::global_dof_index)> &prescribed,
+                         const std::function<bool(dealii::types::global_dof_index)> &follower);
 
     dealii::TrilinosWrappers::SparseMatrix tangent_matrix;     ///< c_M M + c_C C + c_K K
     dealii::TrilinosWrappers::SparseMatrix constrained_matrix; ///< prescribed by the identity
     LinearSolver                           solver;
-    bool                                   assembled  = false;
-    bool                                   factorized = false;
-    TangentCoefficients                    coefficients_assembled;
-    const RigidBodyKinematics             *rigid_bodies = nullptr;
+    bool                                   assembled   = false;
+    bool                                   own_pattern = false; ///< constrained copy's
+
+    bool                          factorized = false;
+    TangentCoefficients           coefficients_assembled;
+    const RigidBodyKinematics    *rigid_bodies  = nullptr;
+    const SubstructureKinematics *substructures = nullptr;
     /** The condensed couplings of the last constrain() (their part of a prescribed lift). */
-    const Epetra_CrsMatrix *rigid_coupling_part = nullptr;
+    std::vector<const Epetra_CrsMatrix *> condensed_coupling_parts;
   };
 } // namespace flexmbd

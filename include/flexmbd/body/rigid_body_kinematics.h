@@ -78,13 +78,6 @@ namespace flexmbd
       dealii::IndexSet             dofs;      ///< every DoF of the body, over all ranks
     };
 
-    /** A dense block over twelve masters' DoFs (a rigid body's mass or stiffness). */
-    struct Block
-    {
-      std::array<unsigned int, 12> dofs;
-      dealii::FullMatrix<double>   values;
-    };
-
     /** The rigid bodies, in the order given. */
     const std::vector<Frame> &
     frames() const

@@ -22,6 +22,7 @@
 #include <flexmbd/body/rigid_body_kinematics.h>
 #include <flexmbd/body/solid_mass.h>
 #include <flexmbd/body/stable_increment_estimate.h>
+#include <flexmbd/body/substructure_kinematics.h>
 #include <flexmbd/joints/attachment.h>
 #include <flexmbd/joints/coupling.h>
 #include <flexmbd/kinematics/kinematics_kernel.h>
@@ -76,6 +77,11 @@ namespace flexmbd
        *  that their homogeneous strain stays negligible. Implicit schemes only. */
       bool   rigid                  = false;
       double rigid_stiffness_factor = 1000.0;
+      /** A substructure (Body NAME/Model = Substructure): reduced by Craig–Bampton, moving in
+       *  a floating frame (SubstructureKinematics, set_up_substructures()); its cells are not
+       *  integrated, its frame's strain penalty is its material stiffened by
+       *  @p rigid_stiffness_factor. Implicit schemes only. */
+      bool substructure = false;
     };
 
     struct Damping
@@ -124,6 +130,32 @@ namespace flexmbd
      *  above and before those below (couplings need the DoFs). */
     void
     setup();
+
+    /**
+     * Make the bodies of @p bodies (each one marked substructure) move by their reduced modes
+     * in their floating frames: after setup() and after the reductions that read the full
+     * model's stiffness, before the couplings. The bodies' volume and frame penalty are
+     * filled in here. From then on their cells are not integrated. Collective.
+     */
+    void
+    set_up_substructures(std::vector<SubstructureKinematics::Body> bodies);
+    /** The substructures' kinematics (null: none). */
+    const SubstructureKinematics *
+    substructure_kinematics() const
+    {
+      return substructures.get();
+    }
+    /**
+     * The fields of the mesh at the state (@p u_state, @p v_state) into @p u, @p v (sized as
+     * the state; @p v_state empty: no velocity): the state itself, with the substructures'
+     * nodes at their motion (a state's substructure entries are their coordinates). What the
+     * outputs read. Collective.
+     */
+    void
+    mesh_fields(const FieldVector &u_state,
+                const FieldVector &v_state,
+                FieldVector       &u,
+                FieldVector       &v) const;
 
     /** An attachment on @p face with axis @p axis (after setup()). */
     std::shared_ptr<Attachment>
@@ -268,6 +300,9 @@ namespace flexmbd
     /** Whether body @p id is rigid. */
     bool
     is_rigid(material_id id) const;
+    /** Whether body @p id is a substructure. */
+    bool
+    is_substructure(material_id id) const;
     /** The rigid bodies' kinematics (null: none), after setup(). */
     const RigidBodyKinematics *
     rigid_body_kinematics() const
@@ -329,17 +364,24 @@ namespace flexmbd
     set_up_rigid_mass_and_stiffness();
     /** Their tangent blocks at @p u: c_mass T^T M T plus the strain's, weighted like the
      *  cells' tangent. */
-    std::vector<RigidBodyKinematics::Block>
+    std::vector<DenseBlock>
     rigid_body_blocks(const FieldVector                  &u,
                       double                              c_mass,
                       const CellAssembly::TangentWeights &weights) const;
-    /** @p field with the rigid bodies' followers filled in (T u_hat, in @p scratch), or
-     *  @p field itself without rigid bodies (or for an empty field). */
+    /** @p field with the rigid bodies' followers filled in (T u_hat, in @p scratch) and the
+     *  substructures' nodes at their motion (their displacement, or with @p velocity their
+     *  velocity, at the last SubstructureKinematics::set_state()), or @p field itself
+     *  without condensed bodies (or for an empty field). */
     const FieldVector &
-    expanded(const FieldVector &field, FieldVector &scratch) const;
-    /** The forces moved from the rigid bodies' followers to their masters (T^T f). */
+    expanded(const FieldVector &field, FieldVector &scratch, bool velocity = false) const;
+    /** The forces moved from the condensed bodies' followers to their coordinates (T^T f);
+     *  with @p geometric_weight the substructures keep their moments for the tangent. */
     void
-    condense_forces(SystemForces &forces) const;
+    condense_forces(SystemForces &forces, double geometric_weight) const;
+    /** Of the couplings flagged in @p flags, a matrix over their DoFs (empty if none). */
+    void
+    reinit_coupling_matrix(const std::vector<bool>                &flags,
+                           dealii::TrilinosWrappers::SparseMatrix &matrix) const;
 
     /** forces.damping += alpha_R M v (nothing without alpha_R or a velocity). */
     void
@@ -396,5 +438,11 @@ namespace flexmbd
     dealii::TrilinosWrappers::SparseMatrix rigid_coupling_tangent;
     std::unique_ptr<Epetra_CrsMatrix>      condensed_coupling_tangent;
     mutable FieldVector expanded_u, expanded_v, expanded_mass_argument; ///< T u_hat (scratch)
+    /** The substructures (null: none), the couplings on their faces (flags), their tangents
+     *  (over their DoFs) and condensed (J^T H J). */
+    std::unique_ptr<SubstructureKinematics> substructures;
+    std::vector<bool>                       on_substructure;
+    dealii::TrilinosWrappers::SparseMatrix  substructure_coupling_tangent;
+    std::unique_ptr<Epetra_CrsMatrix>       condensed_substructure_couplings;
   };
 } // namespace flexmbd

@@ -29,19 +29,24 @@ namespace flexmbd
                       "Mass density (t/mm^3 in the mm-t-s system), > 0.");
     prm.declare_entry("Model",
                       "Finite elements",
-                      Patterns::Selection("Finite elements|Rigid"),
+                      Patterns::Selection("Finite elements|Rigid|Substructure"),
                       "Analysis = Transient, implicit schemes: Finite elements, the body's "
                       "nonlinear FE mesh; Rigid, the same mesh moving rigidly: every node "
                       "follows four of them (natural coordinates), so its mass and inertia "
                       "are its mesh's and its joints, loads and outputs are those of any body "
-                      "(doc/theory.md Sec. 3.1).");
+                      "(doc/theory.md Sec. 3.1); Substructure, the body reduced by "
+                      "Craig-Bampton (Reduced model file, or reduced at the start with the "
+                      "faces of its joints and loads as interfaces) moving in a floating "
+                      "frame through any large rotation, its nodes following the frame and "
+                      "its flexible modes (doc/theory.md Sec. 3.2; one MPI rank).");
     prm.declare_entry("Rigid stiffness factor",
                       "1000",
                       Patterns::Double(1),
                       "Model = Rigid: what keeps the motion rigid, the body's material "
                       "stiffened by this factor against the one homogeneous strain its nodes "
                       "can still take (>= 1; its joints keep the penalty of the modulus as "
-                      "given).");
+                      "given). Model = Substructure: the same for the strain of its floating "
+                      "frame, whose orientation must stay a rotation.");
     prm.declare_entry("Multibody model",
                       "Reduced",
                       Patterns::Selection("Reduced|Rigid"),
@@ -90,19 +95,20 @@ namespace flexmbd
     physical_group = input.get(s + "Physical group");
     if (physical_group.empty())
       physical_group = name;
-    material_model         = input.get(s + "Material model") == "Neo-Hookean"
-                                 ? MaterialModel::neo_hookean
-                                 : MaterialModel::st_venant_kirchhoff;
-    youngs_modulus         = input.get_double(s + "Young's modulus");
-    poissons_ratio         = input.get_double(s + "Poisson's ratio");
-    density                = input.get_double(s + "Density");
-    rigid                  = input.get(s + "Multibody model") == "Rigid";
-    rigid_in_transient     = input.get(s + "Model") == "Rigid";
-    rigid_stiffness_factor = input.get_double(s + "Rigid stiffness factor");
-    reduced_model_file     = input.get_path(s + "Reduced model file");
-    n_normal_modes         = input.get_integer(s + "Number of normal modes");
-    attached_frame         = input.get(s + "Floating frame") == "Attached to interface";
-    frame_interface        = input.get(s + "Frame interface");
+    material_model            = input.get(s + "Material model") == "Neo-Hookean"
+                                    ? MaterialModel::neo_hookean
+                                    : MaterialModel::st_venant_kirchhoff;
+    youngs_modulus            = input.get_double(s + "Young's modulus");
+    poissons_ratio            = input.get_double(s + "Poisson's ratio");
+    density                   = input.get_double(s + "Density");
+    rigid                     = input.get(s + "Multibody model") == "Rigid";
+    rigid_in_transient        = input.get(s + "Model") == "Rigid";
+    substructure_in_transient = input.get(s + "Model") == "Substructure";
+    rigid_stiffness_factor    = input.get_double(s + "Rigid stiffness factor");
+    reduced_model_file        = input.get_path(s + "Reduced model file");
+    n_normal_modes            = input.get_integer(s + "Number of normal modes");
+    attached_frame            = input.get(s + "Floating frame") == "Attached to interface";
+    frame_interface           = input.get(s + "Frame interface");
     check_input(!attached_frame || !frame_interface.empty(),
                 input.file() + ": " + s +
                     "Frame interface: Floating frame = Attached to interface needs the face "

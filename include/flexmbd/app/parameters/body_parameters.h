@@ -24,9 +24,10 @@ namespace flexmbd
     };
     MaterialModel material_model = MaterialModel::st_venant_kirchhoff;
     double        youngs_modulus = 0.0, poissons_ratio = 0.0, density = 0.0;
-    bool          rigid                  = false;  ///< Multibody model = Rigid
-    bool          rigid_in_transient     = false;  ///< Model = Rigid
-    double        rigid_stiffness_factor = 1000.0; ///< Model = Rigid
+    bool          rigid                     = false;  ///< Multibody model = Rigid
+    bool          rigid_in_transient        = false;  ///< Model = Rigid
+    bool          substructure_in_transient = false;  ///< Model = Substructure
+    double        rigid_stiffness_factor    = 1000.0; ///< Model = Rigid
     std::string   reduced_model_file; ///< path resolved against the .prm; empty: reduce
     unsigned int  n_normal_modes = 4;
     bool          attached_frame = false; ///< Floating frame = Attached to interface
