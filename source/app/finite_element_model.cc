@@ -303,6 +303,11 @@ namespace flexmbd
                         rigid_body_with_face(face) +
                         " (Model = Rigid), whose nodes follow its rigid motion: hold it by a "
                         "joint (to the ground) instead");
+        const std::string substructure = rigid_body_with_face(face, true);
+        check_input(substructure.empty(),
+                    ctx + "/Face: " + bc.face + " is a face of the substructure " + substructure +
+                        " (Model = Substructure), whose nodes follow its frame and modes: hold "
+                        "it by a joint (to the ground) instead");
         solid_model->add_prescribed_motion(face,
                                            bc.components,
                                            vector_expression(bc.values, true, ctx + "/Values"),
@@ -337,12 +342,14 @@ namespace flexmbd
   }
 
   std::string
-  FiniteElementModel::rigid_body_with_face(const unsigned int face) const
+  FiniteElementModel::rigid_body_with_face(const unsigned int face, const bool substructure) const
   {
     // Each rank looks at its own cells; the rigid bodies' ids are the same on all.
     int found = -1;
     for (const auto &cell : mesh->active_cell_iterators())
-      if (cell->is_locally_owned() && solid_model->is_rigid(cell->material_id()))
+      if (cell->is_locally_owned() &&
+          (substructure ? solid_model->is_substructure(cell->material_id())
+                        : solid_model->is_rigid(cell->material_id())))
         for (const auto &f : cell->face_iterators())
           if (f->at_boundary() && f->boundary_id() == face)
             found = cell->material_id();

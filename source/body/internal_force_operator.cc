@@ -145,6 +145,13 @@ namespace flexmbd
                 H[i][j]     = grad_u[i][j][lane];
                 H_dot[i][j] = need_v ? grad_v[i][j][lane] : 0.0;
               }
+          if (materials[lane] == nullptr) // a cell of a body the sweep leaves out
+            {
+              for (unsigned int i = 0; i < 3; ++i)
+                for (unsigned int j = 0; j < 3; ++j)
+                  P[i][j][lane] = P_d[i][j][lane] = P_b[i][j][lane] = 0.0;
+              continue;
+            }
           const Material      &mat = *materials[lane];
           const KernelResponse r   = kernel.evaluate(mat, H, H_dot, rates.beta_R, false);
           energy += r.energy_density * JxW[lane];
@@ -218,16 +225,18 @@ namespace flexmbd
     for (unsigned int b = 0; b < n_batches; ++b)
       for (unsigned int lane = 0; lane < matrix_free.n_active_entries_per_cell_batch(b); ++lane)
         {
-          const auto      cell = matrix_free.get_cell_iterator(b, lane);
-          const Material *mat  = materials.at(cell->material_id());
+          // A body without a material here is left out: its lanes have none (zero stress).
+          const auto      cell  = matrix_free.get_cell_iterator(b, lane);
+          const auto      found = materials.find(cell->material_id());
+          const Material *mat   = found == materials.end() ? nullptr : found->second;
           batch_material[b].push_back(mat);
-          if (dynamic_cast<const StVenantKirchhoff *>(mat) == nullptr)
+          if (mat != nullptr && dynamic_cast<const StVenantKirchhoff *>(mat) == nullptr)
             all_st_venant_kirchhoff = false;
           auto &p            = batch_parameters[b];
-          p.lambda[lane]     = mat->lambda();
-          p.mu[lane]         = mat->mu();
-          p.density[lane]    = mat->density();
-          p.wave_speed[lane] = mat->dilatational_wave_speed();
+          p.lambda[lane]     = mat ? mat->lambda() : 0.0;
+          p.mu[lane]         = mat ? mat->mu() : 0.0;
+          p.density[lane]    = mat ? mat->density() : 0.0;
+          p.wave_speed[lane] = mat ? mat->dilatational_wave_speed() : 0.0;
           double shortest    = std::numeric_limits<double>::max();
           for (unsigned int l = 0; l < cell->n_lines(); ++l)
             shortest = std::min(shortest, cell->line(l)->diameter());

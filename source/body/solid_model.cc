@@ -311,7 +311,8 @@ namespace flexmbd
                 "a boundary condition prescribes the motion of a substructure's nodes; hold a "
                 "substructure by a joint (to the ground) instead");
     cells.skip_bodies(skipped);
-    residual_forces.reset();
+    if (residual_forces)
+      setup_residual_sweep(); // without their cells
     system_tangent.set_substructures(substructures.get());
     for (unsigned int b = 0; b < substructures->n_bodies(); ++b)
       layout.add_coupled_block(substructures->carriers(b));
@@ -717,9 +718,11 @@ namespace flexmbd
   void
   SolidModel::setup_residual_sweep()
   {
-    // The substructures' cells are not integrated: their forces come from their modes.
-    if (substructures)
-      return;
+    // The substructures' cells are left out: their forces come from their modes.
+    std::map<material_id, const Material *> swept = materials;
+    for (const auto &b : body_list)
+      if (b.substructure && substructures)
+        swept.erase(b.id);
     // The vectorized kernel (where the processor has one): its forces are closer to the
     // assembled ones than deal.II's scalar sweep, whose round-off stalled Newton on the
     // 1000x stiffer three-bar (doc/benchmarks.md).
@@ -728,7 +731,7 @@ namespace flexmbd
                                                 layout.dof_handler(),
                                                 fe.degree,
                                                 formulation,
-                                                materials,
+                                                swept,
                                                 damping.stiffness_coefficient,
                                                 InternalForceOperator::BulkViscosity{0.0, 0.0},
                                                 ForceKernelPath::automatic);

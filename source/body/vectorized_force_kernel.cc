@@ -76,10 +76,11 @@ namespace flexmbd
           collocation_gradients[q * n + i] = value_and_derivative[1];
         }
 
-    // This rank's cells, St. Venant-Kirchhoff before neo-Hookean (a batch has one model).
+    // This rank's cells, St. Venant-Kirchhoff before neo-Hookean (a batch has one model);
+    // those of bodies without a material here are left out.
     std::vector<typename DoFHandler<3>::active_cell_iterator> cells[2];
     for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
+      if (cell->is_locally_owned() && materials.count(cell->material_id()) > 0)
         {
           const bool neo = dynamic_cast<const NeoHooke *>(materials.at(cell->material_id()));
           cells[neo ? 1 : 0].push_back(cell);

@@ -116,10 +116,10 @@ namespace flexmbd
     /** The name of the body with material id @p id. */
     const std::string &
     body_name(material_id id) const;
-    /** The name of the rigid body (Model = Rigid) that has boundary face @p face; empty if
-     *  none. Collective. */
+    /** The name of the rigid body (Model = Rigid; with @p substructure the substructure,
+     *  Model = Substructure) that has boundary face @p face; empty if none. Collective. */
     std::string
-    rigid_body_with_face(unsigned int face) const;
+    rigid_body_with_face(unsigned int face, bool substructure = false) const;
     const std::vector<std::shared_ptr<const RevoluteJoint>> &
     joints() const
     {
