@@ -45,6 +45,7 @@ namespace flexmbd
       , body_list(bodies)
       , formulation(formulation)
       , kinematics(KinematicsKernel::create(formulation))
+      , small_strain(KinematicsKernel::create(Formulation::geometrically_linear))
       , damping(damping)
       , fe(FE_Q<3>(degree), 3)
       , quadrature(degree + 1)
@@ -323,13 +324,34 @@ namespace flexmbd
   SolidModel::mesh_fields(const FieldVector &u_state,
                           const FieldVector &v_state,
                           FieldVector       &u,
-                          FieldVector       &v) const
+                          FieldVector       &v,
+                          FieldVector       *stress_field) const
   {
     u.copy_locally_owned_data_from(u_state);
     if (v_state.size() == u_state.size() && v.size() == u.size())
       v.copy_locally_owned_data_from(v_state);
     if (substructures)
-      substructures->expand_state(u_state, v_state, u, v);
+      substructures->expand_state(u_state, v_state, u, v, stress_field);
+    if (stress_field)
+      for (unsigned int k = 0; k < u.locally_owned_size(); ++k)
+        {
+          const auto i = u.get_partitioner()->local_to_global(k);
+          if (!substructures || !substructures->substructure_dofs().is_element(i))
+            stress_field->local_element(k) = u.local_element(k);
+        }
+  }
+
+  const KinematicsKernel &
+  SolidModel::stress_kernel(const material_id id) const
+  {
+    return is_substructure(id) && substructures ? *small_strain : *kinematics;
+  }
+
+  Tensor<2, 3>
+  SolidModel::orientation(const material_id id) const
+  {
+    const int b = substructures ? substructures->find_body(id) : -1;
+    return b < 0 ? Tensor<2, 3>(unit_symmetric_tensor<3>()) : substructures->frame_orientation(b);
   }
 
   std::shared_ptr<Attachment>

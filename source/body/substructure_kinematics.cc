@@ -488,11 +488,21 @@ namespace flexmbd
         }
   }
 
+  int
+  SubstructureKinematics::find_body(const types::material_id id) const
+  {
+    for (unsigned int b = 0; b < body_data.size(); ++b)
+      if (body_data[b]->id == id)
+        return b;
+    return -1;
+  }
+
   void
   SubstructureKinematics::expand_state(const FieldVector &u_state,
                                        const FieldVector &v_state,
                                        FieldVector       &u,
-                                       FieldVector       &v) const
+                                       FieldVector       &v,
+                                       FieldVector       *modal) const
   {
     for (const auto &d : body_data)
       {
@@ -511,6 +521,14 @@ namespace flexmbd
                 if (v.size() == u.size())
                   v(d->node_dofs[k][a]) = velocity[a];
               }
+            if (modal)
+              for (unsigned int b = 0; b < 3; ++b)
+                {
+                  double w = 0.0;
+                  for (unsigned int j = 0; j < d->n; ++j)
+                    w += s.eta[j] * d->g[k * d->P + 4 + 3 * j + b];
+                  (*modal)(d->node_dofs[k][b]) = w;
+                }
           }
       }
   }

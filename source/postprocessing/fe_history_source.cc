@@ -26,13 +26,13 @@ namespace flexmbd
   FeHistorySource::begin_row() const
   {
     // The fields of the mesh: a substructure's nodes at the motion of its coordinates.
-    for (FieldVector *w : {&u, &v})
+    for (FieldVector *w : {&u, &v, &u_stress})
       if (w->size() != model.n_dofs())
         model.initialize_vector(*w);
     v = 0.0;
-    model.mesh_fields(state->u, state->v, u, v);
-    u.update_ghost_values();
-    v.update_ghost_values();
+    model.mesh_fields(state->u, state->v, u, v, &u_stress);
+    for (FieldVector *w : {&u, &v, &u_stress})
+      w->update_ghost_values();
   }
 
   double
@@ -68,7 +68,7 @@ namespace flexmbd
   double
   FeHistorySource::station_von_mises(const unsigned int i) const
   {
-    return stations[i].von_mises(u);
+    return stations[i].von_mises(u_stress);
   }
 
   HistorySource::JointValue

@@ -102,6 +102,6 @@ namespace flexmbd
   SymmetricTensor<2, 3>
   FieldSampler::local_cauchy_stress(const FieldVector &u) const
   {
-    return model->kernel().cauchy_stress(model->material(body_id), local_gradient(u));
+    return model->stress_kernel(body_id).cauchy_stress(model->material(body_id), local_gradient(u));
   }
 } // namespace flexmbd

@@ -36,7 +36,12 @@ namespace flexmbd
             Tensor<2, 3> grad_u;
             for (unsigned int c = 0; c < 3; ++c)
               grad_u[c] = inputs.solution_gradients[q][c];
-            const SymmetricTensor<2, 3> sigma = model.kernel().cauchy_stress(mat, grad_u);
+            // A substructure's stress from its modes, in its frame, turned to the global axes.
+            const Tensor<2, 3>          R     = model.orientation(cell->material_id());
+            const SymmetricTensor<2, 3> sigma = symmetrize(
+                R *
+                Tensor<2, 3>(model.stress_kernel(cell->material_id()).cauchy_stress(mat, grad_u)) *
+                transpose(R));
             for (unsigned int i = 0; i < 3; ++i)
               for (unsigned int j = 0; j < 3; ++j)
                 computed[q][3 * i + j] = sigma[i][j];
@@ -96,13 +101,15 @@ namespace flexmbd
   {
     // DataOut reads the DoFs of this rank's cells: ghosted copies.
     // A substructure's nodes at the motion of its coordinates.
-    FieldVector u, v;
+    FieldVector u, v, u_stress;
     model.initialize_vector(u);
+    model.initialize_vector(u_stress);
     const bool with_velocity = v_owned.size() == u_owned.size();
     if (with_velocity)
       model.initialize_vector(v);
-    model.mesh_fields(u_owned, v_owned, u, v);
+    model.mesh_fields(u_owned, v_owned, u, v, &u_stress);
     u.update_ghost_values();
+    u_stress.update_ghost_values();
     if (with_velocity)
       v.update_ghost_values();
     const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_kind(
@@ -115,7 +122,7 @@ namespace flexmbd
     if (with_velocity)
       data_out.add_data_vector(
           v, std::vector<std::string>(3, "velocity"), DataOut<3>::type_dof_data, vector_kind);
-    data_out.add_data_vector(u, stresses);
+    data_out.add_data_vector(u_stress, stresses);
     const auto   &triangulation = model.dof_handler().get_triangulation();
     Vector<float> body(triangulation.n_active_cells()), owner(triangulation.n_active_cells());
     for (const auto &cell : model.dof_handler().active_cell_iterators())

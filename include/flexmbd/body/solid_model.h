@@ -155,7 +155,22 @@ namespace flexmbd
     mesh_fields(const FieldVector &u_state,
                 const FieldVector &v_state,
                 FieldVector       &u,
-                FieldVector       &v) const;
+                FieldVector       &v,
+                FieldVector       *stress_field = nullptr) const;
+    /**
+     * What the stresses of body @p id are evaluated with from the @p stress_field of
+     * mesh_fields(): the model's kinematics for an FE body; for a substructure the small
+     * strain of its modes' displacement in its frame (modal stress recovery, as the reduced
+     * bodies of the Multibody analysis: the modes are linear, and the Green–Lagrange strain of
+     * their own local rotations is no stress of theirs), turned to the global axes by
+     * orientation().
+     */
+    const KinematicsKernel &
+    stress_kernel(material_id id) const;
+    /** The orientation of body @p id's frame at the last state (the identity for FE and rigid
+     *  bodies, whose stresses are in the global axes already). */
+    Tensor<2, 3>
+    orientation(material_id id) const;
 
     /** An attachment on @p face with axis @p axis (after setup()). */
     std::shared_ptr<Attachment>
@@ -406,6 +421,7 @@ namespace flexmbd
     std::map<material_id, const Material *>      materials;
     Formulation                                  formulation;
     std::unique_ptr<KinematicsKernel>            kinematics;
+    std::unique_ptr<KinematicsKernel>            small_strain; ///< substructures' stresses
     Damping                                      damping;
     dealii::FESystem<3>                          fe;
     dealii::MappingQ1<3>                         mapping;

@@ -116,12 +116,18 @@ namespace flexmbd
     expand_velocity(FieldVector &v) const;
 
     /** The nodes' displacement and velocity (@p v empty: none) at the state of @p u_state and
-     *  @p v_state, without taking it (the fields of the outputs). Collective. */
+     *  @p v_state, without taking it (the fields of the outputs); with @p modal also the
+     *  displacement in the frame of the modes alone, Phi eta (what their stress is recovered
+     *  from). Collective. */
     void
     expand_state(const FieldVector &u_state,
                  const FieldVector &v_state,
                  FieldVector       &u,
-                 FieldVector       &v) const;
+                 FieldVector       &v,
+                 FieldVector       *modal = nullptr) const;
+    /** The body with material id @p id, or -1. */
+    int
+    find_body(dealii::types::material_id id) const;
 
     /** Set the carriers of @p v to a rigid motion v_0 + omega x (X - X_c) of the bodies, their
      *  modes at rest (the bodies' other DoFs zero). */

@@ -66,5 +66,7 @@ namespace flexmbd
     const IntegrationState                            *state          = nullptr;
     const EnergyAccount                               *energy_account = nullptr;
     mutable FieldVector u, v; ///< the state's fields, ghosted (begin_row())
+    /** The field the stresses are recovered from (SolidModel::mesh_fields()), ghosted. */
+    mutable FieldVector u_stress;
   };
 } // namespace flexmbd
