@@ -82,7 +82,8 @@ def mesh_sets(along, degree):
 def matrix(quick):
     """The study's runs. Full: the refinement family #1-1 ... #4-2 (16 ... 128 elements along,
     Q1 and Q2) with HHT and with explicit central differences, the reduced model (HHT, BDF) and
-    the rigid model over 0.25 s, and the 1 ms short analysis explicit and HHT on two meshes
+    the rigid model over 0.25 s, the hybrid model (P FE, Q and L substructures), and the 1 ms
+    short analysis explicit and HHT on two meshes
     (plus the reduced model). Quick: the same kinds of run on 8 and 16 elements along, the
     reduced model reduced from the 16-element mesh, the explicit runs without 16 x Q2 (its 0.25 s
     take 1.5 min here), the HHT short analysis over 0.3 ms."""
@@ -104,6 +105,9 @@ def matrix(quick):
     runs.append(Run('rom_bdf', 'long', 'reduced BDF', 'three_bar_rom.prm',
                     rom_mesh + ['Time integration/Scheme=BDF'], rom_along, 2, fixed_cost=5.0))
     runs.append(Run('rigid_bdf', 'long', 'rigid BDF', 'three_bar_rigid.prm', [], 8, 2, fixed_cost=1.0))
+    # P full FE, Q and L substructures (doc/theory.md Sec. 3.2), on the reduced model's mesh.
+    runs.append(Run('hybrid_hht', 'long', 'hybrid HHT', 'three_bar_hybrid.prm',
+                    rom_mesh + ['Output/VTU interval=0'], rom_along, 2, 0.25, 2.5e-4))
     wave_end = 3e-4 if quick else 1e-3
     for n in wave_sizes:
         # A VTU frame every 10 us: the front moves about 21 mm between frames (ParaView).

@@ -398,7 +398,7 @@ class Report:
                     f'Table 11 ranges give explicit/implicit CPU ratios of {lo:.1f} and {hi:.1f}, so ours '
                     + ('agrees that explicit is the more expensive over 0.25 s.' if ratio > 1 else
                        'contradicts it: here explicit is the cheaper over 0.25 s.'))
-        for name in ('rom_hht', 'rom_bdf'):
+        for name in ('rom_hht', 'rom_bdf', 'hybrid_hht'):
             r = next((x for x in self.long if x.name == name), None)
             if r is None or ref is None:
                 continue

@@ -304,6 +304,8 @@ namespace flexmbd
     info.set("element", "FE_Q(" + std::to_string(solid.degree()) + ")^3");
     info.set("formulation", to_string(solid.kinematic_formulation()));
     info.set("dofs", solid.n_dofs());
+    if (!substructures->empty())
+      info.set("substructures", text::join(substructures->bodies()));
     scaffold->integrate(
         [&]() {
           if (explicit_scheme)

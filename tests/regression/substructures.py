@@ -14,15 +14,17 @@ same joints.
  - Interrupted after increment 60 and restarted, the run's history equals the uninterrupted
    run's bit for bit.
  - Inputs a substructure refuses, each with exit 2 and a message naming the entry (also with
-   --dry-run)."""
+   --dry-run): the explicit scheme, a Nitsche joint on its face, another analysis, another
+   body's or another mesh's reduced-model file, a boundary condition on its face, two MPI
+   ranks."""
 import os
 import shutil
 import subprocess
 
 import numpy as np
 
-from _harness import (FLEXMBD, check, check_below, check_close, finish,
-                      history_rows, prm, run)
+from _harness import (FLEXMBD, MPI_ENVIRONMENT, check, check_below, check_close, finish,
+                      history_rows, mpi_prefix, prm, run)
 
 coarse = ['Mesh/Elements along=16', 'Output/VTU interval=0']
 hybrid = run(prm('three_bar_hybrid.prm'), 'hybrid', coarse)
@@ -109,4 +111,12 @@ for label, input_file, sets, words in (
         check(f'refused, {label}{" (dry run)" if dry else ""}: exit 2 with the entry',
               p.returncode == 2 and all(w in message for w in words) and 'Aborted' not in message,
               message[-300:])
+
+# Two ranks: refused so far (the modes are fields of the serial mesh), with the entry.
+cmd = mpi_prefix(2) + [FLEXMBD, 'run', base, '--set', 'Output directory=' + refused, '--dry-run']
+p = subprocess.run(cmd, capture_output=True, text=True,
+                   env=dict(os.environ, OPENBLAS_NUM_THREADS='1', **MPI_ENVIRONMENT))
+check('refused, two MPI ranks (dry run): exit 2 with the entry',
+      p.returncode == 2 and 'Body Q/Model' in p.stderr and 'one MPI rank' in p.stderr,
+      p.stderr.strip()[-300:])
 finish()

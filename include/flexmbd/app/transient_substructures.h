@@ -32,6 +32,12 @@ namespace flexmbd
     {
       return names.empty();
     }
+    /** The substructures' names, in the order of Bodies. */
+    const std::vector<std::string> &
+    bodies() const
+    {
+      return names;
+    }
     /** Write the reduced models made in this run to @p directory (BODY.rom.h5). */
     void
     save_reduced(const std::string &directory) const;
