@@ -94,6 +94,17 @@ namespace flexmbd
     for (const auto i : layout.owned_dofs())
       diagonal_scale = std::max(diagonal_scale, std::abs(tangent_matrix.diag_element(i)));
     diagonal_scale = Utilities::MPI::max(diagonal_scale, layout.communicator());
+    // Where the cells and the mass put nothing (every body condensed, a static analysis),
+    // the blocks' diagonal sets the held rows' scale.
+    if (diagonal_scale == 0.0)
+      {
+        for (const auto &block : blocks)
+          for (unsigned int r = 0; r < block.dofs.size(); ++r)
+            diagonal_scale = std::max(diagonal_scale, std::abs(block.values(r, r)));
+        diagonal_scale = Utilities::MPI::max(diagonal_scale, layout.communicator());
+      }
+    if (diagonal_scale == 0.0)
+      diagonal_scale = 1.0;
     if (own_pattern)
       {
         constrained_matrix                              = 0.0;

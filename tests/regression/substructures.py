@@ -9,6 +9,8 @@ same joints.
    the moment within 2e-4.
  - With Newmark (gamma = 1/2, beta = 1/4) the hybrid keeps its energy balance
    |E_total| <= 1e-4 W_ext through 0.25 s.
+ - Static load stepping: a cantilever substructure held by a Fixed joint gives the FE bar's
+   tip deflection (1e-3) and strain energy (2e-3) under a small tip load.
  - A substructure's reduced model read back from the BODY.rom.h5 the run wrote gives the same
    history as the one reduced in the run, bit for bit.
  - Interrupted after increment 60 and restarted, the run's history equals the uninterrupted
@@ -52,6 +54,19 @@ h = run(prm('three_bar_hybrid.prm'), 'hybrid_newmark',
         coarse + ['Time integration/Scheme=Newmark', 'Time integration/Newmark beta=0.25',
                   'Time integration/Newmark gamma=0.5'])
 check_below('hybrid, Newmark: max |E_total| / max W_ext', abs(h['E_total']).max() / h['W_ext'].max(), 1e-4)
+
+# Static load stepping: a cantilever (prm/elastica_static.prm held by a Fixed joint instead of
+# its clamp, the tip load 1e-3 of it: the linear regime, where Craig-Bampton's constraint
+# modes make the response to interface loads that of the FE bar).
+cantilever = ['Boundary conditions=', 'Joints=ROOT', 'Joint ROOT/Type=Fixed', 'Joint ROOT/Face=BAR_LEFT',
+              'Joint ROOT/Penalty factor=100', 'Load TIP/Vector=0, -1.1666666666666667e-3, 0']
+fe_static = run(prm('elastica_static.prm'), 'cantilever_static_fe', cantilever)
+sub_static = run(prm('elastica_static.prm'), 'cantilever_static_substructure',
+                 cantilever + ['Body BAR/Model=Substructure'])
+check_close('static cantilever: substructure tip deflection vs FE (mm)',
+            sub_static['TIP_uy'][-1], fe_static['TIP_uy'][-1], 1e-3)
+check_close('static cantilever: substructure strain energy vs FE (mJ)',
+            sub_static['E_int'][-1], fe_static['E_int'][-1], 2e-3)
 
 # The reduced models the run wrote, read back.
 short = coarse + ['Time integration/End time=0.03']
