@@ -454,7 +454,14 @@ namespace flexmbd
           }
         auto joint =
             std::make_shared<RevoluteJoint>(j.name, type, a, b, kappa, resultant_a, resultant_b);
-        solid_model->add_coupling(joint);
+        try
+          {
+            solid_model->add_coupling(joint);
+          }
+        catch (const InputError &e)
+          {
+            throw InputError("Joint " + j.name + ": " + e.what()); // the file added below
+          }
         fe_joints.push_back(joint);
         if (!j.driver_amplitude.empty())
           {

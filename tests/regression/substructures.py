@@ -113,6 +113,8 @@ for label, input_file, sets, words in (
          ['Body L/Reduced model file']),
         ('a reduced model of another mesh', base, ['Body Q/Reduced model file=' + other_mesh],
          ['Body Q/Reduced model file', other_mesh]),
+        ('a joint between a rigid body and a substructure', base, ['Body P/Model=Rigid', 'Stations='],
+         ['three_bar_hybrid.prm: Joint B', 'rigid body and a substructure']),
         ('a clamped substructure', prm('cantilever_dynamic.prm'), ['Body BAR/Model=Substructure'],
          ['cantilever_dynamic.prm', 'Boundary condition CLAMP/Face', 'substructure BAR', 'joint'])):
     for dry in ([], ['--dry-run']):
