@@ -20,13 +20,8 @@ namespace flexmbd
   void
   ConstrainedTangent::reinit(const DofLayout &layout, const DynamicSparsityPattern &sparsity)
   {
-    const IndexSet &owned = layout.owned_dofs();
-    tangent_matrix.reinit(owned, owned, sparsity, layout.communicator());
-    constrained_matrix.reinit(owned, owned, sparsity, layout.communicator());
-    solver.choose(constrained_matrix);
-    own_pattern = false;
-    assembled   = false;
-    factorized  = false;
+    reinit(layout, sparsity, sparsity);
+    own_pattern = false; // the same pattern: copied whole
   }
 
   void
@@ -240,9 +235,7 @@ namespace flexmbd
     if (rigid_bodies)
       rigid_bodies->condense(lifted);
     if (substructures)
-      for (const auto i : substructures->substructure_dofs())
-        if (lifted.in_local_range(i) && substructures->is_follower(i))
-          lifted(i) = 0.0;
+      substructures->zero_followers(lifted);
     layout.zero_prescribed_entries(lifted);
     solver.solve(x, lifted);
     for (const unsigned int k : layout.prescribed_owned())

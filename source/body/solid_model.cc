@@ -85,28 +85,31 @@ namespace flexmbd
   const Material &
   SolidModel::material(const material_id id) const
   {
+    const Body *b = body_of(id);
+    return b ? *b->material : *materials.at(id);
+  }
+
+  const SolidModel::Body *
+  SolidModel::body_of(const material_id id) const
+  {
     for (const auto &b : body_list)
       if (b.id == id)
-        return *b.material;
-    return *materials.at(id);
+        return &b;
+    return nullptr;
   }
 
   bool
   SolidModel::is_rigid(const material_id id) const
   {
-    for (const auto &b : body_list)
-      if (b.id == id)
-        return b.rigid;
-    return false;
+    const Body *b = body_of(id);
+    return b && b->rigid;
   }
 
   bool
   SolidModel::is_substructure(const material_id id) const
   {
-    for (const auto &b : body_list)
-      if (b.id == id)
-        return b.substructure;
-    return false;
+    const Body *b = body_of(id);
+    return b && b->substructure;
   }
 
   void
@@ -327,18 +330,14 @@ namespace flexmbd
                           FieldVector       &v,
                           FieldVector       *stress_field) const
   {
+    // Every field the state, then the substructures' nodes at their motion.
     u.copy_locally_owned_data_from(u_state);
     if (v_state.size() == u_state.size() && v.size() == u.size())
       v.copy_locally_owned_data_from(v_state);
+    if (stress_field)
+      stress_field->copy_locally_owned_data_from(u_state);
     if (substructures)
       substructures->expand_state(u_state, v_state, u, v, stress_field);
-    if (stress_field)
-      for (unsigned int k = 0; k < u.locally_owned_size(); ++k)
-        {
-          const auto i = u.get_partitioner()->local_to_global(k);
-          if (!substructures || !substructures->substructure_dofs().is_element(i))
-            stress_field->local_element(k) = u.local_element(k);
-        }
   }
 
   const KinematicsKernel &
@@ -528,9 +527,7 @@ namespace flexmbd
     if (rigid_bodies)
       rigid_bodies->expand(expanded_mass_argument);
     if (substructures)
-      for (const auto i : substructures->substructure_dofs())
-        if (expanded_mass_argument.in_local_range(i))
-          expanded_mass_argument(i) = 0.0;
+      substructures->zero_bodies(expanded_mass_argument);
     mass_model.vmult(out, expanded_mass_argument);
     if (rigid_bodies)
       rigid_bodies->condense(out);

@@ -217,6 +217,32 @@ namespace flexmbd
       u = s.u0 + s.H * W + s.F * w_modes;
       v = s.u0_dot + s.F_dot * (W + w_modes) + s.F * w_dot;
     }
+
+    /** Write the nodes' displacement, velocity and modal displacement Phi eta (each where
+     *  given) in state @p s into this rank's entries of the fields. */
+    void
+    write_motion(const State &s, FieldVector *u, FieldVector *v, FieldVector *modal) const
+    {
+      for (unsigned int k = 0; k < node_dofs.size(); ++k)
+        {
+          Tensor<1, 3> displacement, velocity;
+          motion_at(k, s, displacement, velocity);
+          for (unsigned int a = 0; a < 3; ++a)
+            {
+              if (u)
+                (*u)(node_dofs[k][a]) = displacement[a];
+              if (v)
+                (*v)(node_dofs[k][a]) = velocity[a];
+              if (modal)
+                {
+                  double w = 0.0;
+                  for (unsigned int j = 0; j < n; ++j)
+                    w += s.eta[j] * g[k * P + 4 + 3 * j + a];
+                  (*modal)(node_dofs[k][a]) = w;
+                }
+            }
+        }
+    }
   };
 
   SubstructureKinematics::SubstructureKinematics(const DoFHandler<3>                  &dofs,
@@ -340,6 +366,10 @@ namespace flexmbd
         for (const auto i : d->dofs)
           if (std::find(d->carriers.begin(), d->carriers.end(), i) == d->carriers.end())
             follower_dofs.add_index(i);
+        for (const auto &node : d->node_dofs)
+          for (const auto i : node)
+            if (std::find(d->carriers.begin(), d->carriers.end(), i) == d->carriers.end())
+              owned_followers.push_back(i);
 
         // dp/dz: u_0 = z_0..2, F_ab = delta_ab + (z_3(b+1)+a - z_a) / L, eta = z_12...
         d->B.reinit(d->N, d->N);
@@ -434,6 +464,22 @@ namespace flexmbd
     return follower_dofs.is_element(i);
   }
 
+  void
+  SubstructureKinematics::zero_followers(FieldVector &f) const
+  {
+    for (const auto i : owned_followers)
+      f(i) = 0.0;
+  }
+
+  void
+  SubstructureKinematics::zero_bodies(FieldVector &f) const
+  {
+    for (const auto &d : body_data)
+      for (const auto &node : d->node_dofs)
+        for (const auto i : node)
+          f(i) = 0.0;
+  }
+
   namespace
   {
     /** The values of @p field at @p dofs, from their owners (collective). */
@@ -466,26 +512,14 @@ namespace flexmbd
   SubstructureKinematics::expand_displacement(FieldVector &u) const
   {
     for (const auto &d : body_data)
-      for (unsigned int k = 0; k < d->node_dofs.size(); ++k)
-        {
-          Tensor<1, 3> displacement, velocity;
-          d->motion_at(k, d->now, displacement, velocity);
-          for (unsigned int a = 0; a < 3; ++a)
-            u(d->node_dofs[k][a]) = displacement[a];
-        }
+      d->write_motion(d->now, &u, nullptr, nullptr);
   }
 
   void
   SubstructureKinematics::expand_velocity(FieldVector &v) const
   {
     for (const auto &d : body_data)
-      for (unsigned int k = 0; k < d->node_dofs.size(); ++k)
-        {
-          Tensor<1, 3> displacement, velocity;
-          d->motion_at(k, d->now, displacement, velocity);
-          for (unsigned int a = 0; a < 3; ++a)
-            v(d->node_dofs[k][a]) = velocity[a];
-        }
+      d->write_motion(d->now, nullptr, &v, nullptr);
   }
 
   int
@@ -510,26 +544,7 @@ namespace flexmbd
         const std::vector<double> z_dot = v_state.size() == u_state.size()
                                               ? gathered(v_state, d->carriers)
                                               : std::vector<double>(d->N, 0.0);
-        const BodyData::State     s     = d->state_of(z, z_dot);
-        for (unsigned int k = 0; k < d->node_dofs.size(); ++k)
-          {
-            Tensor<1, 3> displacement, velocity;
-            d->motion_at(k, s, displacement, velocity);
-            for (unsigned int a = 0; a < 3; ++a)
-              {
-                u(d->node_dofs[k][a]) = displacement[a];
-                if (v.size() == u.size())
-                  v(d->node_dofs[k][a]) = velocity[a];
-              }
-            if (modal)
-              for (unsigned int b = 0; b < 3; ++b)
-                {
-                  double w = 0.0;
-                  for (unsigned int j = 0; j < d->n; ++j)
-                    w += s.eta[j] * d->g[k * d->P + 4 + 3 * j + b];
-                  (*modal)(d->node_dofs[k][b]) = w;
-                }
-          }
+        d->write_motion(d->state_of(z, z_dot), &u, v.size() == u.size() ? &v : nullptr, modal);
       }
   }
 
@@ -764,21 +779,10 @@ namespace flexmbd
     return X;
   }
 
-  Tensor<1, 3>
-  SubstructureKinematics::frame_translation(const unsigned int b) const
-  {
-    return body_data[b]->now.u0;
-  }
-
   Tensor<2, 3>
   SubstructureKinematics::frame_orientation(const unsigned int b) const
   {
     return body_data[b]->now.F;
   }
 
-  std::vector<double>
-  SubstructureKinematics::modal_amplitudes(const unsigned int b) const
-  {
-    return body_data[b]->now.eta;
-  }
 } // namespace flexmbd

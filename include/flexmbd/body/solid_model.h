@@ -371,6 +371,9 @@ namespace flexmbd
     double solver_seconds   = 0.0;
 
   private:
+    /** The body of material id @p id (null: none). */
+    const Body *
+    body_of(material_id id) const;
     /** The rigid bodies' kinematics, after the DoFs are numbered. */
     void
     set_up_rigid_bodies();

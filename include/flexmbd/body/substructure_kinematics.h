@@ -101,6 +101,12 @@ namespace flexmbd
     /** Whether DoF @p i (any global index) is a substructure's DoF but not a carrier. */
     bool
     is_follower(dealii::types::global_dof_index i) const;
+    /** Zero @p f's entries at this rank's followers. */
+    void
+    zero_followers(FieldVector &f) const;
+    /** Zero @p f's entries at this rank's DoFs of the bodies (carriers included). */
+    void
+    zero_bodies(FieldVector &f) const;
 
     /** Take the coordinates z and z' from the carriers of @p u and @p v (owned entries; an
      *  empty @p v is at rest). Everything below is at this state. Collective. */
@@ -171,22 +177,17 @@ namespace flexmbd
      *  (their displacements are its first 12 coordinates). */
     std::array<Tensor<1, 3>, 4>
     frame_points(unsigned int b) const;
-    /** Body @p b's frame at the state: origin displacement u_0 and orientation F. */
-    Tensor<1, 3>
-    frame_translation(unsigned int b) const;
+    /** Body @p b's frame orientation F at the state. */
     Tensor<2, 3>
     frame_orientation(unsigned int b) const;
-    /** Body @p b's modal amplitudes eta at the state (each mode scaled to a largest nodal
-     *  displacement of 1: eta_j is the displacement it makes there). */
-    std::vector<double>
-    modal_amplitudes(unsigned int b) const;
 
   private:
     struct BodyData;
-    std::vector<std::unique_ptr<BodyData>> body_data;
-    dealii::IndexSet                       all_dofs, follower_dofs;
-    dealii::IndexSet                       owned;
-    MPI_Comm                               communicator;
+    std::vector<std::unique_ptr<BodyData>>       body_data;
+    dealii::IndexSet                             all_dofs, follower_dofs;
+    dealii::IndexSet                             owned;
+    std::vector<dealii::types::global_dof_index> owned_followers;
+    MPI_Comm                                     communicator;
     /** J over the rows the couplings' tangents have (the identity elsewhere), its pattern
      *  made on the first condense() of a matrix; the rows' values at each call. */
     mutable dealii::TrilinosWrappers::SparseMatrix jacobian;
